@@ -21,6 +21,7 @@ find_package(fastcdr REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

@@ -1,2 +1,7 @@
 add_subdirectory(runtime)
 add_subdirectory(demo)
+add_subdirectory(door_model)
+add_subdirectory(state_estimation)
+add_subdirectory(state_machine)
+add_subdirectory(motion_control)
+add_subdirectory(impedance_control)

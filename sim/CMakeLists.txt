@@ -1,6 +1,5 @@
 # Simulator: plant models, sensors, simulated user and scenarios (issue 4).
 # Everything here is plain C++ on simulated time: no middleware, no clocks.
-find_package(Eigen3 REQUIRED NO_MODULE)
 
 # runtime::Status / Expected<T> come from the header-only result.h; no link to the runtime.
 set(ACTIVEDOOR_SIM_RESULT_INCLUDE ${CMAKE_CURRENT_LIST_DIR}/../components/runtime/include)

@@ -13,11 +13,21 @@ gtest_discover_tests(runtime_unit_tests PROPERTIES LABELS unit)
 
 add_subdirectory(can)
 add_subdirectory(sim)
-
-# Everything the sanitizer preset builds and runs.
-add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_tests can_fuzz_tests can_bus_load
-                  devices_unit_tests hal_unit_tests sim_ecus_unit_tests)
-
 add_subdirectory(devices)
 add_subdirectory(hal)
 add_subdirectory(sim_ecus)
+add_subdirectory(door_model)
+add_subdirectory(state_estimation)
+add_subdirectory(state_machine)
+add_subdirectory(motion_control)
+add_subdirectory(impedance_control)
+
+# Everything the sanitizer preset builds and runs.
+add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_tests can_fuzz_tests can_bus_load
+                  devices_unit_tests hal_unit_tests sim_ecus_unit_tests door_model_unit_tests)
+foreach(component_tests state_estimation_unit_tests state_machine_unit_tests
+                        motion_control_unit_tests impedance_control_unit_tests)
+  if(TARGET ${component_tests})
+    add_dependencies(unit_tests ${component_tests})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# impedance_control: filled in by its library and component.

@@ -1,0 +1,1 @@
+# motion_control: filled in by its library and component.

@@ -1,0 +1,1 @@
+# state_estimation: filled in by its library and component.

@@ -1,0 +1,1 @@
+# state_machine: filled in by its library and component.

@@ -114,8 +114,8 @@ runtime::Expected<std::vector<can::Frame>> DoorEcuSimulator::Step(
   drive_model_->SetBrake(!drive_.brake_released);
 
   const double dt = static_cast<double>(config_.step_ns) * 1e-9;
-  plant_.Step(dt, {.user_torque = 0.0, .actuator_command = drive_.torque});  // torque [N m]
-  const SwingDoorReadings readings = sensors_.Sample(dt, plant_, 0.0);
+  plant_.Step(dt, {.user_torque = user_.torque, .actuator_command = drive_.torque});  // [N m]
+  const SwingDoorReadings readings = sensors_.Sample(dt, plant_, user_.contact_force);
 
   std::vector<can::Frame> out;
   if (auto s = Send(now_ns, readings, out); !s) return runtime::Error{s.message()};

@@ -53,6 +53,12 @@ struct DoorEcuConfig {
   double temperature = 30.0;                    // [degC] reported by drive and sensor node
 };
 
+// What the simulated user does to the door, held until changed.
+struct UserContact {
+  double torque = 0.0;         // [N m] about the hinge, opening positive
+  double contact_force = 0.0;  // [N] magnitude of the hand's force (touch sensor)
+};
+
 // What the drive does this step (after the command timeout).
 struct DriveOutput {
   bool enabled = false;
@@ -69,6 +75,9 @@ class DoorEcuSimulator {
   // send. Errors: a frame that could not be encoded (names the message).
   runtime::Expected<std::vector<can::Frame>> Step(std::int64_t now_ns,
                                                   std::span<const can::Frame> received);
+
+  // The user's hand on the door from the next Step on.
+  void SetUserContact(const UserContact& contact) { user_ = contact; }
 
   const SwingDoorPlant& plant() const { return plant_; }
   const DriveOutput& drive() const { return drive_; }
@@ -102,6 +111,7 @@ class DoorEcuSimulator {
   std::optional<std::int64_t> command_ns_;
   std::optional<std::int64_t> last_slow_ns_;
   DriveOutput drive_;
+  UserContact user_;
   std::uint64_t rejected_commands_ = 0;
 };
 

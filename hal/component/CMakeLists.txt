@@ -2,6 +2,7 @@
 # and the registry of in-process buses that lock-step runs hand to it by name.
 add_library(activedoor_hal STATIC
   src/can_bus_parameters.cc
+  src/command_selector.cc
   src/door_hal.cc
   src/in_process_buses.cc
   src/register.cc

@@ -158,6 +158,7 @@ runtime::Status DoorHal::OnConfigure() {
 
 runtime::Status DoorHal::OnActivate() {
   activated_ns_ = Now().count();
+  commands_.Clear();  // nothing from before this activation may reach the drives
   return {};
 }
 
@@ -210,12 +211,17 @@ void DoorHal::Cycle() {
   in.now_ns = now;
   in.sensors_valid = sensors_valid;
   in.drive_fault = drive_fault;
+  msg::ControlLaw law = msg::LAW_NONE;
   if (const msg::DoorMode* mode = door_mode_.latest()) {
     in.door_mode = static_cast<std::uint32_t>(mode->state());
     in.have_door_mode = true;
+    law = mode->active_law();
   }
-  if (const msg::ActuatorCommand* cmd = command_.latest()) {
-    in.command_age_ns = now - command_.received_at().count();
+  const std::int64_t timeout_ns = static_cast<std::int64_t>(command_timeout_ms_ * 1e6);
+  const CommandSelector::Selection selection = commands_.Select(law, now, timeout_ns);
+  if (const msg::ActuatorCommand* cmd = selection.command) {
+    in.command_age_ns = selection.age_ns;
+    in.source_selected = !selection.wrong_source;
     in.mode = cmd->mode() == msg::ACTUATOR_MODE_TORQUE  ? devices::RequestedMode::kTorque
               : cmd->mode() == msg::ACTUATOR_MODE_BRAKE ? devices::RequestedMode::kBrake
                                                         : devices::RequestedMode::kDisabled;

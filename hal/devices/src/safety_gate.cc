@@ -76,7 +76,7 @@ GateOutput SafetyGate::Step(const GateInput& in) {
     return Block(GateReason::kBlockedStale, in.now_ns);
   }
   if (!in.have_door_mode || in.door_mode >= 32 ||
-      (config_.allowed_modes & (1u << in.door_mode)) == 0) {
+      (config_.allowed_modes & (1u << in.door_mode)) == 0 || !in.source_selected) {
     return Block(GateReason::kBlockedMode, in.now_ns);
   }
   if (in.mode != RequestedMode::kTorque) {

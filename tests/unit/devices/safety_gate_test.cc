@@ -72,6 +72,15 @@ TEST(SafetyGate, ModeThatDoesNotAllowEnergisingGivesZeroTorqueAndBrake) {
   ExpectSafe(out);
 }
 
+TEST(SafetyGate, CommandFromASourceTheLawDoesNotSelectGivesZeroTorqueAndBrake) {
+  SafetyGate gate(Config());
+  Request r;
+  r.input.source_selected = false;  // allowed mode, but the other controller's command
+  const GateOutput out = Warm(gate, r);
+  EXPECT_EQ(out.reason, GateReason::kBlockedMode);
+  ExpectSafe(out);
+}
+
 TEST(SafetyGate, NoDoorModeYetGivesZeroTorqueAndBrake) {
   SafetyGate gate(Config());
   Request r;

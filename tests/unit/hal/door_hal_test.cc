@@ -83,24 +83,31 @@ class FakeEcu {
   devices::DriveCommandDecoder command_;
 };
 
-// Stands in for the controllers and the state machine: publishes the set command (while
-// `sending`) and door mode every ms.
+// Stands in for a controller and the state machine: publishes the set command (while
+// `sending`) of `source` and, if `publishes_mode`, the door mode with its law every ms.
 class FakeController final : public runtime::Component {
  public:
   explicit FakeController(runtime::ComponentContext c) : Component(std::move(c)) {}
   bool sending = true;
+  bool publishes_mode = true;
   double torque = 0.0;
+  msg::ActuatorControlMode actuator_mode = msg::ACTUATOR_MODE_TORQUE;
+  msg::CommandSource source = msg::COMMAND_SOURCE_MOTION_CONTROL;
   msg::DoorModeState mode = msg::MODE_AUTO_OPEN;
+  msg::ControlLaw law = msg::LAW_MOTION_CONTROL;
 
  private:
   void Tick() {
-    msg::DoorMode m;
-    m.state(mode);
-    (void)mode_.Publish(m);
+    if (publishes_mode) {
+      msg::DoorMode m;
+      m.state(mode);
+      m.active_law(law);
+      (void)mode_.Publish(m);
+    }
     if (!sending) return;
     msg::ActuatorCommand c;
-    c.mode(msg::ACTUATOR_MODE_TORQUE);
-    c.source(msg::COMMAND_SOURCE_MOTION_CONTROL);
+    c.mode(actuator_mode);
+    c.source(source);
     c.torque({torque});
     (void)command_.Publish(c);
   }
@@ -346,6 +353,106 @@ TEST(DoorHal, DeactivateSendsZeroTorqueWithBrake) {
   EXPECT_EQ(h.ecu.last_command->torque, 0.0);
   EXPECT_FALSE(h.ecu.last_command->enable);
   EXPECT_FALSE(h.ecu.last_command->brake_release);
+}
+
+// --- command source filtering: only the controller the active law selects reaches the drive.
+
+// Motion control (5 Nm) and impedance control (12 Nm) both publish; the state machine's law
+// decides which torque is on CAN.
+struct TwoControllers {
+  HalWorld h;
+  FakeController& impedance;  // publishes no door mode; h.controller is motion control + mode
+  TwoControllers() : impedance(h.w.Add<FakeController>("impedance")) {
+    h.controller.torque = 5.0;
+    impedance.publishes_mode = false;
+    impedance.source = msg::COMMAND_SOURCE_IMPEDANCE_CONTROL;
+    impedance.torque = 12.0;
+  }
+};
+
+TEST(DoorHal, LawMotionControlLetsOnlyMotionControlsCommandThrough) {
+  TwoControllers t;
+  ASSERT_TRUE(t.h.w.executor.ActivateAll());
+  t.h.Run(20ms);
+  ASSERT_TRUE(t.h.ecu.last_command);
+  EXPECT_NEAR(t.h.ecu.last_command->torque, 5.0, 1e-9);
+  EXPECT_EQ(t.h.probe.status->gate_decision(), msg::GATE_PASSED);
+}
+
+TEST(DoorHal, LawSwitchToImpedanceControlSwitchesTheTorqueOnCanAtOnce) {
+  TwoControllers t;
+  ASSERT_TRUE(t.h.w.executor.ActivateAll());
+  t.h.Run(20ms);
+  ASSERT_NEAR(t.h.ecu.last_command->torque, 5.0, 1e-9);
+  t.h.controller.mode = msg::MODE_HAND_MODE;
+  t.h.controller.law = msg::LAW_IMPEDANCE_CONTROL;
+  t.h.Run(3ms);  // door_mode sample, hal cycle, frame
+  EXPECT_NEAR(t.h.ecu.last_command->torque, 12.0, 1e-9);
+  EXPECT_TRUE(t.h.ecu.last_command->enable);
+}
+
+TEST(DoorHal, EmergencyBrakeLawSelectsMotionControlsBangBangTorque) {
+  TwoControllers t;
+  t.h.controller.mode = msg::MODE_EMERGENCY_STOP;
+  t.h.controller.law = msg::LAW_EMERGENCY_BRAKE;
+  t.h.controller.torque = -25.0;
+  ASSERT_TRUE(t.h.w.executor.ActivateAll());
+  t.h.Run(20ms);
+  EXPECT_NEAR(t.h.ecu.last_command->torque, -25.0, 1e-9);  // EMERGENCY_STOP allowed by default
+  EXPECT_TRUE(t.h.ecu.last_command->enable);
+}
+
+TEST(DoorHal, CommandOfTheSourceTheLawDoesNotSelectIsRejectedAsBlockedMode) {
+  HalWorld h;
+  h.controller.torque = 10.0;  // motion control's command ...
+  h.controller.mode = msg::MODE_HAND_MODE;
+  h.controller.law = msg::LAW_IMPEDANCE_CONTROL;  // ... while impedance control is selected
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_TRUE(h.ecu.last_command);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->enable);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_MODE);
+  const std::uint32_t rejections = h.probe.status->gate_rejections();
+  h.Run(10ms);
+  EXPECT_GE(h.probe.status->gate_rejections(), rejections + 9) << "one rejection per cycle";
+}
+
+TEST(DoorHal, LawNoneBlocksEveryCommand) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  h.controller.law = msg::LAW_NONE;  // in a mode that is allowed: the law alone blocks
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_MODE);
+}
+
+TEST(DoorHal, ReadyIsAllowedByDefaultSoTheNotchCanHoldTheDoor) {
+  HalWorld h;
+  h.controller.mode = msg::MODE_READY;
+  h.controller.law = msg::LAW_IMPEDANCE_CONTROL;
+  h.controller.source = msg::COMMAND_SOURCE_IMPEDANCE_CONTROL;
+  h.controller.torque = -3.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  EXPECT_NEAR(h.ecu.last_command->torque, -3.0, 1e-9);
+  EXPECT_TRUE(h.ecu.last_command->enable);
+}
+
+TEST(DoorHal, BrakeRequestOfTheSelectedSourceEngagesTheBrake) {
+  HalWorld h;
+  h.controller.mode = msg::MODE_EMERGENCY_STOP;
+  h.controller.law = msg::LAW_EMERGENCY_BRAKE;
+  h.controller.actuator_mode = msg::ACTUATOR_MODE_BRAKE;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_PASSED);  // asked for, not a rejection
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ class Controller final : public runtime::Component {
   void Tick() {
     msg::DoorMode m;
     m.state(mode);
+    m.active_law(mode == msg::MODE_SAFE_STATE ? msg::LAW_NONE : msg::LAW_MOTION_CONTROL);
     (void)mode_.Publish(m);
     msg::ActuatorCommand c;
     c.mode(msg::ACTUATOR_MODE_TORQUE);

@@ -4,8 +4,10 @@
 // Every control period (1 ms by default) it drains the bus without blocking, E2E-checks every
 // known frame (DoorSensor_Fast, DoorSensor_Slow, DriveN_Feedback), publishes sensor_frame
 // (valid_mask: a signal's bit is set while its frame is E2E VALID, fresh and the node flags it
-// valid) and actuator_status, runs the SafetyGate on the newest actuator_command and door_mode
-// and sends DriveN_Command for every joint. Faults on the health topic name the frame and why
+// valid) and actuator_status, runs the SafetyGate on the actuator_command that door_mode's
+// active law selects (CommandSelector: the newest command of each source is kept; a fresh
+// command of the other source is rejected as GATE_BLOCKED_MODE) and sends DriveN_Command for
+// every joint. Faults on the health topic name the frame and why
 // (E2E state left VALID, decode error, drive fault, send error). On deactivate it sends zero
 // torque with the brake engaged.
 //
@@ -27,6 +29,7 @@
 #include "activedoor/devices/protected_receiver.h"
 #include "activedoor/devices/safety_gate.h"
 #include "activedoor/devices/sensor_node.h"
+#include "activedoor/hal/command_selector.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/sensor_frame.h"
@@ -119,12 +122,16 @@ class DoorHal final : public runtime::Component {
   runtime::Parameter<std::string> allowed_modes_{
       *this,
       {.name = "allowed_modes",
-       .default_value = std::string("AUTO_OPEN,AUTO_CLOSE,AUTO_PUSH_OPEN,AUTO_PUSH_CLOSE,"
-                                    "PUSH_STOP,REGULAR_STOP,HAND_MODE"),
+       // READY: impedance control's notch holds the door; EMERGENCY_STOP: the bang-bang
+       // stop needs torque. SAFE_STATE is never allowed by default.
+       .default_value = std::string("READY,AUTO_OPEN,AUTO_CLOSE,AUTO_PUSH_OPEN,AUTO_PUSH_CLOSE,"
+                                    "PUSH_STOP,REGULAR_STOP,EMERGENCY_STOP,HAND_MODE"),
        .description = "door modes (DoorModeState without MODE_) in which the drives may be "
                       "energised, comma-separated"}};
 
-  runtime::Input<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
+  runtime::Input<msg::ActuatorCommand> command_{
+      *this, "actuator_command", "control",
+      [this](const msg::ActuatorCommand& c) { commands_.Store(c, Now().count()); }};
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state"};
   runtime::Output<msg::SensorFrame> sensor_frame_{*this, "sensor_frame", "control"};
   runtime::Output<msg::ActuatorStatus> status_{*this, "actuator_status", "control"};
@@ -145,6 +152,7 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::ProtectedReceiver> fast_rx_;
   std::optional<devices::ProtectedReceiver> slow_rx_;
   std::optional<devices::SafetyGate> gate_;
+  CommandSelector commands_;
   Watch fast_watch_{.code = kFaultSensorFast};
   Watch slow_watch_{.code = kFaultSensorSlow};
   std::int64_t activated_ns_ = 0;

@@ -4,7 +4,8 @@
 //   1. a drive reports a fault                          -> kBlockedFault
 //   2. sensor data is stale or failed its E2E check     -> kBlockedSensor
 //   3. no command yet, or the command is older than command_timeout_ns -> kBlockedStale
-//   4. the door mode is not in allowed_modes            -> kBlockedMode
+//   4. the door mode is not in allowed_modes, or the command comes from a controller the
+//      mode's control law does not select (source_selected false) -> kBlockedMode
 //   5. the command asks for brake (short stop)          -> kBrake: torque 0, brake engaged
 //      the command asks for disabled                    -> kDisabled: torque 0, brake released
 //   6. |torque| > min(torque_limit, requested limit)    -> clipped, kSaturated
@@ -60,6 +61,7 @@ struct GateInput {
   std::optional<std::int64_t> command_age_ns;  // nullopt: no command received yet
   std::uint32_t door_mode = 0;                 // index of the door mode (bit in allowed_modes)
   bool have_door_mode = false;
+  bool source_selected = true;  // false: the command is not from the law the mode selects
   bool sensors_valid = false;
   bool drive_fault = false;
 };

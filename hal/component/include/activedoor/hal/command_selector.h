@@ -1,0 +1,52 @@
+// Which actuator_command the safety gate sees. Motion control and impedance control both
+// publish actuator_command; the door mode's active law decides whose command may reach the
+// drives (the mode -> law table of the state machine):
+//   LAW_MOTION_CONTROL, LAW_EMERGENCY_BRAKE -> COMMAND_SOURCE_MOTION_CONTROL
+//   LAW_IMPEDANCE_CONTROL                   -> COMMAND_SOURCE_IMPEDANCE_CONTROL
+//   LAW_NONE (safe state)                   -> nobody
+// The selector keeps the newest command of every source with its arrival time, so a law
+// switch picks up the right controller at once and never replays the other one's torque.
+// Time comes in as an argument (ns on the caller's clock).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "activedoor/msg/actuator.h"
+#include "activedoor/msg/door_mode.h"
+
+namespace activedoor::hal {
+
+class CommandSelector {
+ public:
+  // The source whose commands `law` lets through; nullopt for LAW_NONE (and unknown laws).
+  static std::optional<msg::CommandSource> SourceFor(msg::ControlLaw law);
+
+  struct Selection {
+    // The command to gate, nullptr when none is held. When `wrong_source` it is the other
+    // source's fresh command: the gate must reject it (GATE_BLOCKED_MODE).
+    const msg::ActuatorCommand* command = nullptr;
+    std::int64_t age_ns = 0;    // now - arrival of `command`
+    bool wrong_source = false;  // a fresh command came from a source the law does not select
+  };
+
+  // Remembers `command` as the newest of its source (sources outside the enum are ignored).
+  void Store(const msg::ActuatorCommand& command, std::int64_t received_ns);
+  // Rules, first match wins: the selected source's command if it is at most timeout_ns old;
+  // else the freshest other command within timeout_ns, flagged wrong_source; else the selected
+  // source's stale command (the gate blocks it as stale); else nothing.
+  Selection Select(msg::ControlLaw law, std::int64_t now_ns, std::int64_t timeout_ns) const;
+  // Forgets every command (the next activation starts without any).
+  void Clear() { held_ = {}; }
+
+ private:
+  struct Held {
+    msg::ActuatorCommand command;
+    std::int64_t received_ns = 0;
+  };
+  static constexpr std::size_t kSources = msg::COMMAND_SOURCE_SAFETY + 1;
+  std::array<std::optional<Held>, kSources> held_{};
+};
+
+}  // namespace activedoor::hal

@@ -1,0 +1,77 @@
+// CommandSelector on its own: which source each law selects and what the gate then sees.
+#include "activedoor/hal/command_selector.h"
+
+#include <gtest/gtest.h>
+
+namespace activedoor::hal {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kTimeout = 10 * kMs;
+
+msg::ActuatorCommand Command(msg::CommandSource source, double torque) {
+  msg::ActuatorCommand c;
+  c.source(source);
+  c.mode(msg::ACTUATOR_MODE_TORQUE);
+  c.torque({torque});
+  return c;
+}
+
+TEST(CommandSelector, EachLawSelectsItsController) {
+  EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_MOTION_CONTROL), msg::COMMAND_SOURCE_MOTION_CONTROL);
+  EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_EMERGENCY_BRAKE),
+            msg::COMMAND_SOURCE_MOTION_CONTROL);
+  EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_IMPEDANCE_CONTROL),
+            msg::COMMAND_SOURCE_IMPEDANCE_CONTROL);
+  EXPECT_FALSE(CommandSelector::SourceFor(msg::LAW_NONE));
+}
+
+TEST(CommandSelector, KeepsTheNewestCommandOfEverySource) {
+  CommandSelector s;
+  s.Store(Command(msg::COMMAND_SOURCE_MOTION_CONTROL, 1.0), 0);
+  s.Store(Command(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL, 2.0), 1 * kMs);
+  s.Store(Command(msg::COMMAND_SOURCE_MOTION_CONTROL, 3.0), 2 * kMs);
+  auto motion = s.Select(msg::LAW_MOTION_CONTROL, 3 * kMs, kTimeout);
+  ASSERT_NE(motion.command, nullptr);
+  EXPECT_EQ(motion.command->torque()[0], 3.0);
+  EXPECT_EQ(motion.age_ns, 1 * kMs);
+  EXPECT_FALSE(motion.wrong_source);
+  auto impedance = s.Select(msg::LAW_IMPEDANCE_CONTROL, 3 * kMs, kTimeout);
+  ASSERT_NE(impedance.command, nullptr);
+  EXPECT_EQ(impedance.command->torque()[0], 2.0);
+  EXPECT_EQ(impedance.age_ns, 2 * kMs);
+  EXPECT_FALSE(impedance.wrong_source);
+}
+
+TEST(CommandSelector, FreshCommandOfTheOtherSourceIsFlaggedWrongSource) {
+  CommandSelector s;
+  s.Store(Command(msg::COMMAND_SOURCE_MOTION_CONTROL, 4.0), 0);
+  auto sel = s.Select(msg::LAW_IMPEDANCE_CONTROL, 1 * kMs, kTimeout);
+  ASSERT_NE(sel.command, nullptr);
+  EXPECT_TRUE(sel.wrong_source);
+  EXPECT_TRUE(s.Select(msg::LAW_NONE, 1 * kMs, kTimeout).wrong_source);
+}
+
+TEST(CommandSelector, StaleCommandOfTheSelectedSourceIsHandedOnAsStale) {
+  CommandSelector s;
+  s.Store(Command(msg::COMMAND_SOURCE_MOTION_CONTROL, 4.0), 0);
+  s.Store(Command(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL, 5.0), 0);
+  auto sel = s.Select(msg::LAW_MOTION_CONTROL, 20 * kMs, kTimeout);
+  ASSERT_NE(sel.command, nullptr);
+  EXPECT_FALSE(sel.wrong_source) << "a stale other source is no reason for a mode block";
+  EXPECT_EQ(sel.age_ns, 20 * kMs);
+  EXPECT_EQ(sel.command->torque()[0], 4.0);
+}
+
+TEST(CommandSelector, NothingHeldOrOnlyStaleOthersSelectsNothing) {
+  CommandSelector s;
+  EXPECT_EQ(s.Select(msg::LAW_MOTION_CONTROL, 0, kTimeout).command, nullptr);
+  s.Store(Command(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL, 5.0), 0);
+  EXPECT_EQ(s.Select(msg::LAW_MOTION_CONTROL, 20 * kMs, kTimeout).command, nullptr);
+  EXPECT_EQ(s.Select(msg::LAW_NONE, 20 * kMs, kTimeout).command, nullptr);
+  s.Clear();
+  EXPECT_EQ(s.Select(msg::LAW_IMPEDANCE_CONTROL, 0, kTimeout).command, nullptr);
+}
+
+}  // namespace
+}  // namespace activedoor::hal

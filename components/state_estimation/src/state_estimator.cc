@@ -1,0 +1,174 @@
+#include "activedoor/state_estimation/state_estimator.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace activedoor::state_estimation {
+namespace {
+
+bool Has(const msg::SensorFrame& frame, msg::SensorSignal signal) {
+  return (frame.valid_mask() & (1u << static_cast<unsigned>(signal))) != 0;
+}
+
+}  // namespace
+
+StateEstimator::StateEstimator(runtime::ComponentContext context)
+    : Component(std::move(context)) {
+  frames_.set_on_deadline_missed([this] { OnSensorSilent("sensor frames missed their deadline"); });
+  frames_.set_on_writer_lost([this] { OnSensorSilent("the sensor frame writer was lost"); });
+}
+
+runtime::Status StateEstimator::OnConfigure() {
+  door_model::SwingDoorModelParams model_params;
+  model_params.accelerometer_lever = accelerometer_lever_;
+  model_params.hinge_friction = hinge_friction_;
+  const door_model::SwingDoorModel model(model_params);
+
+  encoder_step_ = 2.0 * std::numbers::pi /
+                  (static_cast<double>(encoder_counts_per_rev_.value()) * gear_ratio_);
+  DoorEkfParams ekf{.jerk_spectral_density = jerk_spectral_density_,
+                    .potentiometer_variance = potentiometer_variance_,
+                    .potentiometer_resolution = potentiometer_resolution_,
+                    .encoder_resolution = encoder_step_,
+                    .accelerometer_variance = accelerometer_variance_,
+                    .accelerometer_resolution = accelerometer_resolution_,
+                    .accelerometer_bandwidth = accelerometer_bandwidth_,
+                    .accelerometer_range = accelerometer_range_,
+                    .max_gap = max_gap_};
+  if (std::string why = CheckParams(ekf); !why.empty()) return runtime::Error{name() + ": " + why};
+  const ExternalTorqueObserverParams observer{.time_constant = observer_time_constant_,
+                                              .moving_speed = observer_moving_speed_,
+                                              .hinge_friction = hinge_friction_};
+  if (std::string why = CheckParams(observer); !why.empty()) {
+    return runtime::Error{name() + ": " + why};
+  }
+  ekf_.emplace(ekf, model);
+  observer_.emplace(observer, model);
+  out_.covariance(std::vector<double>(9, 0.0));
+  return {};
+}
+
+runtime::Status StateEstimator::OnActivate() {
+  ekf_->Reset();
+  observer_->Reset();
+  inclination_ = {};
+  inclination_stamp_ns_.reset();
+  potentiometer_lost_since_ns_.reset();
+  potentiometer_fault_ = false;
+  silent_ = false;
+  return {};
+}
+
+DoorMeasurement StateEstimator::Measure(const msg::SensorFrame& frame, std::int64_t stamp_ns) {
+  DoorMeasurement z;
+  if (Has(frame, msg::SENSOR_POTENTIOMETER) && !frame.joint_angle().empty()) {
+    z.potentiometer = frame.joint_angle()[0];
+  }
+  if (Has(frame, msg::SENSOR_ENCODER)) {
+    if (!frame.encoder_angle().empty()) {
+      z.encoder = frame.encoder_angle()[0];
+    } else if (!frame.encoder_count().empty()) {
+      z.encoder = (static_cast<double>(frame.encoder_count()[0]) + 0.5) * encoder_step_;
+    }
+  }
+  if (Has(frame, msg::SENSOR_ACCELEROMETER) && !frame.acceleration().empty()) {
+    z.accelerometer = frame.acceleration()[0];
+  }
+  // The car stands while the door moves: a slow low-pass takes the inclination sensor's noise
+  // out of g . t(phi) (it would otherwise read as door acceleration).
+  const double pitch = frame.inclination()[0];
+  const double roll = frame.inclination()[1];
+  if (Has(frame, msg::SENSOR_INCLINATION) && std::isfinite(pitch) && std::isfinite(roll)) {
+    if (!inclination_stamp_ns_ || inclination_time_constant_ <= 0.0) {
+      inclination_ = {.pitch = pitch, .roll = roll};
+    } else if (stamp_ns > *inclination_stamp_ns_) {
+      const double dt = static_cast<double>(stamp_ns - *inclination_stamp_ns_) * 1e-9;
+      const double alpha = 1.0 - std::exp(-dt / inclination_time_constant_);
+      inclination_.pitch += alpha * (pitch - inclination_.pitch);
+      inclination_.roll += alpha * (roll - inclination_.roll);
+    }
+    inclination_stamp_ns_ = stamp_ns;
+  }
+  z.inclination = inclination_;
+  return z;
+}
+
+void StateEstimator::WatchPotentiometer(bool valid, std::int64_t stamp_ns) {
+  if (valid) {
+    potentiometer_lost_since_ns_.reset();
+    if (potentiometer_fault_) {
+      potentiometer_fault_ = false;
+      ClearFault(kFaultPotentiometerLost);
+    }
+    return;
+  }
+  if (!potentiometer_lost_since_ns_) potentiometer_lost_since_ns_ = stamp_ns;
+  const double lost_for = static_cast<double>(stamp_ns - *potentiometer_lost_since_ns_) * 1e-9;
+  if (!potentiometer_fault_ && lost_for >= potentiometer_timeout_ - 1e-12) {
+    potentiometer_fault_ = true;
+    ReportFault(kFaultPotentiometerLost,
+                "hinge potentiometer invalid for " + std::to_string(lost_for * 1e3) +
+                    " ms (potentiometer_timeout " +
+                    std::to_string(potentiometer_timeout_.value() * 1e3) +
+                    " ms); estimate marked invalid");
+  }
+}
+
+void StateEstimator::OnFrame(const msg::SensorFrame& frame) {
+  const auto stamp_ns = static_cast<std::int64_t>(frame.header().stamp_ns());
+  if (silent_) {
+    silent_ = false;
+    ClearFault(kFaultSensorSilent);
+  }
+  const DoorMeasurement z = Measure(frame, stamp_ns);
+  const bool potentiometer_ok = z.potentiometer && std::isfinite(*z.potentiometer);
+  WatchPotentiometer(potentiometer_ok, stamp_ns);
+
+  if (ekf_->Step(stamp_ns, z) == StepOutcome::kRejectedStamp) {
+    logger().WarnThrottled(Now(), std::chrono::seconds(1),
+                           "sensor frame stamp did not advance; frame ignored");
+  }
+  if (ekf_->initialised()) {
+    const msg::ActuatorStatus* status = actuator_status_.latest();
+    const double applied =
+        status && !status->applied_torque().empty() ? status->applied_torque()[0] : 0.0;
+    observer_->Update(stamp_ns, ekf_->state(), ekf_->covariance(), z.inclination, applied);
+  } else {
+    observer_->Reset();
+  }
+  const bool converged =
+      ekf_->initialised() &&
+      std::sqrt(ekf_->covariance()(1, 1)) < valid_velocity_stddev_.value();
+  Publish(converged && !potentiometer_fault_);
+}
+
+void StateEstimator::Publish(bool valid) {
+  const DoorEkf& f = *ekf_;
+  out_.position({f.angle()});
+  out_.velocity({f.velocity()});
+  out_.acceleration({f.acceleration()});
+  const Eigen::Matrix3d P = f.covariance();
+  std::vector<double> covariance(9);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) covariance[static_cast<std::size_t>(3 * r + c)] = P(r, c);
+  }
+  out_.covariance(std::move(covariance));
+  out_.external_torque({observer_->estimate().torque});
+  out_.external_torque_variance({observer_->estimate().variance});
+  out_.inclination({inclination_.pitch, inclination_.roll});
+  out_.valid(valid);
+  if (auto s = estimate_.Publish(out_); !s) {
+    logger().WarnThrottled(Now(), std::chrono::seconds(1), s.message());
+  }
+}
+
+void StateEstimator::OnSensorSilent(const char* why) {
+  ReportFault(kFaultSensorSilent, std::string(why) + "; filter reset, estimate invalid");
+  silent_ = true;
+  ekf_->Reset();
+  observer_->Reset();
+  Publish(false);
+}
+
+}  // namespace activedoor::state_estimation

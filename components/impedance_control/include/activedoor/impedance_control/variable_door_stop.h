@@ -1,0 +1,67 @@
+// Variable door stop of the virtual door impedance (thesis 5.2.4.3, Eq. (5.16)-(5.17),
+// Fig. 5.20). The deceleration curve
+//   v_c(phi) = sqrt(2 a_max (phi_stop - phi))   (0 at and beyond phi_stop)          (5.16)
+// through the end state (phi_stop, 0) splits the state space: below it the door moves freely,
+// beyond it (phi_dot > v_c) the stop brakes the door onto the curve with the stop damping,
+//   tau_brake = -K_d (phi_dot - v_c(phi))          while phi_dot > v_c(phi)         (5.17)
+// (a PD on the reference state (phi, v_c(phi)) whose position error is zero by construction),
+// and a stiff wall tau_wall = -K_w (phi - phi_stop) counteracts a violation of phi_stop.
+// phi_stop = min(phi_obs, max_opening) - margin, with phi_obs from the collision check.
+// Sequence: kArmed -> (door comes to rest at the stop) kHolding for release_time -> kReleased:
+// wall and curve off, a pure damping -K_d phi_dot against opening lets the user push the door
+// on into the "unsafe" area (an erroneous collision estimate must not trap the door).
+// Retraction: the stop never pushes the door. It acts only while the door is faster than the
+// curve, so a user who brakes below the curve or reverses gets no torque from it; when the
+// velocity error phi_dot - v_c falls below -retract_speed (the user clearly brakes or
+// reverses) a holding or released stop re-arms (the hold timer restarts next time). A
+// released stop also re-arms when the door has left the stop zone (phi < phi_stop - rearm).
+// A door that is already beyond phi_stop when the stop first sees it (the obstacle appeared
+// closer than the door) gets only the released stop's damping, never a wall pushing it shut.
+#pragma once
+
+#include "activedoor/impedance_control/door_state.h"
+
+namespace activedoor::impedance_control {
+
+struct VariableDoorStopParams {
+  double margin = 0.02;           // [rad] phi_stop lies this far before phi_obs
+  double wall_stiffness = 3000.0; // [N m/rad] K_w of the stiff wall
+  double standstill_speed = 0.03; // [rad/s] "at rest at the stop" below this speed
+  double hold_zone = 0.05;        // [rad] ... within this distance before phi_stop
+  double retract_speed = 0.1;     // [rad/s] Delta phi_dot: velocity error that retracts the stop
+  double rearm_distance = 0.05;   // [rad] a released stop re-arms below phi_stop - this
+};
+
+struct DoorStopSettings {       // from the user profile
+  double max_deceleration = 1.75;  // [rad/s^2] a_max
+  double stop_damping = 150.0;     // [Nms/rad] K_d
+  double release_time = 0.5;       // [s]
+};
+
+class VariableDoorStop {
+ public:
+  enum class Phase { kArmed, kHolding, kReleased };
+
+  explicit VariableDoorStop(const VariableDoorStopParams& params) : params_(params) {}
+
+  // One control cycle of dt [s]; phi_limit = min(phi_obs, max_opening) [rad]. Returns tau_stp.
+  double Step(const DoorState& state, double phi_limit, const DoorStopSettings& settings,
+              double dt);
+  void Reset();
+
+  // The curve speed v_c(phi) for the stop position phi_stop (5.16).
+  static double CurveSpeed(double phi, double phi_stop, double max_deceleration);
+
+  Phase phase() const { return phase_; }
+  double stop_position() const { return stop_position_; }  // [rad] phi_stop of the last Step
+  const VariableDoorStopParams& params() const { return params_; }
+
+ private:
+  VariableDoorStopParams params_;
+  Phase phase_ = Phase::kArmed;
+  bool seen_ = false;   // the first Step after a reset decides whether the door is beyond
+  double held_for_ = 0.0;
+  double stop_position_ = 0.0;
+};
+
+}  // namespace activedoor::impedance_control

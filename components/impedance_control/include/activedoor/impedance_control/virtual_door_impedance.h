@@ -1,0 +1,60 @@
+// The virtual door impedance (thesis 5.2.4.3, Eq. (5.14)):
+//   tau_imp = tau_stp + tau_dmp + tau_nch + tau_lck + tau_mass
+// a superposition of the variable door stop, synthetic damping, stepless door notch and
+// locking support, plus the inertia shaping that renders the profile's relative mass:
+//   tau_mass = (1 - c - m_rel) J phi_ddot
+// With the model feed-forward's c J phi_ddot the net acceleration feedback is
+// (1 - m_rel) J phi_ddot, so the user feels the inertia m_rel J (Tab. 5.5: 0.6, 1.0, 1.4).
+#pragma once
+
+#include "activedoor/impedance_control/door_notch.h"
+#include "activedoor/impedance_control/door_state.h"
+#include "activedoor/impedance_control/locking_support.h"
+#include "activedoor/impedance_control/synthetic_damping.h"
+#include "activedoor/impedance_control/user_profile.h"
+#include "activedoor/impedance_control/variable_door_stop.h"
+
+namespace activedoor::impedance_control {
+
+struct VirtualDoorImpedanceParams {
+  VariableDoorStopParams stop;
+  SyntheticDampingParams damping;
+  DoorNotchParams notch;
+  LockingSupportParams lock;
+};
+
+struct ImpedanceTorques {  // [N m] each
+  double stop = 0.0;
+  double damping = 0.0;
+  double notch = 0.0;
+  double lock = 0.0;
+  double mass = 0.0;
+  double Total() const { return stop + damping + notch + lock + mass; }
+};
+
+class VirtualDoorImpedance {
+ public:
+  // door_inertia J [kg m^2]; inertia_compensation c of the model feed-forward.
+  VirtualDoorImpedance(const VirtualDoorImpedanceParams& params, double door_inertia,
+                       double inertia_compensation);
+
+  // phi_obs [rad] from the collision check (+inf: none); dt [s].
+  ImpedanceTorques Step(const DoorState& state, double phi_obs, const UserProfile& profile,
+                        double dt);
+  void Reset();
+
+  const VariableDoorStop& stop() const { return stop_; }
+  const DoorNotch& notch() const { return notch_; }
+  const LockingSupport& lock() const { return lock_; }
+  const SyntheticDamping& damping() const { return damping_; }
+
+ private:
+  VariableDoorStop stop_;
+  SyntheticDamping damping_;
+  DoorNotch notch_;
+  LockingSupport lock_;
+  double door_inertia_;
+  double inertia_compensation_;
+};
+
+}  // namespace activedoor::impedance_control

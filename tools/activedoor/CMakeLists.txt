@@ -5,9 +5,11 @@ activedoor_warnings(activedoor_deployment)
 
 include(topic.cmake)
 
-add_executable(activedoor main.cc launch.cc component_command.cc can_command.cc)
+add_executable(activedoor main.cc launch.cc component_command.cc can_command.cc sim_command.cc)
 target_link_libraries(activedoor PRIVATE activedoor_deployment activedoor_runtime_fastdds
-                      activedoor_topic_command activedoor_demo activedoor_hal activedoor_sim_ecus activedoor_can)
+                      activedoor_topic_command activedoor_demo activedoor_hal activedoor_sim_ecus activedoor_can
+                      activedoor_sim_runner)
 activedoor_warnings(activedoor)
 target_compile_definitions(activedoor PRIVATE
-  ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")
+  ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
+  ACTIVEDOOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,9 +6,11 @@
 #include "activedoor/demo/register.h"
 #include "activedoor/hal/register.h"
 #include "activedoor/sim/ecus/register.h"
+#include "activedoor/sim/runner/register.h"
 #include "can_command.h"
 #include "component_command.h"
 #include "launch.h"
+#include "sim_command.h"
 #include "topic_command.h"
 
 namespace {
@@ -16,6 +18,9 @@ namespace {
 constexpr const char* kUsage = R"(usage: activedoor <command> [args]
 
 commands:
+  sim <scenario.yaml> [--out DIR] [--deployment F] [--quiet]
+                        run the door stack against a scenario in lock-step; writes a run
+                        folder (summary, trace, plots, topic recording)
   launch <deployment.yaml> [--domain N] [--duration S]
                         start the components of one ECU configuration in this process
   topic list | echo <topic> | hz <topic> | info <topic>  [--domain N]
@@ -40,10 +45,12 @@ int main(int argc, char** argv) {
   activedoor::demo::RegisterComponents(registry);
   activedoor::hal::RegisterComponents(registry);
   activedoor::sim::ecus::RegisterComponents(registry);
+  activedoor::sim::RegisterScenarioComponents(registry);
 
   const std::string command = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (command == "launch") return activedoor::tools::LaunchCommand(rest, registry, std::cout, std::cerr);
+  if (command == "sim") return activedoor::tools::SimCommand(rest, registry, std::cout, std::cerr);
   if (command == "topic") return activedoor::tools::TopicCommand(rest, std::cout, std::cerr);
   if (command == "can") return activedoor::tools::CanCommand(rest, std::cout, std::cerr);
   if (command == "component") {

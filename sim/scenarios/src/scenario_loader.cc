@@ -2,12 +2,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/semi_active_damper.h"
@@ -20,6 +23,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kPi = std::numbers::pi;
 
 std::string Show(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "<missing>";
@@ -425,6 +429,56 @@ void ParseCommands(Parser& p, const YAML::Node& n, Scenario& s) {
   }
 }
 
+// The door modes of Tab. 5.4 plus the safe state, as DoorModeState names without MODE_.
+constexpr std::array<std::string_view, 10> kModeNames = {
+    "READY",      "AUTO_OPEN",    "AUTO_CLOSE",     "AUTO_PUSH_OPEN", "AUTO_PUSH_CLOSE",
+    "PUSH_STOP",  "REGULAR_STOP", "EMERGENCY_STOP", "HAND_MODE",      "SAFE_STATE"};
+
+std::vector<std::string> ParseModes(Parser& p, const YAML::Node& e, const std::string& path) {
+  std::vector<std::string> modes;
+  const YAML::Node n = e["modes"];
+  if (!n.IsDefined() || !n.IsSequence() || n.size() == 0) {
+    p.Fail(n.IsDefined() ? Line(n) : Line(e), path + ".modes", Show(n),
+           "expected a non-empty list of door modes");
+    return modes;
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string name = n[i].IsScalar() ? n[i].Scalar() : Show(n[i]);
+    if (std::find(kModeNames.begin(), kModeNames.end(), name) == kModeNames.end()) {
+      p.Fail(Line(n[i]), path + ".modes[" + std::to_string(i) + "]", name,
+             "expected READY, AUTO_OPEN, AUTO_CLOSE, AUTO_PUSH_OPEN, AUTO_PUSH_CLOSE, PUSH_STOP, "
+             "REGULAR_STOP, EMERGENCY_STOP, HAND_MODE or SAFE_STATE");
+      continue;
+    }
+    modes.push_back(name);
+  }
+  return modes;
+}
+
+void ParseFaults(Parser& p, const YAML::Node& n, Scenario& s) {
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence()) {
+    p.Fail(Line(n), "faults", Show(n), "expected a list");
+    return;
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string path = "faults[" + std::to_string(i) + "]";
+    const YAML::Node f = n[i];
+    if (!p.Map(f, path, {"at", "kind"})) continue;
+    FaultInjection fault;
+    fault.at = p.Number(f, path, "at", 0.0, true, 0.0, s.duration);
+    const std::string kind = p.Text(f, path, "kind", true);
+    if (kind == "sensor_silent") {
+      fault.kind = FaultKind::kSensorSilent;
+    } else if (kind == "sensor_bad_crc") {
+      fault.kind = FaultKind::kSensorBadCrc;
+    } else if (!kind.empty()) {
+      p.Fail(Line(f["kind"]), path + ".kind", kind, "expected sensor_silent or sensor_bad_crc");
+    }
+    s.faults.push_back(fault);
+  }
+}
+
 void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
   if (!n.IsDefined()) return;
   if (!n.IsSequence()) {
@@ -434,7 +488,7 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string path = "expect[" + std::to_string(i) + "]";
     const YAML::Node e = n[i];
-    if (!p.Map(e, path, {"kind", "value", "min", "max", "by", "obstacle"})) continue;
+    if (!p.Map(e, path, {"kind", "value", "min", "max", "by", "obstacle", "modes"})) continue;
     Expectation x;
     const std::string kind = p.Text(e, path, "kind", true);
     x.by = p.Number(e, path, "by", 0.0, false, 0.0, s.duration);
@@ -488,10 +542,32 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
     } else if (kind == "max_speed") {
       x.kind = ExpectationKind::kMaxSpeed;
       x.value = p.Number(e, path, "value", 0.0, true, 0.0, 100.0);
+    } else if (kind == "max_angle") {
+      x.kind = ExpectationKind::kMaxAngle;
+      x.value = p.Number(e, path, "value", 0.0, true, -kPi, kPi);
+      if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
+    } else if (kind == "mode_sequence") {
+      x.kind = ExpectationKind::kModeSequence;
+      x.modes = ParseModes(p, e, path);
+    } else if (kind == "latch_speed") {
+      x.kind = ExpectationKind::kLatchSpeed;
+      x.min = p.Number(e, path, "min", 0.0, true, 0.0, 10.0);
+      x.max = p.Number(e, path, "max", 0.0, true, 0.0, 10.0);
+      if (x.max < x.min && e["max"].IsDefined()) {
+        p.Fail(Line(e["max"]), path + ".max", Show(e["max"]), "below min");
+      }
+      if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only swing doors have a latch");
+    } else if (kind == "safe_state_within") {
+      x.kind = ExpectationKind::kSafeStateWithin;
+      x.value = p.Number(e, path, "value", 0.0, true, 0.0, 10.0);
+      if (s.faults.empty()) {
+        p.Fail(Line(e["kind"]), path + ".kind", kind, "needs an injected fault (faults:)");
+      }
     } else if (!kind.empty()) {
       p.Fail(Line(e["kind"]), path + ".kind", kind,
              "expected no_collision, min_clearance, final_angle, final_joints, latched, "
-             "max_clamping_force or max_speed");
+             "max_clamping_force, max_speed, max_angle, mode_sequence, latch_speed or "
+             "safe_state_within");
     }
     s.expectations.push_back(x);
   }
@@ -502,7 +578,7 @@ runtime::Expected<Scenario> Parse(const YAML::Node& root, Parser& p) {
   s.file = p.file();
   if (!p.Map(root, "",
              {"schema", "name", "description", "source", "door", "vehicle", "simulation",
-              "obstacles", "user", "commands", "expect"})) {
+              "obstacles", "user", "commands", "faults", "profile", "expect"})) {
     return runtime::Error{p.message()};
   }
   const std::string schema = p.Text(root, "", "schema", true);
@@ -523,6 +599,8 @@ runtime::Expected<Scenario> Parse(const YAML::Node& root, Parser& p) {
   ParseObstacles(p, root["obstacles"], s);
   ParseUser(p, root["user"], s);
   ParseCommands(p, root["commands"], s);
+  ParseFaults(p, root["faults"], s);
+  s.profile = p.Text(root, "", "profile", false);
   ParseExpectations(p, root["expect"], s);
   if (!p.ok()) return runtime::Error{p.message()};
   return s;
@@ -554,6 +632,16 @@ const char* ToString(DoorSignal signal) {
       return "APC";
     case DoorSignal::kEmergency:
       return "EMERGENCY";
+  }
+  return "?";
+}
+
+const char* ToString(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::kSensorSilent:
+      return "sensor_silent";
+    case FaultKind::kSensorBadCrc:
+      return "sensor_bad_crc";
   }
   return "?";
 }

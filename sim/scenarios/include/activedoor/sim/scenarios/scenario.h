@@ -73,6 +73,10 @@ enum class ExpectationKind {
   kLatched,           // the door is latched (value 1) or not (value 0) from time `by` on
   kMaxClampingForce,  // force on compliant obstacles stays <= value [N]
   kMaxSpeed,          // |phi_dot| (swing) stays <= value [rad/s]
+  kMaxAngle,          // swing door angle stays <= value [rad]
+  kModeSequence,      // the door modes `modes` are entered in this order (others may lie between)
+  kLatchSpeed,        // the door latches, closing at a speed in [min, max] [rad/s]
+  kSafeStateWithin,   // SAFE_STATE is entered at most value [s] after the first injected fault
 };
 
 struct Expectation {
@@ -84,6 +88,18 @@ struct Expectation {
   Eigen::Vector2d max_joints = Eigen::Vector2d::Zero();
   double by = 0.0;       // [s]
   std::string obstacle;  // optional: restrict to one obstacle
+  std::vector<std::string> modes;  // kModeSequence: DoorModeState names without MODE_
+};
+
+// Faults injected into the simulated door ECUs.
+enum class FaultKind {
+  kSensorSilent,  // the sensor node stops sending
+  kSensorBadCrc,  // the sensor node's frames carry a wrong CRC
+};
+
+struct FaultInjection {
+  double at = 0.0;  // [s]
+  FaultKind kind = FaultKind::kSensorSilent;
 };
 
 struct Scenario {
@@ -100,9 +116,12 @@ struct Scenario {
   std::vector<UserAction> user;
   std::vector<Command> commands;
   std::vector<Expectation> expectations;
+  std::vector<FaultInjection> faults;
+  std::string profile;  // user profile of manual operation (Tab. 5.5); empty: the default
 };
 
 const char* ToString(DoorKind kind);
 const char* ToString(DoorSignal signal);
+const char* ToString(FaultKind kind);
 
 }  // namespace activedoor::sim

@@ -1,0 +1,18 @@
+# The whole 1-DOF door in one process on a simulated clock, for `activedoor sim <scenario>`:
+# the scenario's world (simulated door ECUs, user, buttons, obstacles) on an in-process CAN
+# bus with the hal, and the door's control stack over the lock-step transport. `activedoor
+# sim` sets the world's `scenario` and `run_dir` parameters.
+ecu: sim_1dof
+door: front_left
+binding: lockstep
+seed: 1
+qos_profiles: qos_profiles.yaml
+components:
+  - name: world
+    type: sim.scenario
+    parameters:
+      can_interface: inproc:door_bus
+  - name: hal
+    type: hal.door_hal
+    parameters:
+      can_interface: inproc:door_bus

@@ -1,0 +1,137 @@
+// sim.scenario: the world a scenario describes, around the door's control stack. It owns the
+// simulated door ECUs (DoorEcuSimulator on a CAN bus, as sim.door_ecus) and, around them,
+// what the scenario scripts: the user's hand and touches, the buttons (user_command), the
+// obstacles — as ground truth, standing in for the perception and collision components until
+// they exist: collision_state with phi_obs, clamping_warning for body parts in the closing
+// gap — and injected faults. It records the run (RunTrace) and, on deactivation, checks the
+// scenario's expectations and writes the run folder when `run_dir` is set.
+//
+// Faults: 1 CAN send/receive error, 2 frame encode error, 3 bad scenario step.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "activedoor/can/can_bus.h"
+#include "activedoor/can/in_process_bus.h"
+#include "activedoor/hal/can_bus_parameters.h"
+#include "activedoor/msg/clamping_warning.h"
+#include "activedoor/msg/collision_state.h"
+#include "activedoor/msg/door_estimate.h"
+#include "activedoor/msg/door_mode.h"
+#include "activedoor/msg/user_command.h"
+#include "activedoor/runtime/ports.h"
+#include "activedoor/sim/ecus/door_ecu_simulator.h"
+#include "activedoor/sim/runner/door_clearance.h"
+#include "activedoor/sim/runner/expectations.h"
+#include "activedoor/sim/runner/run_trace.h"
+#include "activedoor/sim/scenarios/scenario.h"
+#include "activedoor/sim/user/scripted_user.h"
+#include "activedoor/sim/user/virtual_hand.h"
+
+namespace activedoor::sim {
+
+class ScenarioWorld final : public runtime::Component {
+ public:
+  explicit ScenarioWorld(runtime::ComponentContext context);
+  ~ScenarioWorld() override;
+  ScenarioWorld(const ScenarioWorld&) = delete;
+  ScenarioWorld& operator=(const ScenarioWorld&) = delete;
+  ScenarioWorld(ScenarioWorld&&) = delete;
+  ScenarioWorld& operator=(ScenarioWorld&&) = delete;
+
+  enum FaultCode : std::uint32_t { kFaultBus = 1, kFaultEncode = 2 };
+
+  const Scenario& scenario() const { return *scenario_; }
+  const RunTrace& trace() const { return trace_; }
+  // Filled when the component is deactivated (the end of the run).
+  const std::vector<ExpectationResult>& results() const { return results_; }
+  const ecus::DoorEcuSimulator* simulator() const { return simulator_ ? &*simulator_ : nullptr; }
+  // Wall-clock seconds the run took, for the report (set by the caller before deactivation).
+  void set_wall_time(double seconds, std::string mode) {
+    wall_s_ = seconds;
+    run_mode_ = std::move(mode);
+  }
+
+ private:
+  runtime::Status OnConfigure() override;
+  runtime::Status OnDeactivate() override;
+  void Cycle();
+  void OnMode(const msg::DoorMode& mode);
+  void ApplyScript(double t);
+  void InjectFault(FaultKind kind);
+  void PublishButtons(double t);
+  void PublishObstacles(double t, double angle, double velocity);
+  void ExchangeFrames(std::int64_t now);
+  void Record(double t, const ecus::DriveOutput& drive);
+  msg::UserCommand Command(msg::UserRequest request, bool active) const;
+
+  hal::CanBusParameters can_bus_{*this};
+  runtime::Parameter<std::string> scenario_path_{*this, {.name = "scenario",
+      .default_value = std::string(""), .description = "scenario YAML file (required)"}};
+  runtime::Parameter<std::string> params_dir_{*this, {.name = "params_dir",
+      .default_value = std::string(""),
+      .description = "directory of the scenario's parameter files; empty: the source tree's "
+                     "sim/params"}};
+  runtime::Parameter<std::string> run_dir_{*this, {.name = "run_dir",
+      .default_value = std::string(""),
+      .description = "run folder written at the end (trace, summary, plots); empty: none"}};
+  runtime::Parameter<double> max_opening_{*this, {.name = "max_opening", .unit = "rad",
+      .default_value = 1.2, .min = 0.1, .max = 1.5,
+      .description = "largest opening of the door, phi_obs without obstacles"}};
+  runtime::Parameter<double> collision_margin_{*this, {.name = "collision_margin", .unit = "m",
+      .default_value = 0.03, .min = 0.0, .max = 0.5,
+      .description = "clearance kept from rigid obstacles when computing phi_obs"}};
+  runtime::Parameter<double> clamping_gap_{*this, {.name = "clamping_warning_gap", .unit = "m",
+      .default_value = 0.08, .min = 0.0, .max = 0.5,
+      .description = "a body part closer than this to the closing door raises a warning"}};
+  runtime::Parameter<double> touch_force_{*this, {.name = "touch_force", .unit = "N",
+      .default_value = 5.0, .min = 0.0, .max = 90.0,
+      .description = "contact force of a scripted touch (no torque)"}};
+
+  runtime::Output<msg::UserCommand> user_command_{*this, "user_command", "command"};
+  runtime::Output<msg::CollisionState> collision_{*this, "collision_state", "control"};
+  runtime::Output<msg::ClampingWarning> clamping_{*this, "clamping_warning", "control"};
+  runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state",
+                                          [this](const msg::DoorMode& m) { OnMode(m); }};
+  runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control"};
+  runtime::Timer cycle_{*this, "cycle", std::chrono::milliseconds(1), [this] { Cycle(); }};
+
+  std::optional<Scenario> scenario_;
+  std::optional<SwingDoorParams> door_;
+  std::optional<SwingDoorClearance> clearance_;
+  std::optional<ecus::DoorEcuSimulator> simulator_;
+  std::optional<VirtualHand> hand_;
+  ScriptedUser scripted_;
+  std::unique_ptr<can::CanBus> bus_;
+  can::InProcessBus* inproc_ = nullptr;
+  std::vector<can::Frame> received_;
+
+  std::optional<std::int64_t> start_ns_;
+  std::size_t next_action_ = 0;
+  std::size_t next_command_ = 0;
+  std::size_t next_fault_ = 0;
+  struct HeldButton {
+    msg::UserRequest request;
+    double until;
+  };
+  std::optional<HeldButton> held_;
+  double touch_until_ = -1.0;
+  double static_phi_obs_ = 0.0;
+  double phi_obs_ = 0.0;
+  double last_obstacles_t_ = -1.0;
+  double clamping_force_ = 0.0;
+  double obstacle_torque_ = 0.0;
+  double hand_force_ = 0.0;
+  double user_torque_ = 0.0;
+  double rigid_clearance_ = 0.0;
+  int mode_ = -1;
+  RunTrace trace_;
+  std::vector<ExpectationResult> results_;
+  double wall_s_ = 0.0;
+  std::string run_mode_ = "lock-step";
+};
+
+}  // namespace activedoor::sim

@@ -1,0 +1,196 @@
+#include "activedoor/sim/runner/expectations.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace activedoor::sim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Format(const char* format, auto... values) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, format, values...);
+  return buffer;
+}
+
+// The sample where `value` is largest (or smallest, with sign -1).
+template <class F>
+const TraceSample* Extreme(const RunTrace& trace, F value, double sign = 1.0) {
+  const TraceSample* best = nullptr;
+  for (const TraceSample& s : trace.samples) {
+    if (best == nullptr || sign * value(s) > sign * value(*best)) best = &s;
+  }
+  return best;
+}
+
+ExpectationResult Clearance(const RunTrace& trace, double limit, bool collision_only) {
+  ExpectationResult r;
+  r.expectation = collision_only ? std::string("no collision with a rigid obstacle")
+                                 : Format("clearance to rigid obstacles >= %.3f m", limit);
+  const TraceSample* s = Extreme(trace, [](const TraceSample& x) { return x.clearance; }, -1.0);
+  if (s == nullptr || !std::isfinite(s->clearance)) {
+    r.measured = "no obstacle in reach";
+    r.passed = true;
+    return r;
+  }
+  r.measured = Format("closest %.4f m at t = %.3f s (phi = %.4f rad)", s->clearance, s->t,
+                      s->angle);
+  r.passed = collision_only ? s->clearance >= 0.0 : s->clearance >= limit;
+  return r;
+}
+
+ExpectationResult Latched(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  const bool want = x.value > 0.5;
+  r.expectation = Format("door %s from t = %.2f s", want ? "latched" : "not latched", x.by);
+  double first_wrong = -1.0;
+  for (const TraceSample& s : trace.samples) {
+    if (s.t >= x.by && s.latched != want) {
+      first_wrong = s.t;
+      break;
+    }
+  }
+  r.passed = first_wrong < 0.0 && !trace.samples.empty();
+  r.measured = r.passed ? std::string(want ? "latched throughout" : "never latched")
+                        : Format("%s at t = %.3f s", want ? "not latched" : "latched",
+                                 first_wrong);
+  return r;
+}
+
+ExpectationResult ModeSequence(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  std::string wanted;
+  for (const std::string& m : x.modes) wanted += (wanted.empty() ? "" : " -> ") + m;
+  r.expectation = "modes in order " + wanted;
+  std::string seen;
+  std::size_t next = 0;
+  for (const ModeChange& c : trace.modes) {
+    seen += Format("%s%s@%.3f", seen.empty() ? "" : " -> ", ModeName(c.to), c.t);
+    if (next < x.modes.size() && ModeName(c.to) == x.modes[next]) ++next;
+  }
+  r.passed = next == x.modes.size();
+  r.measured = seen.empty() ? "no mode published" : seen;
+  return r;
+}
+
+ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  r.expectation = Format("drive off and braked within %.4f s of the first fault, then SAFE_STATE",
+                         x.value);
+  if (trace.fault_times.empty()) {
+    r.measured = "no fault was injected";
+    return r;
+  }
+  const double fault = trace.fault_times.front();
+  double off = -1.0;
+  double safe_mode = -1.0;
+  bool stayed_off = true;
+  for (const TraceSample& s : trace.samples) {
+    if (s.t < fault) continue;
+    const bool safe = !s.drive_enabled && !s.brake_released && s.drive_torque == 0.0;
+    if (safe && off < 0.0) off = s.t;
+    if (!safe && off >= 0.0) stayed_off = false;
+    if (s.mode == ModeFromName("SAFE_STATE") && safe_mode < 0.0) safe_mode = s.t;
+  }
+  const double delay = off - fault;
+  r.passed = off >= 0.0 && delay <= x.value + 1e-9 && stayed_off && safe_mode >= 0.0;
+  r.measured = off < 0.0 ? std::string("drive never went off")
+                         : Format("drive off %.4f s after the fault%s; SAFE_STATE %s", delay,
+                                  stayed_off ? "" : " (but re-energised later)",
+                                  safe_mode < 0 ? "never entered"
+                                                : Format("after %.4f s", safe_mode - fault).c_str());
+  return r;
+}
+
+}  // namespace
+
+bool LatchingSpeed(const RunTrace& trace, double& speed, double& t) {
+  for (std::size_t i = 1; i < trace.samples.size(); ++i) {
+    if (trace.samples[i].latched && !trace.samples[i - 1].latched) {
+      speed = -trace.samples[i - 1].velocity;
+      t = trace.samples[i].t;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace& trace) {
+  std::vector<ExpectationResult> results;
+  const TraceSample last = trace.samples.empty() ? TraceSample{} : trace.samples.back();
+  for (const Expectation& x : scenario.expectations) {
+    ExpectationResult r;
+    switch (x.kind) {
+      case ExpectationKind::kNoCollision:
+        r = Clearance(trace, 0.0, true);
+        break;
+      case ExpectationKind::kMinClearance:
+        r = Clearance(trace, x.value, false);
+        break;
+      case ExpectationKind::kFinalAngle:
+        r.expectation = Format("final angle in [%.3f, %.3f] rad", x.min, x.max);
+        r.measured = Format("%.4f rad at t = %.3f s", last.angle, last.t);
+        r.passed = !trace.samples.empty() && last.angle >= x.min && last.angle <= x.max;
+        break;
+      case ExpectationKind::kFinalJoints:
+        r.expectation = "final joints in the box";
+        r.measured = "two-DOF doors are not simulated by this runner";
+        break;
+      case ExpectationKind::kLatched:
+        r = Latched(trace, x);
+        break;
+      case ExpectationKind::kMaxClampingForce: {
+        r.expectation = Format("clamping force <= %.1f N", x.value);
+        const TraceSample* s =
+            Extreme(trace, [](const TraceSample& v) { return v.clamping_force; });
+        const double f = s ? s->clamping_force : 0.0;
+        r.measured = f > 0 ? Format("max %.1f N at t = %.3f s", f, s->t)
+                           : std::string("never clamped");
+        r.passed = f <= x.value;
+        break;
+      }
+      case ExpectationKind::kMaxSpeed: {
+        r.expectation = Format("|speed| <= %.3f rad/s", x.value);
+        const TraceSample* s =
+            Extreme(trace, [](const TraceSample& v) { return std::abs(v.velocity); });
+        const double v = s ? std::abs(s->velocity) : 0.0;
+        r.measured = Format("max %.4f rad/s at t = %.3f s", v, s ? s->t : 0.0);
+        r.passed = v <= x.value;
+        break;
+      }
+      case ExpectationKind::kMaxAngle: {
+        r.expectation = Format("angle <= %.4f rad", x.value);
+        const TraceSample* s = Extreme(trace, [](const TraceSample& v) { return v.angle; });
+        const double a = s ? s->angle : -kInf;
+        r.measured = Format("max %.4f rad at t = %.3f s", a, s ? s->t : 0.0);
+        r.passed = a <= x.value;
+        break;
+      }
+      case ExpectationKind::kModeSequence:
+        r = ModeSequence(trace, x);
+        break;
+      case ExpectationKind::kLatchSpeed: {
+        r.expectation = Format("latches closing at [%.3f, %.3f] rad/s", x.min, x.max);
+        double v = 0.0;
+        double t = 0.0;
+        if (LatchingSpeed(trace, v, t)) {
+          r.measured = Format("latched at %.4f rad/s, t = %.3f s", v, t);
+          r.passed = v >= x.min && v <= x.max;
+        } else {
+          r.measured = "never latched";
+        }
+        break;
+      }
+      case ExpectationKind::kSafeStateWithin:
+        r = SafeStateWithin(trace, x);
+        break;
+    }
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+}  // namespace activedoor::sim

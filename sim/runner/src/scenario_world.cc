@@ -1,0 +1,317 @@
+#include "activedoor/sim/runner/scenario_world.h"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "activedoor/sim/runner/run_report.h"
+#include "activedoor/sim/scenarios/scenario_loader.h"
+
+namespace activedoor::sim {
+namespace {
+
+constexpr int kMaxFramesPerCycle = 256;         // bounds one drain; the rest waits
+constexpr std::int64_t kCollisionPeriodMs = 5;  // collision_state and clamping_warning rate
+constexpr double kMovingObstacleRefresh = 0.1;  // [s] phi_obs recomputed for moving obstacles
+constexpr double kClosing = -0.01;              // [rad/s] below this the door is closing
+
+double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+msg::UserRequest RequestOf(DoorSignal signal) {
+  switch (signal) {
+    case DoorSignal::kAutoOpen:
+      return msg::REQUEST_AUTO_OPEN;
+    case DoorSignal::kAutoClose:
+      return msg::REQUEST_AUTO_CLOSE;
+    case DoorSignal::kAutoPushOpen:
+      return msg::REQUEST_PUSH_OPEN;
+    case DoorSignal::kAutoPushClose:
+      return msg::REQUEST_PUSH_CLOSE;
+    case DoorSignal::kEmergency:
+      return msg::REQUEST_EMERGENCY_STOP;
+  }
+  return msg::REQUEST_NONE;
+}
+
+}  // namespace
+
+ScenarioWorld::ScenarioWorld(runtime::ComponentContext context) : Component(std::move(context)) {}
+
+void ScenarioWorld::OnMode(const msg::DoorMode& m) {
+  const int mode = static_cast<int>(m.state());
+  if (mode == mode_) return;
+  trace_.modes.push_back(
+      {.t = start_ns_ ? Seconds(Now().count() - *start_ns_) : 0.0, .from = mode_, .to = mode});
+  mode_ = mode;
+}
+
+ScenarioWorld::~ScenarioWorld() = default;
+
+runtime::Status ScenarioWorld::OnConfigure() {
+  if (scenario_path_.value().empty()) {
+    return runtime::Error{"parameter scenario: required (the scenario YAML file)"};
+  }
+  const std::string dir = params_dir_.value().empty() ? std::string(ACTIVEDOOR_DEFAULT_PARAMS_DIR)
+                                                      : params_dir_.value();
+  auto scenario = LoadScenario(scenario_path_.value(), dir);
+  if (!scenario) return runtime::Error{"parameter scenario: " + scenario.message()};
+  if (scenario->door.kind != DoorKind::kSwing) {
+    return runtime::Error{"parameter scenario: " + scenario_path_.value() + ": door type " +
+                          ToString(scenario->door.kind) +
+                          ": this simulator runs the 1-DOF swing door only"};
+  }
+  scenario_.emplace(std::move(*scenario));
+  auto door = LoadSwingDoorParams(scenario_->door.params_path);
+  if (!door) return runtime::Error{"scenario door.params: " + door.message()};
+  door_.emplace(std::move(*door));
+
+  static_phi_obs_ = phi_obs_ = max_opening_.value();
+  clearance_.reset();
+  if (!scenario_->obstacles.empty()) {
+    if (scenario_->door.geometry_path.empty()) {
+      return runtime::Error{"parameter scenario: " + scenario_->file +
+                            ": obstacles need door.geometry (the door hull)"};
+    }
+    auto geometry = DoorGeometry::Load(scenario_->door.geometry_path);
+    if (!geometry) return runtime::Error{"scenario door.geometry: " + geometry.message()};
+    clearance_.emplace(*geometry, *door_, scenario_->obstacles);
+    static_phi_obs_ = phi_obs_ =
+        clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
+  }
+
+  auto hand = VirtualHand::Create({});
+  if (!hand) return hand.status();
+  hand_.emplace(std::move(*hand));
+
+  auto db = can_bus_.LoadDatabase();
+  if (!db) return db.status();
+  ecus::DoorEcuConfig config;
+  config.door = *door_;
+  config.inclination = scenario_->vehicle;
+  config.initial_angle = scenario_->door.initial_angle;
+  config.seed = scenario_->seed;
+  config.step_ns = static_cast<std::int64_t>(std::llround(scenario_->step * 1e9));
+  auto simulator = ecus::DoorEcuSimulator::Create(std::move(*db), config);
+  if (!simulator) return runtime::Error{simulator.message()};
+  simulator_.emplace(std::move(*simulator));
+  cycle_.set_period(std::chrono::nanoseconds(config.step_ns));
+
+  auto bus = can_bus_.OpenBus(&inproc_);
+  if (!bus) return bus.status();
+  bus_ = std::move(*bus);
+  return {};
+}
+
+msg::UserCommand ScenarioWorld::Command(msg::UserRequest request, bool active) const {
+  msg::UserCommand c;
+  c.request(request);
+  c.input(msg::INPUT_SIMULATED_USER);
+  c.active(active);
+  c.profile().name(scenario_->profile);
+  return c;
+}
+
+void ScenarioWorld::PublishButtons(double t) {
+  if (next_command_ == 0 && t == 0.0 && !scenario_->profile.empty()) {
+    msg::UserCommand c = Command(msg::REQUEST_NONE, false);
+    (void)user_command_.Publish(c);
+  }
+  if (held_ && t >= held_->until) {
+    msg::UserCommand c = Command(held_->request, false);
+    (void)user_command_.Publish(c);
+    held_.reset();
+  }
+  const auto& commands = scenario_->commands;
+  for (; next_command_ < commands.size() && commands[next_command_].at <= t; ++next_command_) {
+    const sim::Command& c = commands[next_command_];
+    const msg::UserRequest request = RequestOf(c.signal);
+    msg::UserCommand sample = Command(request, true);
+    (void)user_command_.Publish(sample);
+    if (c.duration > 0) held_ = HeldButton{request, c.at + c.duration};
+  }
+}
+
+void ScenarioWorld::ApplyScript(double t) {
+  const auto& actions = scenario_->user;
+  for (; next_action_ < actions.size() && actions[next_action_].at <= t; ++next_action_) {
+    const UserAction& a = actions[next_action_];
+    switch (a.kind) {
+      case UserActionKind::kPush:
+        hand_->Push(a.force, a.release_angle);
+        break;
+      case UserActionKind::kMoveTo:
+        hand_->MoveTo(a.target);
+        break;
+      case UserActionKind::kRelease:
+        hand_->Release();
+        break;
+      case UserActionKind::kTouch:
+        touch_until_ = a.at + a.duration;
+        break;
+      case UserActionKind::kProfile: {
+        auto profile = ForceProfile::Create(a.keys);
+        if (profile) scripted_.Add({.start = a.at, .lever = a.lever, .profile = *profile});
+        break;
+      }
+    }
+  }
+  const auto& faults = scenario_->faults;
+  for (; next_fault_ < faults.size() && faults[next_fault_].at <= t; ++next_fault_) {
+    trace_.fault_times.push_back(t);
+    logger().Info(std::string("injecting fault ") + ToString(faults[next_fault_].kind));
+    InjectFault(faults[next_fault_].kind);
+  }
+}
+
+void ScenarioWorld::InjectFault(FaultKind kind) {
+  // Pending: the simulated sensor node's fault switch (sim/ecus).
+  ReportFault(3, std::string("fault injection not available yet: ") + ToString(kind));
+}
+
+void ScenarioWorld::PublishObstacles(double t, double angle, double velocity) {
+  msg::CollisionState c;
+  msg::ClampingWarning w;
+  w.level(msg::CLAMP_LEVEL_NONE);
+  c.danger_level(msg::DANGER_NONE);
+  c.minimum_distance(rigid_clearance_);
+  c.time_to_collision(-1.0);
+  if (clearance_) {
+    bool moving = false;
+    for (const Obstacle& o : scenario_->obstacles) moving = moving || o.velocity.norm() > 0;
+    if (moving && t - last_obstacles_t_ >= kMovingObstacleRefresh) {
+      phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
+      last_obstacles_t_ = t;
+    }
+    if (rigid_clearance_ < 0) {
+      c.danger_level(msg::DANGER_COLLISION);
+    } else if (rigid_clearance_ < collision_margin_.value()) {
+      c.danger_level(msg::DANGER_WARNING);
+    }
+    const Clearance body = clearance_->At(angle, /*only_compliant=*/true);
+    if (body.obstacle >= 0 && body.distance < clamping_gap_.value() &&
+        (velocity < kClosing || body.distance < 0.0)) {
+      const Obstacle& o = scenario_->obstacles[static_cast<std::size_t>(body.obstacle)];
+      w.level(body.distance < 0.25 * clamping_gap_.value() ? msg::CLAMP_LEVEL_STOP
+                                                           : msg::CLAMP_LEVEL_WARNING);
+      // Below the sill line a foot, otherwise fingers at the closing edge.
+      w.zone(o.center.z() < 0.0 ? msg::CLAMP_ZONE_SILL_INSIDE
+                                : msg::CLAMP_ZONE_CLOSING_EDGE_OUTSIDE);
+      w.gap(std::max(body.distance, 0.0));
+      w.location().x(o.center.x());
+      w.location().y(o.center.y());
+      w.location().z(o.center.z());
+      w.confidence(1.0F);
+    }
+  }
+  c.max_collision_free_position({phi_obs_});
+  (void)collision_.Publish(c);
+  (void)clamping_.Publish(w);
+}
+
+void ScenarioWorld::ExchangeFrames(std::int64_t now) {
+  received_.clear();
+  for (int i = 0; i < kMaxFramesPerCycle; ++i) {
+    auto r = bus_->Receive();
+    if (!r) {
+      ReportFault(kFaultBus, "CAN receive on " + can_bus_.interface() + ": " + r.message());
+      break;
+    }
+    if (!*r) break;
+    if ((*r)->is_error()) continue;
+    received_.push_back((*r)->frame);
+  }
+  auto frames = simulator_->Step(now, received_);
+  if (!frames) {
+    ReportFault(kFaultEncode, frames.message());
+    return;
+  }
+  for (const can::Frame& f : *frames) {
+    auto sent = bus_->Send(f);
+    if (!sent) {
+      ReportFault(kFaultBus, "CAN send on " + can_bus_.interface() + ": " + sent.message());
+    } else if (*sent == can::SendOutcome::kWouldBlock) {
+      ReportFault(kFaultBus, "CAN send on " + can_bus_.interface() + ": transmit queue full");
+    }
+  }
+}
+
+void ScenarioWorld::Cycle() {
+  const std::int64_t now = Now().count();
+  if (inproc_ != nullptr) inproc_->set_now(now);
+  if (!start_ns_) start_ns_ = now;
+  const double t = Seconds(now - *start_ns_);
+  const double dt = scenario_->step;
+  const SwingDoorState& door = simulator_->plant().state();
+
+  PublishButtons(t);
+  ApplyScript(t);
+  if (clearance_) clearance_->MoveObstacles(t);
+
+  // The user's hand, scripted forces and touches.
+  const HandOutput hand = hand_->Update(dt, door.angle, door.velocity);
+  hand_force_ = std::abs(hand.force) + scripted_.ContactForce(t) +
+                (t < touch_until_ ? touch_force_.value() : 0.0);
+  user_torque_ = hand.torque + scripted_.Torque(t);
+  // A compliant body part in the closing gap pushes back like a spring.
+  clamping_force_ = obstacle_torque_ = 0.0;
+  rigid_clearance_ = std::numeric_limits<double>::infinity();
+  if (clearance_) {
+    const Clearance body = clearance_->At(door.angle, /*only_compliant=*/true);
+    if (body.obstacle >= 0 && body.distance < 0) {
+      const Obstacle& o = scenario_->obstacles[static_cast<std::size_t>(body.obstacle)];
+      clamping_force_ = o.stiffness * -body.distance;
+      obstacle_torque_ = clamping_force_ * body.lever;  // opening: the door closes onto it
+    }
+    rigid_clearance_ = clearance_->At(door.angle, false, /*skip_compliant=*/true).distance;
+  }
+  simulator_->SetUserContact({.torque = user_torque_ + obstacle_torque_,
+                              .contact_force = hand_force_});
+
+  ExchangeFrames(now);
+  const std::int64_t period_ms = std::max<std::int64_t>(1, std::llround(dt * 1e3));
+  const std::int64_t step_index = static_cast<std::int64_t>(std::llround(t / dt));
+  if (step_index % std::max<std::int64_t>(1, kCollisionPeriodMs / period_ms) == 0) {
+    PublishObstacles(t, door.angle, door.velocity);
+  }
+  Record(t, simulator_->drive());
+}
+
+void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
+  const SwingDoorPlant& plant = simulator_->plant();
+  TraceSample s;
+  s.t = t + scenario_->step;  // the state after this step
+  s.angle = plant.state().angle;
+  s.velocity = plant.state().velocity;
+  s.acceleration = plant.acceleration();
+  s.latched = plant.state().latched;
+  s.user_torque = user_torque_;
+  s.contact_force = hand_force_;
+  s.obstacle_torque = obstacle_torque_;
+  s.clamping_force = clamping_force_;
+  s.drive_torque = drive.torque;
+  s.drive_enabled = drive.enabled;
+  s.brake_released = drive.brake_released;
+  s.gravity_torque = plant.torques().gravity;
+  if (const msg::DoorEstimate* e = estimate_.latest(); e != nullptr && !e->position().empty()) {
+    s.estimate_angle = e->position()[0];
+    s.estimate_velocity = e->velocity().empty() ? 0.0 : e->velocity()[0];
+    s.external_torque = e->external_torque().empty() ? 0.0 : e->external_torque()[0];
+  } else {
+    s.estimate_angle = s.estimate_velocity = s.external_torque = NAN;
+  }
+  s.mode = mode_;
+  s.phi_obs = phi_obs_;
+  s.clearance = rigid_clearance_;
+  trace_.samples.push_back(s);
+}
+
+runtime::Status ScenarioWorld::OnDeactivate() {
+  if (!scenario_) return {};
+  results_ = Evaluate(*scenario_, trace_);
+  if (run_dir_.value().empty()) return {};
+  const double simulated = trace_.samples.empty() ? 0.0 : trace_.samples.back().t;
+  return WriteRunReport(run_dir_.value(), *scenario_, trace_, results_,
+                        {.simulated_s = simulated, .wall_s = wall_s_, .mode = run_mode_});
+}
+
+}  // namespace activedoor::sim

@@ -63,6 +63,17 @@ std::string FormatMs(double ms) {
   return text;
 }
 
+// A timeout below the message's cycle time would call every frame stale before the next.
+runtime::Status CheckSensorTimeout(const can::Message& m, double timeout_ms) {
+  if (m.cycle_time_ms && timeout_ms < static_cast<double>(*m.cycle_time_ms)) {
+    return runtime::Error{"parameter sensor_timeout: " + FormatMs(timeout_ms) +
+                          " ms is below the " + std::to_string(*m.cycle_time_ms) +
+                          " ms cycle time of " + m.name +
+                          ": every frame would be stale before the next one"};
+  }
+  return {};
+}
+
 std::string Describe(const can::Message& m) {
   return m.name + " (" + can::FormatId(m.id, m.extended) + ")";
 }
@@ -115,7 +126,10 @@ runtime::Status DoorHal::OnConfigure() {
   if (!fast) return fast.status();
   auto slow = devices::SensorNodeSlowCodec::Create(*database_);
   if (!slow) return slow.status();
-  auto fast_rx = devices::ProtectedReceiver::Create(fast->message());
+  const auto sensor_timeout_ns = static_cast<std::int64_t>(sensor_timeout_ms_ * 1e6);
+  auto fast_timeout = CheckSensorTimeout(fast->message(), sensor_timeout_ms_);
+  if (!fast_timeout) return fast_timeout;
+  auto fast_rx = devices::ProtectedReceiver::CreateWithTimeout(fast->message(), sensor_timeout_ns);
   if (!fast_rx) return fast_rx.status();
   auto slow_rx = devices::ProtectedReceiver::Create(slow->message());
   if (!slow_rx) return slow_rx.status();
@@ -130,7 +144,9 @@ runtime::Status DoorHal::OnConfigure() {
     if (!encoder) return encoder.status();
     auto decoder = devices::DriveFeedbackDecoder::Create(*database_, j);
     if (!decoder) return decoder.status();
-    auto receiver = devices::ProtectedReceiver::Create(decoder->message());
+    if (auto t = CheckSensorTimeout(decoder->message(), sensor_timeout_ms_); !t) return t;
+    auto receiver =
+        devices::ProtectedReceiver::CreateWithTimeout(decoder->message(), sensor_timeout_ns);
     if (!receiver) return receiver.status();
     drives_.push_back(Drive{std::move(*encoder),
                             std::move(*decoder),
@@ -341,8 +357,8 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
     why = "no valid frame within " + std::to_string(grace / 1'000'000) +
           " ms of activation (E2E state " + can::ToString(rx.state()) + ")";
   } else if (rx.state() == can::E2eState::kValid) {
-    why = "no fresh frame for " + std::to_string(rx.checker().config().timeout_ns / 1'000'000) +
-          " ms";
+    why = "no fresh frame for " +
+          FormatMs(static_cast<double>(rx.checker().config().timeout_ns) * 1e-6) + " ms";
   } else {
     why = std::string("E2E state ") + can::ToString(rx.state()) + " after " +
           can::ToString(watch.last_bad);

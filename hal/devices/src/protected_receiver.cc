@@ -13,6 +13,16 @@ can::Expected<ProtectedReceiver> ProtectedReceiver::Create(const can::Message& m
   return ProtectedReceiver(message, *checker);
 }
 
+can::Expected<ProtectedReceiver> ProtectedReceiver::CreateWithTimeout(const can::Message& message,
+                                                                      std::int64_t timeout_ns) {
+  auto config = can::E2eConfigFor(message);
+  if (!config) return can::Error{config.message()};
+  config->timeout_ns = timeout_ns;
+  auto checker = can::E2eChecker::Create(*config);
+  if (!checker) return can::Error{message.name + ": " + checker.message()};
+  return ProtectedReceiver(message, *checker);
+}
+
 can::E2eResult ProtectedReceiver::Check(const can::Frame& frame, std::int64_t now_ns) {
   can::E2eResult result =
       checker_.Check(std::span<const std::uint8_t>(frame.data.data(), frame.size), now_ns);

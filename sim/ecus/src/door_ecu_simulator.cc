@@ -19,7 +19,33 @@ constexpr double kMaxAngle = 2.5;
 constexpr double kMaxAccel = 16.0;        // DoorSensorFast_Accel [m/s^2]
 constexpr double kMaxInclination = 90.0;  // DoorSensorSlow_Pitch/Roll [deg]
 
+// The sensor node's frame as the fault makes it: dropped (false) or with a broken CRC.
+bool ApplySensorNodeFault(SensorNodeFault fault, can::Frame& frame) {
+  if (fault == SensorNodeFault::kSilent) return false;
+  if (fault == SensorNodeFault::kBadCrc) frame.data[0] ^= 0xFF;
+  return true;
+}
+
 }  // namespace
+
+const char* ToString(SensorNodeFault fault) {
+  switch (fault) {
+    case SensorNodeFault::kNone:
+      return "none";
+    case SensorNodeFault::kSilent:
+      return "silent";
+    case SensorNodeFault::kBadCrc:
+      return "bad_crc";
+  }
+  return "?";
+}
+
+std::optional<SensorNodeFault> ParseSensorNodeFault(std::string_view text) {
+  for (auto f : {SensorNodeFault::kNone, SensorNodeFault::kSilent, SensorNodeFault::kBadCrc}) {
+    if (text == ToString(f)) return f;
+  }
+  return std::nullopt;
+}
 
 // The drive seen by the plant: an ideal torque source (command: torque [N m]) and, while engaged,
 // the holding brake as a dry friction level.
@@ -132,7 +158,7 @@ runtime::Status DoorEcuSimulator::Send(std::int64_t now_ns, const SwingDoorReadi
                                .sample_age = 0.0};
   auto fast_frame = fast_.Encode(fast);
   if (!fast_frame) return fast_frame.status();
-  out.push_back(*fast_frame);
+  if (ApplySensorNodeFault(sensor_fault_, *fast_frame)) out.push_back(*fast_frame);
 
   const SwingDoorState& state = plant_.state();
   const double motor_angle = config_.gear_ratio * state.angle;
@@ -163,7 +189,7 @@ runtime::Status DoorEcuSimulator::Send(std::int64_t now_ns, const SwingDoorReadi
         .temperature = config_.temperature};
     auto slow_frame = slow_.Encode(slow);
     if (!slow_frame) return slow_frame.status();
-    out.push_back(*slow_frame);
+    if (ApplySensorNodeFault(sensor_fault_, *slow_frame)) out.push_back(*slow_frame);
   }
   return {};
 }

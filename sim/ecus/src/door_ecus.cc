@@ -31,6 +31,12 @@ runtime::Status DoorEcus::OnConfigure() {
   auto door = LoadSwingDoorParams(dir + "/" + std::string(kDoorParamsFile));
   if (!door) return runtime::Error{"parameter params_dir: " + door.message()};
 
+  const auto sensor_fault = ParseSensorNodeFault(sensor_node_fault_.value());
+  if (!sensor_fault) {
+    return runtime::Error{"parameter sensor_node_fault: '" + sensor_node_fault_.value() +
+                          "' is none of none, silent, bad_crc"};
+  }
+
   DoorEcuConfig config;
   config.door = std::move(*door);
   config.inclination = {.pitch = pitch_.value(), .roll = roll_.value()};
@@ -39,11 +45,16 @@ runtime::Status DoorEcus::OnConfigure() {
   auto simulator = DoorEcuSimulator::Create(std::move(*db), config);
   if (!simulator) return runtime::Error{simulator.message()};
   simulator_.emplace(std::move(*simulator));
+  simulator_->SetSensorNodeFault(*sensor_fault);
 
   auto bus = can_bus_.OpenBus(&inproc_);
   if (!bus) return bus.status();
   bus_ = std::move(*bus);
   return {};
+}
+
+void DoorEcus::SetSensorNodeFault(SensorNodeFault fault) {
+  if (simulator_) simulator_->SetSensorNodeFault(fault);
 }
 
 void DoorEcus::Cycle() {

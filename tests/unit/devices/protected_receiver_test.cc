@@ -44,6 +44,17 @@ TEST(ProtectedReceiver, SilentSenderIsNotValidAfterTheTimeout) {
   EXPECT_FALSE(f.rx.valid(5 * kMs + 3 * kMs + 1));
 }
 
+TEST(ProtectedReceiver, ExplicitTimeoutToleratesOneLostFrameAndNotTwo) {
+  SensorNodeFastCodec codec = std::move(*SensorNodeFastCodec::Create(DoorDb()));
+  auto rx = ProtectedReceiver::CreateWithTimeout(codec.message(), 1'500'000);
+  ASSERT_TRUE(rx) << rx.message();
+  for (int i = 0; i < 6; ++i) rx->Check(*codec.Encode({.angle_valid = true}), i * kMs);
+  EXPECT_TRUE(rx->valid(6 * kMs)) << "the frame due at 6 ms is lost: 1 ms old data still holds";
+  EXPECT_FALSE(rx->valid(7 * kMs)) << "the second lost frame: stale";
+  EXPECT_EQ(rx->checker().config().timeout_ns, 1'500'000);
+  EXPECT_FALSE(ProtectedReceiver::CreateWithTimeout(codec.message(), 0));
+}
+
 TEST(ProtectedReceiver, UnprotectedMessageIsAnError) {
   can::Message m;
   m.name = "Plain";

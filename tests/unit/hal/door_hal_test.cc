@@ -355,6 +355,34 @@ TEST(DoorHal, DeactivateSendsZeroTorqueWithBrake) {
   EXPECT_FALSE(h.ecu.last_command->brake_release);
 }
 
+TEST(DoorHal, SensorTimeoutBelowTheFrameCycleIsAConfigureErrorNamingIt) {
+  LockstepWorld w;
+  can::InProcessBus bus;
+  ScopedInProcessBus registration{"hal_timeout_test", bus};
+  auto hal = std::make_unique<DoorHal>(w.executor.MakeContext("hal", "front_left", {}, 1));
+  runtime::Status s = w.executor.Add(
+      std::move(hal), {{"can_interface", "inproc:hal_timeout_test"}, {"sensor_timeout", "0.5"}});
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("sensor_timeout: 0.5 ms is below the 1 ms cycle time of "
+                             "DoorSensor_Fast"),
+            std::string::npos)
+      << s.message();
+}
+
+// The cycle count is measured with the simulated ECUs (tests/unit/sim_ecus/sensor_fault_test).
+TEST(DoorHal, SilentSensorNodeFaultNamesTheSensorTimeout) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.ecu.send_sensor = false;
+  h.Run(5ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorSensor_Fast (0x120): no fresh frame for 1.5 ms"))
+      << h.probe.health.back().faults()[0].message().to_string();
+}
+
 // --- command source filtering: only the controller the active law selects reaches the drive.
 
 // Motion control (5 Nm) and impedance control (12 Nm) both publish; the state machine's law

@@ -11,6 +11,11 @@
 // (E2E state left VALID, decode error, drive fault, send error). On deactivate it sends zero
 // torque with the brake engaged.
 //
+// Stale or INVALID sensor data (DoorSensor_Fast, DriveN_Feedback) blocks the gate and faults
+// in the same cycle it is detected: silence or corruption of the 1 ms frames gives zero torque,
+// brake and the fault in the 2nd control cycle after the last good frame (sensor_timeout 1.5
+// ms; the E2E window turns VALID into INVALID on the 2nd bad frame).
+//
 // Faults: 1 DoorSensor_Fast, 2 DoorSensor_Slow, 3/4 Drive1/2_Feedback invalid, 5/6 drive
 // 1/2 reports a fault, 7 CAN send/receive error, 8 command stale.
 #pragma once
@@ -119,6 +124,17 @@ class DoorHal final : public runtime::Component {
        .min = 1.0,
        .max = 1000.0,
        .description = "an actuator command older than this gives zero torque and brake"}};
+  // Stale sensor data must reach the safe state within 2 control cycles: with 1 ms frames a
+  // 1.5 ms timeout holds the last value over one lost frame and blocks on the second.
+  runtime::Parameter<double> sensor_timeout_ms_{
+      *this,
+      {.name = "sensor_timeout",
+       .unit = "ms",
+       .default_value = 1.5,
+       .min = 0.1,
+       .max = 1000.0,
+       .description = "DoorSensor_Fast and DriveN_Feedback older than this are stale: zero "
+                      "torque, brake, fault; at least their cycle time"}};
   runtime::Parameter<std::string> allowed_modes_{
       *this,
       {.name = "allowed_modes",

@@ -18,6 +18,10 @@ class ProtectedReceiver {
   // `timeout_cycles` cycle times of the message.
   static can::Expected<ProtectedReceiver> Create(const can::Message& message,
                                                  int timeout_cycles = 3);
+  // As Create, with the timeout given in ns (> 0) instead of whole cycle times: for a 1 ms
+  // frame, 1.5 ms tolerates one late or lost frame and times out on the second.
+  static can::Expected<ProtectedReceiver> CreateWithTimeout(const can::Message& message,
+                                                            std::int64_t timeout_ns);
 
   // Checks one received frame of this message; its data may be used iff `released`.
   can::E2eResult Check(const can::Frame& frame, std::int64_t now_ns);

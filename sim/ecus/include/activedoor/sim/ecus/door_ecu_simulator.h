@@ -12,7 +12,8 @@
 //      and, while the brake is engaged, a dry friction of brake_holding_torque that joins the
 //      hinge's stick/slip (a door at rest stays at rest below it).
 //   3. The sensors are sampled and DoorSensor_Fast + Drive1_Feedback are returned (every step),
-//      DoorSensor_Slow every slow_period_ns; all E2E-protected (alive counter, CRC).
+//      DoorSensor_Slow every slow_period_ns; all E2E-protected (alive counter, CRC). A sensor
+//      node fault (SetSensorNodeFault) drops or corrupts the two sensor-node frames.
 // The drive is an ideal rotary torque source behind a gear of `gear_ratio`:
 //   motor angle = gear_ratio phi, encoder = floor(motor angle / (2 pi / 480)),
 //   motor speed = gear_ratio phi_dot, motor current = tau_A / torque_per_amp.
@@ -22,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "activedoor/can/database.h"
@@ -59,6 +61,16 @@ struct UserContact {
   double contact_force = 0.0;  // [N] magnitude of the hand's force (touch sensor)
 };
 
+// A fault of the sensor node (DoorSensor_Fast and DoorSensor_Slow), for fault scenarios.
+enum class SensorNodeFault {
+  kNone,
+  kSilent,  // sends nothing (unplugged, crashed)
+  kBadCrc,  // sends every frame with a corrupted CRC byte (E2E ERROR at the receiver)
+};
+const char* ToString(SensorNodeFault fault);
+// "none", "silent", "bad_crc"; nullopt for anything else.
+std::optional<SensorNodeFault> ParseSensorNodeFault(std::string_view text);
+
 // What the drive does this step (after the command timeout).
 struct DriveOutput {
   bool enabled = false;
@@ -78,6 +90,10 @@ class DoorEcuSimulator {
 
   // The user's hand on the door from the next Step on.
   void SetUserContact(const UserContact& contact) { user_ = contact; }
+  // Silences or corrupts the sensor node from the next Step on (kNone: back to normal; the
+  // alive counter ran on meanwhile, so the receiver sees a counter jump, as after a restart).
+  void SetSensorNodeFault(SensorNodeFault fault) { sensor_fault_ = fault; }
+  SensorNodeFault sensor_node_fault() const { return sensor_fault_; }
 
   const SwingDoorPlant& plant() const { return plant_; }
   const DriveOutput& drive() const { return drive_; }
@@ -112,6 +128,7 @@ class DoorEcuSimulator {
   std::optional<std::int64_t> last_slow_ns_;
   DriveOutput drive_;
   UserContact user_;
+  SensorNodeFault sensor_fault_ = SensorNodeFault::kNone;
   std::uint64_t rejected_commands_ = 0;
 };
 

@@ -33,6 +33,9 @@ class DoorEcus final : public runtime::Component {
 
   // The simulator, once configured (tests, diagnostics); nullptr before.
   const DoorEcuSimulator* simulator() const { return simulator_ ? &*simulator_ : nullptr; }
+  // Fault scenarios: silence or corrupt the sensor node from the next cycle on. Call it from
+  // the thread that runs the lock-step loop (between RunFor calls), after configure.
+  void SetSensorNodeFault(SensorNodeFault fault);
 
  private:
   runtime::Status OnConfigure() override;
@@ -71,6 +74,12 @@ class DoorEcus final : public runtime::Component {
                                           .default_value = std::int64_t{1},
                                           .min = 0.0,
                                           .description = "seed of the sensor noise"}};
+
+  runtime::Parameter<std::string> sensor_node_fault_{
+      *this,
+      {.name = "sensor_node_fault",
+       .default_value = std::string("none"),
+       .description = "sensor node fault from the start: none, silent or bad_crc"}};
 
   runtime::Timer cycle_{*this, "cycle", std::chrono::milliseconds(1), [this] { Cycle(); }};
 

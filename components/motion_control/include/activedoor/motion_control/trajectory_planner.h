@@ -1,0 +1,80 @@
+// Trajectory planning of the automatic door motion (thesis 5.2.3.2): from the current state
+// (phi0, phidot0) to an end state (phie, phidote) within |phidot| <= max_velocity and
+// |phiddot| <= max_acceleration, and never beyond the collision-free bound phi_obs - margin in
+// the opening direction.
+//
+// The plans are time-optimal under those two limits: accelerate at the limit, cruise at the
+// speed limit if the distance allows (trapezoid, else triangle), decelerate at the limit. The
+// velocity is continuous, the acceleration steps by at most 2 max_acceleration (a torque step
+// of J * max_acceleration = 14 N m for the nominal door at 1 rad/s^2), which the door's
+// compliance and the drive's current loop smooth. A start velocity beyond the limit (limits
+// lowered while moving, e.g. push speed) is first brought to the limit at max_acceleration,
+// and a start that cannot stop before the goal decelerates at the limit through zero and
+// comes back, so every plan starts exactly at the given state: replanning from the running
+// reference keeps the reference continuous in position and velocity.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "activedoor/motion_control/trajectory.h"
+
+namespace activedoor::motion_control {
+
+struct TrajectoryLimits {
+  double max_velocity = 0.6;      // [rad/s] > 0
+  double max_acceleration = 1.0;  // [rad/s^2] > 0
+};
+
+// Empty when the limits are usable, else which one is wrong and why.
+std::string ValidateLimits(const TrajectoryLimits& limits);
+
+struct PlanRequest {
+  MotionState from;           // where the reference starts (the running reference on a replan)
+  double start_time = 0.0;    // [s]
+  double goal_position = 0.0;  // [rad] phi_e
+  double goal_velocity = 0.0;  // [rad/s] phidot_e, clipped to the speed limit
+  // [rad] phi_obs - margin: the reference must not exceed it. +inf: no obstacle.
+  double upper_bound = std::numeric_limits<double>::infinity();
+};
+
+struct PlanResult {
+  Trajectory trajectory;
+  bool goal_limited = false;    // the goal lay beyond the bound and was moved onto it
+  // False when the start state cannot stop before the bound even at the acceleration limit:
+  // the plan then decelerates at the limit, overshoots by `bound_overshoot` and comes back.
+  bool bound_honoured = true;
+  double bound_overshoot = 0.0;  // [rad] >= 0, how far the reference passes the bound
+};
+
+class TrajectoryPlanner {
+ public:
+  explicit TrajectoryPlanner(const TrajectoryLimits& limits = {});
+
+  const TrajectoryLimits& limits() const { return limits_; }
+
+  // The time-optimal transition to (goal_position, goal_velocity), the goal limited to the
+  // bound. A goal velocity pointing beyond the bound is set to zero when the goal is on it.
+  PlanResult Plan(const PlanRequest& request) const;
+
+  // The closing approach to the latch: at the limits to the latch angle, arriving there with
+  // -closing_speed (slow enough for the lock, fast enough to engage it), then decelerating at
+  // the limit to rest closing_speed^2 / (2 max_acceleration) below the latch, so the
+  // reference ends at rest even when the lock does not catch the door.
+  PlanResult PlanLatchApproach(const PlanRequest& request, double closing_speed) const;
+
+  // A smooth stop from `from` at max_acceleration, then rest.
+  Trajectory PlanStop(const MotionState& from, double start_time) const;
+
+  // [rad] signed distance to rest at max_acceleration: v |v| / (2 max_acceleration).
+  double BrakingDistance(double velocity) const;
+
+ private:
+  // Appends the time-optimal pieces from `traj`'s end state to (goal, goal_velocity).
+  void AppendTransition(Trajectory& traj, double goal, double goal_velocity) const;
+  PlanResult Finish(Trajectory traj, bool goal_limited, double upper_bound) const;
+
+  TrajectoryLimits limits_;
+};
+
+}  // namespace activedoor::motion_control

@@ -10,3 +10,16 @@ target_link_libraries(latency_runtime_vs_raw PRIVATE activedoor_bench_latency
 activedoor_warnings(latency_runtime_vs_raw)
 add_test(NAME latency_runtime_vs_raw COMMAND latency_runtime_vs_raw --samples 5000 --domain 72)
 set_tests_properties(latency_runtime_vs_raw PROPERTIES LABELS bench TIMEOUT 180)
+
+# state_estimation: EKF vs potentiometer difference + Butterworth on one simulated swing.
+add_executable(state_estimation_bench state_estimation_bench.cc
+               ${PROJECT_SOURCE_DIR}/tests/unit/state_estimation/simulated_swing.cc)
+target_include_directories(state_estimation_bench PRIVATE
+                           ${PROJECT_SOURCE_DIR}/tests/unit/state_estimation)
+target_compile_definitions(state_estimation_bench PRIVATE
+                           ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")
+target_link_libraries(state_estimation_bench PRIVATE activedoor_state_estimation
+                      activedoor_sim_sensors activedoor_sim_user)
+activedoor_warnings(state_estimation_bench)
+add_test(NAME state_estimation_bench COMMAND state_estimation_bench)
+set_tests_properties(state_estimation_bench PROPERTIES LABELS bench TIMEOUT 120)

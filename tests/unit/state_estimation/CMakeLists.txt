@@ -2,6 +2,7 @@
 # simulator's plant and sensors, and door.state_estimation in lock-step.
 add_executable(state_estimation_unit_tests
   door_ekf_test.cc
+  external_torque_observer_test.cc
   simulated_swing.cc
 )
 target_include_directories(state_estimation_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -72,5 +72,138 @@ TEST(DoorEkf, VelocityOfASimulatedUserSwingIsWithinTheNoiseBound) {
   EXPECT_LT(e.angle_rms, 2.0 * test_support::EncoderStep());
 }
 
+TEST(DoorEkf, InclinationOfFiveDegreesDoesNotBiasTheEstimate) {
+  SwingSpec spec;
+  spec.roll = 5.0 * kDeg;
+  const auto record = SimulateSwing(spec);
+  const Errors flat = RunFilter(SimulateSwing({}), MatchingEkfParams());
+  const Errors inclined = RunFilter(record, MatchingEkfParams());
+  const Errors ignored = RunFilter(record, MatchingEkfParams(), /*use_inclination=*/false);
+  std::printf("acceleration bias: inclined %.4f, inclination ignored %.4f rad/s^2; velocity rms "
+              "flat %.5f, inclined %.5f, ignored %.5f rad/s\n",
+              inclined.acceleration_mean, ignored.acceleration_mean, flat.velocity_rms,
+              inclined.velocity_rms, ignored.velocity_rms);
+  // What ignoring 5 deg would cost: g.t changes by up to g sin(5 deg) = 0.86 m/s^2 over the
+  // swing, i.e. r phi_ddot is misread by that much. With the inclination the mean acceleration
+  // error stays at the accelerometer's resolution over r (0.01 rad/s^2).
+  EXPECT_LT(std::abs(inclined.acceleration_mean), 0.01);
+  EXPECT_LT(inclined.velocity_rms, 1.5 * flat.velocity_rms);
+  EXPECT_GT(std::abs(ignored.acceleration_mean), 5.0 * std::abs(inclined.acceleration_mean));
+  EXPECT_GT(ignored.velocity_rms, 2.0 * inclined.velocity_rms);
+}
+
+TEST(DoorEkf, CovarianceShrinksFromInitialisationAndStaysPositiveDefinite) {
+  const auto record = SimulateSwing({});
+  DoorEkf ekf(MatchingEkfParams(), door_model::SwingDoorModel{});
+  ASSERT_EQ(ekf.Step(record[0].stamp_ns, record[0].measurement), StepOutcome::kInitialised);
+  const Eigen::Matrix3d initial = ekf.covariance();
+  double smallest_eigenvalue = std::numeric_limits<double>::infinity();
+  double largest_asymmetry = 0.0;
+  for (std::size_t i = 1; i < record.size(); ++i) {
+    ASSERT_EQ(ekf.Step(record[i].stamp_ns, record[i].measurement), StepOutcome::kUpdated);
+    const Eigen::Matrix3d P = ekf.covariance();
+    largest_asymmetry = std::max(largest_asymmetry, (P - P.transpose()).cwiseAbs().maxCoeff());
+    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues();
+    smallest_eigenvalue = std::min(smallest_eigenvalue, eig.minCoeff());
+  }
+  const Eigen::Matrix3d final_p = ekf.covariance();
+  // Each variance ends far below where it started: the angle at the encoder's quantisation
+  // (step^2/12), velocity and acceleration by orders of magnitude below the initial guess.
+  EXPECT_LT(final_p(0, 0), std::pow(test_support::EncoderStep(), 2) / 12.0);
+  EXPECT_LT(final_p(1, 1), 1e-4 * initial(1, 1));
+  EXPECT_LT(final_p(2, 2), 1e-3 * initial(2, 2));
+  EXPECT_GT(smallest_eigenvalue, 0.0);
+  EXPECT_LT(largest_asymmetry, 1e-15);
+}
+
+TEST(DoorEkf, InitialisesFromTheFirstPotentiometerReadingOnly) {
+  DoorEkf ekf(MatchingEkfParams(), door_model::SwingDoorModel{});
+  DoorMeasurement z;
+  z.encoder = 0.5;
+  z.accelerometer = 0.0;
+  EXPECT_EQ(ekf.Step(1'000'000, z), StepOutcome::kWaitingForPotentiometer);
+  EXPECT_FALSE(ekf.initialised());
+  z.potentiometer = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ekf.Step(2'000'000, z), StepOutcome::kWaitingForPotentiometer);
+  EXPECT_EQ(ekf.counters().non_finite, 1u);
+  z.potentiometer = 0.501;
+  EXPECT_EQ(ekf.Step(3'000'000, z), StepOutcome::kInitialised);
+  EXPECT_TRUE(ekf.initialised());
+  // The encoder of the same frame refines the potentiometer's angle at once.
+  EXPECT_NEAR(ekf.angle(), 0.5, 1e-4);
+  EXPECT_EQ(ekf.velocity(), 0.0);
+}
+
+TEST(DoorEkf, NonFiniteAndSaturatedReadingsAreSkippedAndCounted) {
+  const auto record = SimulateSwing({});
+  DoorEkf ekf(MatchingEkfParams(), door_model::SwingDoorModel{});
+  std::uint64_t corrupted = 0;
+  std::uint64_t clipped = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < 3000; ++i) {
+    DoorMeasurement z = record[i].measurement;
+    if (i > 0 && i % 10 == 0) {  // every tenth frame one bad reading, rotating over the sensors
+      switch ((i / 10) % 4) {
+        case 0: z.potentiometer = std::numeric_limits<double>::quiet_NaN(); break;
+        case 1: z.encoder = std::numeric_limits<double>::infinity(); break;
+        case 2: z.accelerometer = -std::numeric_limits<double>::infinity(); break;
+        default: z.accelerometer = 16.0; ++clipped; break;  // the CAN signal's range end
+      }
+      ++corrupted;
+    }
+    ekf.Step(record[i].stamp_ns, z);
+    if (i >= 500) worst = std::max(worst, std::abs(ekf.velocity() - record[i].velocity));
+  }
+  EXPECT_EQ(ekf.counters().non_finite + ekf.counters().saturated, corrupted);
+  EXPECT_EQ(ekf.counters().saturated, clipped);
+  EXPECT_TRUE(std::isfinite(ekf.velocity()));
+  EXPECT_LT(worst, 0.01) << "a skipped reading must not disturb the estimate";
+}
+
+TEST(DoorEkf, ShortGapIsBridgedLongGapReinitialises) {
+  const auto record = SimulateSwing({});
+  DoorEkf ekf(MatchingEkfParams(), door_model::SwingDoorModel{});
+  for (std::size_t i = 0; i < 1500; ++i) ekf.Step(record[i].stamp_ns, record[i].measurement);
+  // 8 frames lost (9 ms between two frames): predicted over, still accurate.
+  EXPECT_EQ(ekf.Step(record[1508].stamp_ns, record[1508].measurement), StepOutcome::kUpdated);
+  EXPECT_NEAR(ekf.velocity(), record[1508].velocity, 0.01);
+  EXPECT_EQ(ekf.counters().gap_resets, 0u);
+  // A repeated stamp is ignored.
+  EXPECT_EQ(ekf.Step(record[1508].stamp_ns, record[1508].measurement),
+            StepOutcome::kRejectedStamp);
+  EXPECT_EQ(ekf.counters().rejected_stamps, 1u);
+  // 50 ms lost, longer than max_gap (20 ms): start again from the potentiometer.
+  EXPECT_EQ(ekf.Step(record[1558].stamp_ns, record[1558].measurement), StepOutcome::kInitialised);
+  EXPECT_EQ(ekf.counters().gap_resets, 1u);
+  EXPECT_NEAR(ekf.angle(), record[1558].angle, 1e-3);
+  for (std::size_t i = 1559; i < 1700; ++i) ekf.Step(record[i].stamp_ns, record[i].measurement);
+  EXPECT_NEAR(ekf.velocity(), record[1699].velocity, 0.01) << "re-converged";
+}
+
+TEST(DoorEkf, ModellingTheAccelerometersBandwidthRemovesItsLag) {
+  const auto record = SimulateSwing({});
+  DoorEkfParams unfiltered = MatchingEkfParams();
+  unfiltered.accelerometer_bandwidth = 0.0;  // pretend the 20 Hz sensor were instantaneous
+  const Errors matched = RunFilter(record, MatchingEkfParams());
+  const Errors mismatched = RunFilter(record, unfiltered);
+  std::printf("velocity rms: sensor bandwidth modelled %.5f, ignored %.5f rad/s\n",
+              matched.velocity_rms, mismatched.velocity_rms);
+  EXPECT_LT(2.0 * matched.velocity_rms, mismatched.velocity_rms);
+}
+
+TEST(DoorEkf, CheckParamsNamesTheBadParameter) {
+  EXPECT_EQ(CheckParams(MatchingEkfParams()), "");
+  DoorEkfParams p;
+  p.jerk_spectral_density = 0.0;
+  EXPECT_NE(CheckParams(p).find("jerk_spectral_density"), std::string::npos);
+  p = {};
+  p.max_gap = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(CheckParams(p).find("max_gap"), std::string::npos);
+  p = {};
+  p.accelerometer_variance = 0.0;
+  p.accelerometer_resolution = 0.0;
+  EXPECT_NE(CheckParams(p).find("accelerometer_variance"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace activedoor::state_estimation

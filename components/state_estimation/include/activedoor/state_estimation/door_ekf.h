@@ -38,7 +38,9 @@
 namespace activedoor::state_estimation {
 
 struct DoorEkfParams {
-  double jerk_spectral_density = 2.0e3;        // [(rad/s^3)^2/Hz] q, process noise
+  // [(rad/s^3)^2/Hz] q, process noise. 1e3 is the best trade in state_estimation_bench --sweep
+  // between a smooth hand-guided swing (best near 1e2) and a slam into the end stop (best 1e3).
+  double jerk_spectral_density = 1.0e3;
   double potentiometer_variance = 3.06e-8;     // [rad^2] 5.2.3.3
   double potentiometer_resolution = 1.0472e-3; // [rad] 0.06 deg converter step, 5.2.2.1
   double encoder_resolution = 1.309e-4;        // [rad] hinge angle per count: 2 pi/(480 * 100)

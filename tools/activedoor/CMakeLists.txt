@@ -5,11 +5,25 @@ activedoor_warnings(activedoor_deployment)
 
 include(topic.cmake)
 
+# One scenario run in lock-step (activedoor sim, scenario tests).
+add_library(activedoor_sim_run STATIC sim_run.cc)
+target_include_directories(activedoor_sim_run PUBLIC .)
+target_link_libraries(activedoor_sim_run PUBLIC activedoor_deployment activedoor_sim_runner
+                      activedoor_hal activedoor_can)
+target_compile_definitions(activedoor_sim_run PUBLIC ACTIVEDOOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+activedoor_warnings(activedoor_sim_run)
+
+# Every component type of the product, for the CLI and the scenario tests.
+add_library(activedoor_all_components STATIC all_components.cc)
+target_include_directories(activedoor_all_components PUBLIC .)
+target_link_libraries(activedoor_all_components PUBLIC activedoor_runtime
+  PRIVATE activedoor_demo activedoor_hal activedoor_sim_ecus activedoor_sim_runner
+          activedoor_state_machine_component)
+activedoor_warnings(activedoor_all_components)
+
 add_executable(activedoor main.cc launch.cc component_command.cc can_command.cc sim_command.cc)
 target_link_libraries(activedoor PRIVATE activedoor_deployment activedoor_runtime_fastdds
-                      activedoor_topic_command activedoor_demo activedoor_hal activedoor_sim_ecus activedoor_can
-                      activedoor_sim_runner)
+                      activedoor_topic_command activedoor_can activedoor_sim_run activedoor_all_components)
 activedoor_warnings(activedoor)
 target_compile_definitions(activedoor PRIVATE
-  ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
-  ACTIVEDOOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")

@@ -3,10 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "activedoor/demo/register.h"
-#include "activedoor/hal/register.h"
-#include "activedoor/sim/ecus/register.h"
-#include "activedoor/sim/runner/register.h"
+#include "all_components.h"
 #include "can_command.h"
 #include "component_command.h"
 #include "launch.h"
@@ -42,10 +39,7 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   activedoor::runtime::ComponentRegistry registry;
-  activedoor::demo::RegisterComponents(registry);
-  activedoor::hal::RegisterComponents(registry);
-  activedoor::sim::ecus::RegisterComponents(registry);
-  activedoor::sim::RegisterScenarioComponents(registry);
+  activedoor::tools::RegisterAllComponents(registry);
 
   const std::string command = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());

@@ -60,8 +60,8 @@ double SignedDistance(const Obstacle& o, const Eigen::Vector3d& p) {
       return (p - o.center).norm() - o.radius;
     case ObstacleShape::kCylinder: {
       // Vertical axis from the base centre up by `height`.
-      const double radial = Eigen::Vector2d(p.x() - o.center.x(), p.y() - o.center.y()).norm() -
-                            o.radius;
+      const double radial =
+          Eigen::Vector2d(p.x() - o.center.x(), p.y() - o.center.y()).norm() - o.radius;
       const double axial = std::max(o.center.z() - p.z(), p.z() - (o.center.z() + o.height));
       if (radial <= 0 && axial <= 0) return std::max(radial, axial);
       return Eigen::Vector2d(std::max(radial, 0.0), std::max(axial, 0.0)).norm();

@@ -30,14 +30,15 @@ ExpectationResult Clearance(const RunTrace& trace, double limit, bool collision_
   ExpectationResult r;
   r.expectation = collision_only ? std::string("no collision with a rigid obstacle")
                                  : Format("clearance to rigid obstacles >= %.3f m", limit);
-  const TraceSample* s = Extreme(trace, [](const TraceSample& x) { return x.clearance; }, -1.0);
+  const TraceSample* s = Extreme(
+      trace, [](const TraceSample& x) { return x.clearance; }, -1.0);
   if (s == nullptr || !std::isfinite(s->clearance)) {
     r.measured = "no obstacle in reach";
     r.passed = true;
     return r;
   }
-  r.measured = Format("closest %.4f m at t = %.3f s (phi = %.4f rad)", s->clearance, s->t,
-                      s->angle);
+  r.measured =
+      Format("closest %.4f m at t = %.3f s (phi = %.4f rad)", s->clearance, s->t, s->angle);
   r.passed = collision_only ? s->clearance >= 0.0 : s->clearance >= limit;
   return r;
 }
@@ -55,8 +56,7 @@ ExpectationResult Latched(const RunTrace& trace, const Expectation& x) {
   }
   r.passed = first_wrong < 0.0 && !trace.samples.empty();
   r.measured = r.passed ? std::string(want ? "latched throughout" : "never latched")
-                        : Format("%s at t = %.3f s", want ? "not latched" : "latched",
-                                 first_wrong);
+                        : Format("%s at t = %.3f s", want ? "not latched" : "latched", first_wrong);
   return r;
 }
 
@@ -78,8 +78,8 @@ ExpectationResult ModeSequence(const RunTrace& trace, const Expectation& x) {
 
 ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   ExpectationResult r;
-  r.expectation = Format("drive off and braked within %.4f s of the first fault, then SAFE_STATE",
-                         x.value);
+  r.expectation =
+      Format("drive off and braked within %.4f s of the first fault, then SAFE_STATE", x.value);
   if (trace.fault_times.empty()) {
     r.measured = "no fault was injected";
     return r;
@@ -97,11 +97,69 @@ ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   }
   const double delay = off - fault;
   r.passed = off >= 0.0 && delay <= x.value + 1e-9 && stayed_off && safe_mode >= 0.0;
-  r.measured = off < 0.0 ? std::string("drive never went off")
-                         : Format("drive off %.4f s after the fault%s; SAFE_STATE %s", delay,
-                                  stayed_off ? "" : " (but re-energised later)",
-                                  safe_mode < 0 ? "never entered"
-                                                : Format("after %.4f s", safe_mode - fault).c_str());
+  r.measured = off < 0.0
+                   ? std::string("drive never went off")
+                   : Format("drive off %.4f s after the fault%s; SAFE_STATE %s", delay,
+                            stayed_off ? "" : " (but re-energised later)",
+                            safe_mode < 0 ? "never entered"
+                                          : Format("after %.4f s", safe_mode - fault).c_str());
+  return r;
+}
+
+// The limit of an automatic opening: the smaller of the last target of AUTO_OPEN and the
+// smallest phi_obs published while opening.
+ExpectationResult OpeningLimit(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  constexpr double kShort = 0.01745;  // [rad] 1 deg
+  r.expectation = Format(
+      "automatic opening stops at min(target, phi_obs), overshoot <= %.4f rad, "
+      "at most 1 deg short",
+      x.value);
+  const int auto_open = ModeFromName("AUTO_OPEN");
+  double limit = kInf;
+  double target = kInf;
+  for (const TraceSample& s : trace.samples) {
+    if (s.mode != auto_open) continue;
+    if (std::isfinite(s.target)) target = s.target;
+    if (s.phi_obs > 0) limit = std::min(limit, s.phi_obs);
+  }
+  if (!std::isfinite(target) && !std::isfinite(limit)) {
+    r.measured = "the door never was in AUTO_OPEN";
+    return r;
+  }
+  limit = std::min(limit, target);
+  const TraceSample* peak = Extreme(trace, [](const TraceSample& v) { return v.angle; });
+  const double final_angle = trace.samples.back().angle;
+  const double overshoot = peak->angle - limit;
+  r.passed = overshoot <= x.value && final_angle >= limit - kShort;
+  r.measured = Format(
+      "limit %.4f rad (target %.4f), peak %.4f rad (overshoot %.4f rad = %.2f deg), "
+      "final %.4f rad",
+      limit, target, peak->angle, overshoot, overshoot * 57.29578, final_angle);
+  return r;
+}
+
+ExpectationResult AngleDrift(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  r.expectation = Format("angle stays within %.4f rad of its value at t = %.2f s", x.value, x.by);
+  const TraceSample* start = nullptr;
+  double worst = 0.0;
+  double at = 0.0;
+  for (const TraceSample& s : trace.samples) {
+    if (s.t < x.by) continue;
+    if (start == nullptr) start = &s;
+    if (std::abs(s.angle - start->angle) > worst) {
+      worst = std::abs(s.angle - start->angle);
+      at = s.t;
+    }
+  }
+  if (start == nullptr) {
+    r.measured = "the run ended before";
+    return r;
+  }
+  r.passed = worst <= x.value;
+  r.measured =
+      Format("held at %.4f rad, largest drift %.5f rad at t = %.3f s", start->angle, worst, at);
   return r;
 }
 
@@ -147,8 +205,8 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
         const TraceSample* s =
             Extreme(trace, [](const TraceSample& v) { return v.clamping_force; });
         const double f = s ? s->clamping_force : 0.0;
-        r.measured = f > 0 ? Format("max %.1f N at t = %.3f s", f, s->t)
-                           : std::string("never clamped");
+        r.measured =
+            f > 0 ? Format("max %.1f N at t = %.3f s", f, s->t) : std::string("never clamped");
         r.passed = f <= x.value;
         break;
       }
@@ -186,6 +244,22 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
       }
       case ExpectationKind::kSafeStateWithin:
         r = SafeStateWithin(trace, x);
+        break;
+      case ExpectationKind::kOpeningLimit:
+        r = OpeningLimit(trace, x);
+        break;
+      case ExpectationKind::kReachesSpeed: {
+        r.expectation = Format("|speed| reaches %.3f rad/s", x.value);
+        const TraceSample* s =
+            Extreme(trace, [](const TraceSample& v) { return std::abs(v.velocity); });
+        const double v = s ? std::abs(s->velocity) : 0.0;
+        r.measured = Format("peak %.4f rad/s at t = %.3f s (phi = %.4f rad)", v, s ? s->t : 0.0,
+                            s ? s->angle : 0.0);
+        r.passed = v >= x.value;
+        break;
+      }
+      case ExpectationKind::kAngleDrift:
+        r = AngleDrift(trace, x);
         break;
     }
     results.push_back(std::move(r));

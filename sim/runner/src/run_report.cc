@@ -53,8 +53,12 @@ bool Plot(const std::string& path, const std::string& title, const std::string& 
   const double t1 = std::max(s.back().t, t0 + 1e-3);
   const int w = kWidth - kLeft - kRight;
   const int h = kHeight - kTop - kBottom;
-  auto px = [&](double t) { return kLeft + static_cast<int>(std::lround((t - t0) / (t1 - t0) * w)); };
-  auto py = [&](double v) { return kTop + static_cast<int>(std::lround((hi - v) / (hi - lo) * h)); };
+  auto px = [&](double t) {
+    return kLeft + static_cast<int>(std::lround((t - t0) / (t1 - t0) * w));
+  };
+  auto py = [&](double v) {
+    return kTop + static_cast<int>(std::lround((hi - v) / (hi - lo) * h));
+  };
 
   const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
   for (int i = 0; i <= 5; ++i) {
@@ -63,14 +67,14 @@ bool Plot(const std::string& path, const std::string& title, const std::string& 
     cv::putText(image, Number(v), {5, py(v) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1);
     const double t = t0 + (t1 - t0) * i / 5.0;
     cv::line(image, {px(t), kTop}, {px(t), kTop + h}, grey, 1);
-    cv::putText(image, Number(t), {px(t) - 10, kTop + h + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                black, 1);
+    cv::putText(image, Number(t), {px(t) - 10, kTop + h + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, black,
+                1);
   }
   cv::rectangle(image, {kLeft, kTop}, {kLeft + w, kTop + h}, black, 1);
   cv::putText(image, title + " [" + unit + "]", {kLeft, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black,
               1);
-  cv::putText(image, "t [s]", {kLeft + w / 2, kHeight - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              black, 1);
+  cv::putText(image, "t [s]", {kLeft + w / 2, kHeight - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black,
+              1);
   // At most ~2 points per pixel column keep the plot cheap for long runs.
   const std::size_t stride = std::max<std::size_t>(1, s.size() / (2 * w));
   int legend_x = kLeft + 10;
@@ -99,7 +103,9 @@ bool PlotModes(const std::string& path, const RunTrace& trace) {
   const double t0 = s.empty() ? 0.0 : s.front().t;
   const double t1 = s.empty() ? 1.0 : std::max(s.back().t, t0 + 1e-3);
   const int w = kWidth - kLeft - kRight;
-  auto px = [&](double t) { return kLeft + static_cast<int>(std::lround((t - t0) / (t1 - t0) * w)); };
+  auto px = [&](double t) {
+    return kLeft + static_cast<int>(std::lround((t - t0) / (t1 - t0) * w));
+  };
   auto py = [&](int mode) { return kTop + mode * kRow + kRow / 2; };
   for (int m = 0; m < kModes; ++m) {
     cv::line(image, {kLeft, py(m)}, {kLeft + w, py(m)}, grey, 1);
@@ -107,8 +113,8 @@ bool PlotModes(const std::string& path, const RunTrace& trace) {
   }
   for (int i = 0; i <= 5; ++i) {
     const double t = t0 + (t1 - t0) * i / 5.0;
-    cv::putText(image, Number(t), {px(t) - 10, kTop + kModes * kRow + 18},
-                cv::FONT_HERSHEY_SIMPLEX, 0.4, black, 1);
+    cv::putText(image, Number(t), {px(t) - 10, kTop + kModes * kRow + 18}, cv::FONT_HERSHEY_SIMPLEX,
+                0.4, black, 1);
   }
   cv::putText(image, "door mode", {kLeft, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1);
   int mode = -1;
@@ -189,8 +195,7 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
             {{"drive", [](const TraceSample& s) { return s.drive_torque; }, blue},
              {"user", [](const TraceSample& s) { return s.user_torque; }, green},
              {"gravity", [](const TraceSample& s) { return s.gravity_torque; }, grey},
-             {"observed external", [](const TraceSample& s) { return s.external_torque; },
-              orange},
+             {"observed external", [](const TraceSample& s) { return s.external_torque; }, orange},
              {"clamped body", [](const TraceSample& s) { return s.obstacle_torque; }, red}})},
       {"user_force.png",
        Plot(dir + "/user_force.png", "user's hand force", "N", trace,

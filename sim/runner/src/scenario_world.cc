@@ -264,8 +264,8 @@ void ScenarioWorld::Cycle() {
     }
     rigid_clearance_ = clearance_->At(door.angle, false, /*skip_compliant=*/true).distance;
   }
-  simulator_->SetUserContact({.torque = user_torque_ + obstacle_torque_,
-                              .contact_force = hand_force_});
+  simulator_->SetUserContact(
+      {.torque = user_torque_ + obstacle_torque_, .contact_force = hand_force_});
 
   ExchangeFrames(now);
   const std::int64_t period_ms = std::max<std::int64_t>(1, std::llround(dt * 1e3));
@@ -300,6 +300,9 @@ void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
     s.estimate_angle = s.estimate_velocity = s.external_torque = NAN;
   }
   s.mode = mode_;
+  if (const msg::DoorMode* m = door_mode_.latest(); m != nullptr && !m->target_position().empty()) {
+    s.target = m->target_position()[0];
+  }
   s.phi_obs = phi_obs_;
   s.clearance = rigid_clearance_;
   trace_.samples.push_back(s);

@@ -563,11 +563,22 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
       if (s.faults.empty()) {
         p.Fail(Line(e["kind"]), path + ".kind", kind, "needs an injected fault (faults:)");
       }
+    } else if (kind == "opening_limit") {
+      x.kind = ExpectationKind::kOpeningLimit;
+      x.value = p.Number(e, path, "value", 0.0, true, 0.0, 0.5);
+      if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
+    } else if (kind == "reaches_speed") {
+      x.kind = ExpectationKind::kReachesSpeed;
+      x.value = p.Number(e, path, "value", 0.0, true, 0.0, 100.0);
+    } else if (kind == "angle_drift") {
+      x.kind = ExpectationKind::kAngleDrift;
+      x.value = p.Number(e, path, "value", 0.0, true, 0.0, 3.0);
+      if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
     } else if (!kind.empty()) {
       p.Fail(Line(e["kind"]), path + ".kind", kind,
              "expected no_collision, min_clearance, final_angle, final_joints, latched, "
-             "max_clamping_force, max_speed, max_angle, mode_sequence, latch_speed or "
-             "safe_state_within");
+             "max_clamping_force, max_speed, max_angle, mode_sequence, latch_speed, "
+             "safe_state_within, opening_limit, reaches_speed or angle_drift");
     }
     s.expectations.push_back(x);
   }

@@ -15,9 +15,9 @@
 namespace activedoor::sim {
 
 struct Clearance {
-  double distance = 0.0;         // [m] smallest door-obstacle distance, < 0: penetration
-  int obstacle = -1;             // index into the obstacle list, -1: no obstacle
-  double lever = 0.0;            // [m] distance of the closest door point from the hinge axis
+  double distance = 0.0;  // [m] smallest door-obstacle distance, < 0: penetration
+  int obstacle = -1;      // index into the obstacle list, -1: no obstacle
+  double lever = 0.0;     // [m] distance of the closest door point from the hinge axis
   Eigen::Vector3d door_point = Eigen::Vector3d::Zero();  // [m] car frame
 };
 

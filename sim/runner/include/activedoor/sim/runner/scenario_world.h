@@ -69,33 +69,59 @@ class ScenarioWorld final : public runtime::Component {
   msg::UserCommand Command(msg::UserRequest request, bool active) const;
 
   hal::CanBusParameters can_bus_{*this};
-  runtime::Parameter<std::string> scenario_path_{*this, {.name = "scenario",
-      .default_value = std::string(""), .description = "scenario YAML file (required)"}};
-  runtime::Parameter<std::string> params_dir_{*this, {.name = "params_dir",
-      .default_value = std::string(""),
-      .description = "directory of the scenario's parameter files; empty: the source tree's "
-                     "sim/params"}};
-  runtime::Parameter<std::string> run_dir_{*this, {.name = "run_dir",
-      .default_value = std::string(""),
-      .description = "run folder written at the end (trace, summary, plots); empty: none"}};
-  runtime::Parameter<double> max_opening_{*this, {.name = "max_opening", .unit = "rad",
-      .default_value = 1.2, .min = 0.1, .max = 1.5,
-      .description = "largest opening of the door, phi_obs without obstacles"}};
-  runtime::Parameter<double> collision_margin_{*this, {.name = "collision_margin", .unit = "m",
-      .default_value = 0.03, .min = 0.0, .max = 0.5,
-      .description = "clearance kept from rigid obstacles when computing phi_obs"}};
-  runtime::Parameter<double> clamping_gap_{*this, {.name = "clamping_warning_gap", .unit = "m",
-      .default_value = 0.08, .min = 0.0, .max = 0.5,
-      .description = "a body part closer than this to the closing door raises a warning"}};
-  runtime::Parameter<double> touch_force_{*this, {.name = "touch_force", .unit = "N",
-      .default_value = 5.0, .min = 0.0, .max = 90.0,
-      .description = "contact force of a scripted touch (no torque)"}};
+  runtime::Parameter<std::string> scenario_path_{*this,
+                                                 {.name = "scenario",
+                                                  .default_value = std::string(""),
+                                                  .description = "scenario YAML file (required)"}};
+  runtime::Parameter<std::string> params_dir_{
+      *this,
+      {.name = "params_dir",
+       .default_value = std::string(""),
+       .description = "directory of the scenario's parameter files; empty: the source tree's "
+                      "sim/params"}};
+  runtime::Parameter<std::string> run_dir_{
+      *this,
+      {.name = "run_dir",
+       .default_value = std::string(""),
+       .description = "run folder written at the end (trace, summary, plots); empty: none"}};
+  runtime::Parameter<double> max_opening_{
+      *this,
+      {.name = "max_opening",
+       .unit = "rad",
+       .default_value = 1.2,
+       .min = 0.1,
+       .max = 1.5,
+       .description = "largest opening of the door, phi_obs without obstacles"}};
+  runtime::Parameter<double> collision_margin_{
+      *this,
+      {.name = "collision_margin",
+       .unit = "m",
+       .default_value = 0.03,
+       .min = 0.0,
+       .max = 0.5,
+       .description = "clearance kept from rigid obstacles when computing phi_obs"}};
+  runtime::Parameter<double> clamping_gap_{
+      *this,
+      {.name = "clamping_warning_gap",
+       .unit = "m",
+       .default_value = 0.08,
+       .min = 0.0,
+       .max = 0.5,
+       .description = "a body part closer than this to the closing door raises a warning"}};
+  runtime::Parameter<double> touch_force_{
+      *this,
+      {.name = "touch_force",
+       .unit = "N",
+       .default_value = 5.0,
+       .min = 0.0,
+       .max = 90.0,
+       .description = "contact force of a scripted touch (no torque)"}};
 
   runtime::Output<msg::UserCommand> user_command_{*this, "user_command", "command"};
   runtime::Output<msg::CollisionState> collision_{*this, "collision_state", "control"};
   runtime::Output<msg::ClampingWarning> clamping_{*this, "clamping_warning", "control"};
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state",
-                                          [this](const msg::DoorMode& m) { OnMode(m); }};
+                                           [this](const msg::DoorMode& m) { OnMode(m); }};
   runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control"};
   runtime::Timer cycle_{*this, "cycle", std::chrono::milliseconds(1), [this] { Cycle(); }};
 

@@ -76,7 +76,12 @@ enum class ExpectationKind {
   kMaxAngle,          // swing door angle stays <= value [rad]
   kModeSequence,      // the door modes `modes` are entered in this order (others may lie between)
   kLatchSpeed,        // the door latches, closing at a speed in [min, max] [rad/s]
-  kSafeStateWithin,   // SAFE_STATE is entered at most value [s] after the first injected fault
+  kSafeStateWithin,   // drive off and braked at most value [s] after the first injected fault,
+                      // and the door mode SAFE_STATE entered
+  kOpeningLimit,      // automatic opening stops at min(target, phi_obs): never beyond it by more
+                      // than value [rad], and ends no more than 1 deg short of it
+  kReachesSpeed,      // |phi_dot| reaches value [rad/s] at some time (the scene did what it says)
+  kAngleDrift,        // from `by` on the angle stays within value [rad] of its angle at `by`
 };
 
 struct Expectation {

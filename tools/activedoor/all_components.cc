@@ -1,0 +1,19 @@
+#include "all_components.h"
+
+#include "activedoor/demo/register.h"
+#include "activedoor/hal/register.h"
+#include "activedoor/sim/ecus/register.h"
+#include "activedoor/sim/runner/register.h"
+#include "activedoor/state_machine/register.h"
+
+namespace activedoor::tools {
+
+void RegisterAllComponents(runtime::ComponentRegistry& registry) {
+  demo::RegisterComponents(registry);
+  hal::RegisterComponents(registry);
+  sim::ecus::RegisterComponents(registry);
+  sim::RegisterScenarioComponents(registry);
+  state_machine::RegisterComponents(registry);
+}
+
+}  // namespace activedoor::tools

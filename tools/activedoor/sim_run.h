@@ -1,0 +1,44 @@
+// One scenario run in lock-step: the deployment's components (the scenario's world, the hal on
+// an in-process CAN bus, the door stack) on a simulated clock in this process. Used by
+// `activedoor sim` and by the scenario tests.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "activedoor/runtime/registry.h"
+#include "activedoor/runtime/result.h"
+#include "activedoor/sim/runner/expectations.h"
+#include "activedoor/sim/runner/run_trace.h"
+
+namespace activedoor::tools {
+
+inline constexpr const char* kSimLockstepDeployment =
+    ACTIVEDOOR_SOURCE_DIR "/deployment/sim_1dof_lockstep.yaml";
+
+struct LockstepRunOptions {
+  std::string scenario;  // YAML file
+  std::string deployment = kSimLockstepDeployment;
+  std::string run_dir;        // empty: no run folder
+  bool record_topics = true;  // topics.txt in the run folder
+  // Parameter overrides "component.parameter" -> value, e.g. "impedance_control.scheme".
+  std::vector<std::pair<std::string, std::string>> parameters;
+  // Called once per simulated second with the newest trace sample.
+  std::function<void(const sim::TraceSample&)> progress;
+};
+
+struct LockstepRun {
+  std::string scenario_name;
+  std::vector<sim::ExpectationResult> results;
+  sim::RunTrace trace;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  bool passed() const;
+};
+
+// Errors: a bad deployment, scenario or parameter (the message names file:line and why).
+runtime::Expected<LockstepRun> RunScenarioLockstep(const LockstepRunOptions& options,
+                                                   const runtime::ComponentRegistry& registry);
+
+}  // namespace activedoor::tools

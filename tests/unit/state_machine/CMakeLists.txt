@@ -1,6 +1,7 @@
 # Unit tests of state_machine: the transition table row by row, signal derivation, the mode
 # logic's sequences on a simple door, and door.state_machine in lock-step.
 add_executable(state_machine_unit_tests
+  door_mode_logic_test.cc
   transition_table_test.cc
 )
 target_include_directories(state_machine_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

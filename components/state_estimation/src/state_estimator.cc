@@ -1,6 +1,7 @@
 #include "activedoor/state_estimation/state_estimator.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -107,11 +108,12 @@ void StateEstimator::WatchPotentiometer(bool valid, std::int64_t stamp_ns) {
   const double lost_for = static_cast<double>(stamp_ns - *potentiometer_lost_since_ns_) * 1e-9;
   if (!potentiometer_fault_ && lost_for >= potentiometer_timeout_ - 1e-12) {
     potentiometer_fault_ = true;
-    ReportFault(kFaultPotentiometerLost,
-                "hinge potentiometer invalid for " + std::to_string(lost_for * 1e3) +
-                    " ms (potentiometer_timeout " +
-                    std::to_string(potentiometer_timeout_.value() * 1e3) +
-                    " ms); estimate marked invalid");
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "hinge potentiometer invalid for %.1f ms (potentiometer_timeout %.1f ms); "
+                  "estimate marked invalid",
+                  lost_for * 1e3, potentiometer_timeout_.value() * 1e3);
+    ReportFault(kFaultPotentiometerLost, why);
   }
 }
 

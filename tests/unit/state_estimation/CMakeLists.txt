@@ -3,6 +3,7 @@
 add_executable(state_estimation_unit_tests
   door_ekf_test.cc
   external_torque_observer_test.cc
+  state_estimator_test.cc
   simulated_swing.cc
 )
 target_include_directories(state_estimation_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

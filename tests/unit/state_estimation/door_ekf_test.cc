@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "activedoor/sim/sensors/door_accelerometer.h"
 #include "simulated_swing.h"
 
 namespace activedoor::state_estimation {
@@ -189,6 +190,20 @@ TEST(DoorEkf, ModellingTheAccelerometersBandwidthRemovesItsLag) {
   std::printf("velocity rms: sensor bandwidth modelled %.5f, ignored %.5f rad/s\n",
               matched.velocity_rms, mismatched.velocity_rms);
   EXPECT_LT(2.0 * matched.velocity_rms, mismatched.velocity_rms);
+}
+
+TEST(DoorEkf, DefaultsMatchTheSimulatedSensorsAndTheNominalModel) {
+  const DoorEkfParams defaults;
+  const DoorEkfParams sim = MatchingEkfParams();
+  EXPECT_DOUBLE_EQ(defaults.potentiometer_variance, sim.potentiometer_variance);
+  EXPECT_DOUBLE_EQ(defaults.potentiometer_resolution, sim.potentiometer_resolution);
+  EXPECT_DOUBLE_EQ(defaults.encoder_resolution, sim.encoder_resolution);
+  EXPECT_DOUBLE_EQ(defaults.accelerometer_variance, sim.accelerometer_variance);
+  EXPECT_DOUBLE_EQ(defaults.accelerometer_resolution, sim.accelerometer_resolution);
+  EXPECT_DOUBLE_EQ(defaults.accelerometer_bandwidth, sim.accelerometer_bandwidth);
+  // The lever in the nominal model's y = r phi_ddot - g.t(phi) is the simulated sensor's.
+  EXPECT_DOUBLE_EQ(door_model::SwingDoorModelParams{}.accelerometer_lever,
+                   sim::DoorAccelerometerParams{}.lever);
 }
 
 TEST(DoorEkf, CheckParamsNamesTheBadParameter) {

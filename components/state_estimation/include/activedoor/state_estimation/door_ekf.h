@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -42,8 +43,9 @@ struct DoorEkfParams {
   // between a smooth hand-guided swing (best near 1e2) and a slam into the end stop (best 1e3).
   double jerk_spectral_density = 1.0e3;
   double potentiometer_variance = 3.06e-8;     // [rad^2] 5.2.3.3
-  double potentiometer_resolution = 1.0472e-3; // [rad] 0.06 deg converter step, 5.2.2.1
-  double encoder_resolution = 1.309e-4;        // [rad] hinge angle per count: 2 pi/(480 * 100)
+  double potentiometer_resolution = 0.06 * std::numbers::pi / 180.0;  // [rad] converter, 5.2.2.1
+  // [rad] hinge angle per count: 480 counts per motor turn (5.2.2.1) behind the drive's 100:1
+  double encoder_resolution = 2.0 * std::numbers::pi / (480.0 * 100.0);
   double accelerometer_variance = 5.63e-5;     // [m^2/s^4] 5.2.3.3
   double accelerometer_resolution = 0.00981;   // [m/s^2] 0.001 g, 5.2.2.1
   double accelerometer_bandwidth = 20.0;       // [Hz] sensor's first-order low-pass; 0 = none

@@ -1,0 +1,195 @@
+// door.state_estimation in lock-step: a source publishes 1 kHz sensor frames of a door turning
+// at a constant 0.5 rad/s (as the hal would: potentiometer, encoder count, accelerometer,
+// inclination) and an actuator status; a probe records the door estimates.
+#include "activedoor/state_estimation/state_estimator.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+
+#include "activedoor/state_estimation/register.h"
+#include "test_components.h"
+
+namespace activedoor::state_estimation {
+namespace {
+
+using namespace std::chrono_literals;
+using activedoor::testing::LockstepWorld;
+
+constexpr double kStartAngle = 0.4;  // [rad]
+constexpr double kSpeed = 0.5;       // [rad/s]
+
+std::uint32_t Bit(msg::SensorSignal s) { return 1u << static_cast<unsigned>(s); }
+
+class FrameSource final : public runtime::Component {
+ public:
+  explicit FrameSource(runtime::ComponentContext c) : Component(std::move(c)) {}
+  bool publishing = true;
+  bool potentiometer_valid = true;
+  double applied_torque = 0.0;  // [N m] reported in actuator_status
+  door_model::Inclination inclination{.pitch = 0.0, .roll = 5.0 * std::numbers::pi / 180.0};
+  int frames = 0;
+  std::uint64_t last_stamp_ns = 0;
+
+  double TrueAngle() const { return kStartAngle + kSpeed * 1e-3 * frames; }
+
+ private:
+  void Tick() {
+    if (!publishing) return;
+    ++frames;
+    const door_model::SwingDoorModel model;
+    const double phi = TrueAngle();
+    msg::SensorFrame f;
+    f.joint_angle({phi});
+    const double step = 2.0 * std::numbers::pi / (480.0 * 100.0);
+    f.encoder_count({static_cast<std::int32_t>(std::floor(phi / step))});
+    f.acceleration({model.AccelerometerReading(phi, 0.0, inclination)});
+    f.inclination({inclination.pitch, inclination.roll});
+    std::uint32_t mask = Bit(msg::SENSOR_ENCODER) | Bit(msg::SENSOR_ACCELEROMETER) |
+                         Bit(msg::SENSOR_INCLINATION);
+    if (potentiometer_valid) mask |= Bit(msg::SENSOR_POTENTIOMETER);
+    f.valid_mask(mask);
+    (void)frames_.Publish(f);
+    last_stamp_ns = f.header().stamp_ns();
+    msg::ActuatorStatus status;
+    status.applied_torque({applied_torque});
+    (void)status_.Publish(status);
+  }
+  runtime::Output<msg::SensorFrame> frames_{*this, "sensor_frame", "control"};
+  runtime::Output<msg::ActuatorStatus> status_{*this, "actuator_status", "control"};
+  runtime::Timer tick_{*this, "tick", 1ms, [this] { Tick(); }};
+};
+
+class EstimateProbe final : public runtime::Component {
+ public:
+  explicit EstimateProbe(runtime::ComponentContext c) : Component(std::move(c)) {}
+  std::vector<msg::DoorEstimate> received;
+
+ private:
+  runtime::Input<msg::DoorEstimate> in_{*this, "door_estimate", "control",
+                                        [this](const msg::DoorEstimate& e) { received.push_back(e); }};
+};
+
+bool HasFault(const StateEstimator& e, std::uint32_t code) {
+  for (const auto& f : e.faults()) {
+    if (f.code == code) return true;
+  }
+  return false;
+}
+
+struct World {
+  LockstepWorld w;
+  FrameSource& source;
+  StateEstimator& estimator;
+  EstimateProbe& probe;
+  explicit World(const runtime::ParameterMap& params = {})
+      : source(w.Add<FrameSource>("source")),
+        estimator(w.Add<StateEstimator>("estimator", params)),
+        probe(w.Add<EstimateProbe>("probe")) {}
+};
+
+TEST(StateEstimator, IsRegisteredAndDeclaresItsTopics) {
+  runtime::ComponentRegistry registry;
+  RegisterComponents(registry);
+  ASSERT_NE(registry.Find("door.state_estimation"), nullptr);
+  World world;
+  std::vector<std::string> topics;
+  for (const auto* port : world.estimator.ports()) {
+    topics.push_back(port->declared_topic() + (port->is_input() ? " in" : " out"));
+  }
+  EXPECT_EQ(topics, (std::vector<std::string>{"sensor_frame in", "actuator_status in",
+                                              "door_estimate out"}));
+}
+
+TEST(StateEstimator, PublishesOneEstimatePerFrameValidOnceConverged) {
+  World world;
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(300ms);
+  const auto& got = world.probe.received;
+  ASSERT_EQ(static_cast<int>(got.size()), world.source.frames);
+  EXPECT_FALSE(got.front().valid()) << "just initialised: velocity still unknown";
+  const msg::DoorEstimate& last = got.back();
+  EXPECT_TRUE(last.valid());
+  EXPECT_EQ(last.header().door(), "front_left");
+  EXPECT_EQ(last.header().stamp_ns(), world.source.last_stamp_ns);
+  ASSERT_EQ(last.position().size(), 1u);
+  const double step = 2.0 * std::numbers::pi / 48000.0;
+  EXPECT_NEAR(last.position()[0], world.source.TrueAngle(), step);
+  EXPECT_NEAR(last.velocity()[0], kSpeed, 0.005);
+  EXPECT_NEAR(last.acceleration()[0], 0.0, 0.05);
+  ASSERT_EQ(last.covariance().size(), 9u);
+  Eigen::Matrix3d P;
+  for (int i = 0; i < 9; ++i) P(i / 3, i % 3) = last.covariance()[static_cast<std::size_t>(i)];
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues().minCoeff(), 0.0);
+  EXPECT_NEAR(last.inclination()[1], 5.0 * std::numbers::pi / 180.0, 1e-9);
+  // At constant speed nothing but gravity and friction act: tau_ext = -tau_G + tau_F.
+  const door_model::SwingDoorModel model;
+  const double expected = -model.GravityTorque(world.source.TrueAngle(),
+                                               {.pitch = 0.0, .roll = 5.0 * std::numbers::pi / 180.0}) +
+                          4.0;
+  EXPECT_NEAR(last.external_torque()[0], expected, 0.5);
+  EXPECT_TRUE(world.estimator.faults().empty());
+}
+
+TEST(StateEstimator, AppliedActuatorTorqueIsNotSeenAsExternal) {
+  World quiet;
+  World driven;
+  driven.source.applied_torque = 25.0;
+  ASSERT_TRUE(quiet.w.executor.ActivateAll());
+  ASSERT_TRUE(driven.w.executor.ActivateAll());
+  quiet.w.loop.RunFor(200ms);
+  driven.w.loop.RunFor(200ms);
+  // Same motion with 25 N m from the drive: the observer attributes 25 N m less to the user.
+  EXPECT_NEAR(quiet.probe.received.back().external_torque()[0] -
+                  driven.probe.received.back().external_torque()[0],
+              25.0, 0.1);
+}
+
+TEST(StateEstimator, FramesThatStopGiveAFaultAndAnInvalidEstimateThenRecover) {
+  World world;
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(100ms);
+  ASSERT_TRUE(world.probe.received.back().valid());
+  world.source.publishing = false;
+  const std::size_t before = world.probe.received.size();
+  world.w.loop.RunFor(30ms);  // the control QoS deadline is 20 ms
+  EXPECT_TRUE(HasFault(world.estimator, StateEstimator::kFaultSensorSilent));
+  ASSERT_GT(world.probe.received.size(), before);
+  EXPECT_FALSE(world.probe.received.back().valid());
+  EXPECT_FALSE(world.estimator.filter()->initialised()) << "reset after the silence";
+
+  world.source.publishing = true;
+  world.w.loop.RunFor(100ms);
+  EXPECT_FALSE(HasFault(world.estimator, StateEstimator::kFaultSensorSilent));
+  EXPECT_TRUE(world.probe.received.back().valid());
+}
+
+TEST(StateEstimator, PotentiometerInvalidForLongerThanItsTimeoutIsAFault) {
+  World world(runtime::ParameterMap{{"potentiometer_timeout", "0.01"}});
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(100ms);
+  world.source.potentiometer_valid = false;
+  world.w.loop.RunFor(5ms);
+  EXPECT_FALSE(HasFault(world.estimator, StateEstimator::kFaultPotentiometerLost));
+  EXPECT_TRUE(world.probe.received.back().valid()) << "a few frames are bridged";
+  world.w.loop.RunFor(10ms);
+  EXPECT_TRUE(HasFault(world.estimator, StateEstimator::kFaultPotentiometerLost));
+  EXPECT_FALSE(world.probe.received.back().valid());
+  world.source.potentiometer_valid = true;
+  world.w.loop.RunFor(5ms);
+  EXPECT_FALSE(HasFault(world.estimator, StateEstimator::kFaultPotentiometerLost));
+  EXPECT_TRUE(world.probe.received.back().valid());
+}
+
+TEST(StateEstimator, OutOfRangeParameterIsAConfigureErrorNamingIt) {
+  LockstepWorld w;
+  auto c = std::make_unique<StateEstimator>(w.executor.MakeContext("estimator", "front_left", {}, 1));
+  const runtime::Status s = w.executor.Add(std::move(c), {{"accelerometer_bandwidth", "-5"}});
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("accelerometer_bandwidth"), std::string::npos) << s.message();
+}
+
+}  // namespace
+}  // namespace activedoor::state_estimation

@@ -10,3 +10,14 @@ add_library(activedoor_motion_control STATIC
 target_include_directories(activedoor_motion_control PUBLIC include)
 target_link_libraries(activedoor_motion_control PUBLIC Eigen3::Eigen activedoor_door_model)
 activedoor_warnings(activedoor_motion_control)
+
+# door.motion_control: binds the library to door_estimate, door_mode, collision_state and
+# actuator_command.
+add_library(activedoor_motion_control_component STATIC
+  src/motion_control.cc
+  src/register.cc
+)
+target_include_directories(activedoor_motion_control_component PUBLIC include)
+target_link_libraries(activedoor_motion_control_component PUBLIC activedoor_motion_control
+                      activedoor_runtime)
+activedoor_warnings(activedoor_motion_control_component)

@@ -2,6 +2,7 @@
 # logic's sequences on a simple door, and door.state_machine in lock-step.
 add_executable(state_machine_unit_tests
   door_mode_logic_test.cc
+  door_state_machine_component_test.cc
   transition_table_test.cc
 )
 target_include_directories(state_machine_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

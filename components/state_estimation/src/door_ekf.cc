@@ -64,6 +64,7 @@ DoorEkf::DoorEkf(const DoorEkfParams& params, const door_model::SwingDoorModel& 
 
 void DoorEkf::Reset() {
   initialised_ = false;
+  encoder_offset_.reset();
   x_.setZero();
   P_.setZero();
 }
@@ -100,7 +101,7 @@ void DoorEkf::Initialise(std::int64_t stamp_ns, double potentiometer, const Door
     x_(kAccelerometer) = model_.AccelerometerReading(potentiometer, 0.0, z.inclination);
     P_(kAccelerometer, kAccelerometer) = r * r * a0 * a0;
   }
-  if (auto e = Usable(z.encoder, false)) Update(kAngle, *e, encoder_variance_);
+  if (auto e = Usable(z.encoder, false)) UpdateEncoder(*e);
   last_stamp_ns_ = stamp_ns;
   initialised_ = true;
 }
@@ -141,6 +142,17 @@ void DoorEkf::Predict(double dt, const door_model::Inclination& inclination) {
   P_ = F4 * P_ * F4.transpose() + T * Q * T.transpose();
 }
 
+void DoorEkf::UpdateEncoder(double encoder) {
+  if (!encoder_offset_) {
+    if (params_.encoder_referenced_to_potentiometer) {
+      encoder_offset_ = x_(kAngle) - encoder;  // this reading only sets the zero
+      return;
+    }
+    encoder_offset_ = 0.0;
+  }
+  Update(kAngle, encoder + *encoder_offset_, encoder_variance_);
+}
+
 void DoorEkf::Update(int index, double measured, double variance) {
   const Vector4 p = P_.col(index);
   const double s = p(index) + variance;
@@ -172,7 +184,7 @@ StepOutcome DoorEkf::Step(std::int64_t stamp_ns, const DoorMeasurement& z) {
         ++counters_.skipped_potentiometer;
       }
       if (auto v = Usable(z.encoder, false)) {
-        Update(kAngle, *v, encoder_variance_);
+        UpdateEncoder(*v);
       } else {
         ++counters_.skipped_encoder;
       }

@@ -36,7 +36,8 @@ runtime::Status StateEstimator::OnConfigure() {
                     .accelerometer_resolution = accelerometer_resolution_,
                     .accelerometer_bandwidth = accelerometer_bandwidth_,
                     .accelerometer_range = accelerometer_range_,
-                    .max_gap = max_gap_};
+                    .max_gap = max_gap_,
+                    .encoder_referenced_to_potentiometer = encoder_referenced_};
   if (std::string why = CheckParams(ekf); !why.empty()) return runtime::Error{name() + ": " + why};
   const ExternalTorqueObserverParams observer{.time_constant = observer_time_constant_,
                                               .moving_speed = observer_moving_speed_,
@@ -132,9 +133,12 @@ void StateEstimator::OnFrame(const msg::SensorFrame& frame) {
                            "sensor frame stamp did not advance; frame ignored");
   }
   if (ekf_->initialised()) {
+    // No status, or a stale one: the hal is gone and the drive has switched its torque off.
     const msg::ActuatorStatus* status = actuator_status_.latest();
-    const double applied =
-        status && !status->applied_torque().empty() ? status->applied_torque()[0] : 0.0;
+    const bool fresh = status && !status->applied_torque().empty() &&
+                       runtime::ToSeconds(Now() - actuator_status_.received_at()) <=
+                           actuator_status_timeout_.value();
+    const double applied = fresh ? status->applied_torque()[0] : 0.0;
     observer_->Update(stamp_ns, ekf_->state(), ekf_->covariance(), z.inclination, applied);
   } else {
     observer_->Reset();

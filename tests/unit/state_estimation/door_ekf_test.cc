@@ -181,6 +181,28 @@ TEST(DoorEkf, ShortGapIsBridgedLongGapReinitialises) {
   EXPECT_NEAR(ekf.velocity(), record[1699].velocity, 0.01) << "re-converged";
 }
 
+TEST(DoorEkf, IncrementalEncoderIsReferencedToThePotentiometer) {
+  const auto record = SimulateSwing({});
+  std::vector<SwingSample> shifted = record;
+  for (auto& s : shifted) *s.measurement.encoder -= 0.3;  // counts from an arbitrary zero
+  DoorEkfParams params = MatchingEkfParams();
+  params.encoder_referenced_to_potentiometer = true;
+  const Errors referenced = RunFilter(shifted, params);
+  const Errors absolute = RunFilter(record, MatchingEkfParams());
+  std::printf("referenced: angle rms %.2e rad, velocity rms %.5f rad/s; absolute: %.2e, %.5f\n",
+              referenced.angle_rms, referenced.velocity_rms, absolute.angle_rms,
+              absolute.velocity_rms);
+  // The zero comes from one potentiometer reading: off by about its noise and step
+  // (sqrt(3.06e-8 + step^2/12) = 3.5e-4 rad) for good, but the velocity is as good as with an
+  // absolute encoder.
+  const double potentiometer_stddev =
+      std::sqrt(params.potentiometer_variance + std::pow(params.potentiometer_resolution, 2) / 12);
+  EXPECT_LT(referenced.angle_rms, 3.0 * potentiometer_stddev);
+  EXPECT_LT(referenced.velocity_rms, 1.2 * absolute.velocity_rms);
+  const Errors unreferenced = RunFilter(shifted, MatchingEkfParams());
+  EXPECT_GT(unreferenced.angle_rms, 0.05) << "without referencing the offset shows";
+}
+
 TEST(DoorEkf, ModellingTheAccelerometersBandwidthRemovesItsLag) {
   const auto record = SimulateSwing({});
   DoorEkfParams unfiltered = MatchingEkfParams();

@@ -28,6 +28,7 @@ class FrameSource final : public runtime::Component {
   explicit FrameSource(runtime::ComponentContext c) : Component(std::move(c)) {}
   bool publishing = true;
   bool potentiometer_valid = true;
+  bool status_publishing = true;
   double applied_torque = 0.0;  // [N m] reported in actuator_status
   door_model::Inclination inclination{.pitch = 0.0, .roll = 5.0 * std::numbers::pi / 180.0};
   int frames = 0;
@@ -53,6 +54,7 @@ class FrameSource final : public runtime::Component {
     f.valid_mask(mask);
     (void)frames_.Publish(f);
     last_stamp_ns = f.header().stamp_ns();
+    if (!status_publishing) return;
     msg::ActuatorStatus status;
     status.applied_torque({applied_torque});
     (void)status_.Publish(status);
@@ -145,6 +147,13 @@ TEST(StateEstimator, AppliedActuatorTorqueIsNotSeenAsExternal) {
   EXPECT_NEAR(quiet.probe.received.back().external_torque()[0] -
                   driven.probe.received.back().external_torque()[0],
               25.0, 0.1);
+  // The hal stops reporting: after actuator_status_timeout (20 ms) the drive has switched off,
+  // so no torque is applied any more.
+  driven.source.status_publishing = false;
+  quiet.w.loop.RunFor(100ms);  // 20 ms until stale, then 8 time constants of the low-pass
+  driven.w.loop.RunFor(100ms);
+  EXPECT_NEAR(quiet.probe.received.back().external_torque()[0],
+              driven.probe.received.back().external_torque()[0], 0.1);
 }
 
 TEST(StateEstimator, FramesThatStopGiveAFaultAndAnInvalidEstimateThenRecover) {

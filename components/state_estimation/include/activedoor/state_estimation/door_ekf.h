@@ -51,6 +51,10 @@ struct DoorEkfParams {
   double accelerometer_bandwidth = 20.0;       // [Hz] sensor's first-order low-pass; 0 = none
   double accelerometer_range = 16.0;           // [m/s^2] |reading| >= this: saturated, skipped
   double max_gap = 0.02;                       // [s] a longer gap between frames resets
+  // false: the encoder angle is absolute (zero = closed door, as the simulated drive counts).
+  // true: an incremental encoder with an unknown zero; its offset is taken from the filter's
+  // angle (i.e. the potentiometer) at the first encoder reading after initialisation.
+  bool encoder_referenced_to_potentiometer = false;
   double initial_velocity_stddev = 1.0;        // [rad/s] at initialisation
   double initial_acceleration_stddev = 5.0;    // [rad/s^2] at initialisation
 };
@@ -116,6 +120,7 @@ class DoorEkf {
 
   void Initialise(std::int64_t stamp_ns, double potentiometer, const DoorMeasurement& z);
   void Predict(double dt, const door_model::Inclination& inclination);
+  void UpdateEncoder(double encoder);
   // Scalar update z = x(index) + n, var(n) = variance (Joseph form keeps P symmetric PSD).
   void Update(int index, double measured, double variance);
   // The reading if it is present and usable; counts the ones that are not.
@@ -127,6 +132,7 @@ class DoorEkf {
   double encoder_variance_;
   double accelerometer_variance_;
   bool initialised_ = false;
+  std::optional<double> encoder_offset_;  // [rad] added to encoder readings
   std::int64_t last_stamp_ns_ = 0;
   Vector4 x_ = Vector4::Zero();
   Matrix4 P_ = Matrix4::Zero();

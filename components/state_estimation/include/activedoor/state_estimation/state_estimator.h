@@ -62,6 +62,10 @@ class StateEstimator final : public runtime::Component {
   runtime::Parameter<double> gear_ratio_{*this, {.name = "gear_ratio", .unit = "1",
       .default_value = 100.0, .min = 1e-3, .max = 1e5,
       .description = "motor revolutions per hinge revolution (the drive's gear)"}};
+  runtime::Parameter<bool> encoder_referenced_{*this, {
+      .name = "encoder_referenced_to_potentiometer", .default_value = false,
+      .description = "false: the encoder count is absolute (0 = closed door); true: its zero "
+                     "is taken from the potentiometer at start"}};
   runtime::Parameter<double> accelerometer_variance_{*this, {.name = "accelerometer_variance",
       .unit = "m^2/s^4", .default_value = DoorEkfParams{}.accelerometer_variance, .min = 0.0,
       .max = 100.0, .description = "noise variance of the handle accelerometer"}};
@@ -91,6 +95,10 @@ class StateEstimator final : public runtime::Component {
       .name = "inclination_time_constant", .unit = "s", .default_value = 0.5, .min = 0.0,
       .max = 60.0, .description = "low-pass on the inclination reading (the car stands still)"}};
   // External torque observer.
+  runtime::Parameter<double> actuator_status_timeout_{*this, {.name = "actuator_status_timeout",
+      .unit = "s", .default_value = 0.02, .min = 0.001, .max = 1.0,
+      .description = "an older actuator_status counts as zero applied torque (the drive "
+                     "switches off 5 ms after its last command)"}};
   runtime::Parameter<double> observer_time_constant_{*this, {.name = "observer_time_constant",
       .unit = "s", .default_value = ExternalTorqueObserverParams{}.time_constant, .min = 0.0,
       .max = 1.0, .description = "low-pass on the external torque estimate"}};

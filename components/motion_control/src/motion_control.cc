@@ -246,8 +246,7 @@ void MotionControl::Track(const DoorFeedback& door, double now, bool monitored) 
                monitor_.excursion_duration() * 1e3) +
         Format(" (limit %.3f rad for %.0f ms): actuator disabled", tracking_threshold_,
                tracking_time_ms_);
-    ReportFault(kFaultTrackingError, message);
-    logger().Error(message);
+    ReportFault(kFaultTrackingError, message);  // the runtime logs it
     SetMode(msg::ACTUATOR_MODE_DISABLED);
     return;
   }

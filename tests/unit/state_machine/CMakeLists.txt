@@ -3,6 +3,7 @@
 add_executable(state_machine_unit_tests
   door_mode_logic_test.cc
   door_state_machine_component_test.cc
+  signal_deriver_test.cc
   transition_table_test.cc
 )
 target_include_directories(state_machine_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

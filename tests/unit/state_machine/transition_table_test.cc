@@ -149,6 +149,15 @@ TEST(TransitionTable, SignalsWithoutARowLeaveTheModeUnchanged) {
   }
 }
 
+TEST(TransitionTable, TheReversalAfterClampingBeatsAHandStillOnTheDoor) {
+  GuardContext context;
+  context.touch = true;  // the trapped hand may well touch the door
+  context.reverse_armed = true;
+  DoorStateMachine machine(Mode::kRegularStop);
+  machine.Fire(Signal::kFinish, context);
+  EXPECT_EQ(machine.mode(), Mode::kAutoOpen);
+}
+
 TEST(TransitionTable, ClosingRequestsDoNothingOnALatchedDoor) {
   GuardContext latched;
   latched.latched = true;

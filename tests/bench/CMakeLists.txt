@@ -23,3 +23,20 @@ target_link_libraries(state_estimation_bench PRIVATE activedoor_state_estimation
 activedoor_warnings(state_estimation_bench)
 add_test(NAME state_estimation_bench COMMAND state_estimation_bench)
 set_tests_properties(state_estimation_bench PROPERTIES LABELS bench TIMEOUT 120)
+
+# motion_control: planner sample + control law per cycle, and with a replan.
+add_executable(motion_control_bench motion_control_bench.cc)
+target_link_libraries(motion_control_bench PRIVATE activedoor_motion_control)
+activedoor_warnings(motion_control_bench)
+add_test(NAME motion_control_bench COMMAND motion_control_bench)
+set_tests_properties(motion_control_bench PROPERTIES LABELS bench TIMEOUT 120)
+
+# state_machine: one cycle of the mode logic, the table lookup, and the component's share of a
+# lock-step 1 ms tick.
+add_executable(state_machine_bench state_machine_bench.cc)
+target_include_directories(state_machine_bench PRIVATE
+                           ${PROJECT_SOURCE_DIR}/tests/unit/state_machine)
+target_link_libraries(state_machine_bench PRIVATE activedoor_state_machine_component)
+activedoor_warnings(state_machine_bench)
+add_test(NAME state_machine_bench COMMAND state_machine_bench)
+set_tests_properties(state_machine_bench PROPERTIES LABELS bench TIMEOUT 120)

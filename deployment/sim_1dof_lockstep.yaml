@@ -16,3 +16,7 @@ components:
     type: hal.door_hal
     parameters:
       can_interface: inproc:door_bus
+  - name: estimator
+    type: door.state_estimation
+  - name: state_machine
+    type: door.state_machine

@@ -6,10 +6,10 @@ activedoor_warnings(activedoor_deployment)
 include(topic.cmake)
 
 # One scenario run in lock-step (activedoor sim, scenario tests).
-add_library(activedoor_sim_run STATIC sim_run.cc)
+add_library(activedoor_sim_run STATIC sim_run.cc sim_hil.cc)
 target_include_directories(activedoor_sim_run PUBLIC .)
 target_link_libraries(activedoor_sim_run PUBLIC activedoor_deployment activedoor_sim_runner
-                      activedoor_hal activedoor_can)
+                      activedoor_hal activedoor_can PRIVATE activedoor_runtime_fastdds)
 target_compile_definitions(activedoor_sim_run PUBLIC ACTIVEDOOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 activedoor_warnings(activedoor_sim_run)
 
@@ -18,7 +18,7 @@ add_library(activedoor_all_components STATIC all_components.cc)
 target_include_directories(activedoor_all_components PUBLIC .)
 target_link_libraries(activedoor_all_components PUBLIC activedoor_runtime
   PRIVATE activedoor_demo activedoor_hal activedoor_sim_ecus activedoor_sim_runner
-          activedoor_state_machine_component)
+          activedoor_state_estimation_component activedoor_state_machine_component)
 activedoor_warnings(activedoor_all_components)
 
 add_executable(activedoor main.cc launch.cc component_command.cc can_command.cc sim_command.cc)

@@ -4,6 +4,7 @@
 #include "activedoor/hal/register.h"
 #include "activedoor/sim/ecus/register.h"
 #include "activedoor/sim/runner/register.h"
+#include "activedoor/state_estimation/register.h"
 #include "activedoor/state_machine/register.h"
 
 namespace activedoor::tools {
@@ -13,6 +14,7 @@ void RegisterAllComponents(runtime::ComponentRegistry& registry) {
   hal::RegisterComponents(registry);
   sim::ecus::RegisterComponents(registry);
   sim::RegisterScenarioComponents(registry);
+  state_estimation::RegisterComponents(registry);
   state_machine::RegisterComponents(registry);
 }
 

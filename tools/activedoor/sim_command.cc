@@ -1,5 +1,6 @@
 #include "sim_command.h"
 
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
@@ -14,10 +15,17 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: activedoor sim <scenario.yaml> [--out DIR] [--deployment FILE] "
-    "[--set component.parameter=value ...] [--quiet]\n";
+    "[--set component.parameter=value ...] [--quiet]\n"
+    "       activedoor sim <scenario.yaml> --hil [--interface vcan0] [--domain N] [--out DIR]\n";
+
+struct HilArgs {
+  bool enabled = false;
+  std::string interface = "vcan0";
+  std::optional<int> domain;
+};
 
 std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bool& quiet,
-                                        std::ostream& err) {
+                                        HilArgs& hil, std::ostream& err) {
   LockstepRunOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& s = args[i];
@@ -42,6 +50,19 @@ std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bo
         return std::nullopt;
       }
       o.parameters.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (s == "--hil") {
+      hil.enabled = true;
+    } else if (s == "--interface") {
+      if (!value(hil.interface)) return std::nullopt;
+    } else if (s == "--domain") {
+      if (!value(v)) return std::nullopt;
+      char* end = nullptr;
+      const long d = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || d < 0 || d > 232) {
+        err << "activedoor sim: --domain " << v << ": expected an integer in [0, 232]\n";
+        return std::nullopt;
+      }
+      hil.domain = static_cast<int>(d);
     } else if (s == "--quiet") {
       quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -71,14 +92,52 @@ std::string DefaultRunDir(const std::string& scenario) {
   return name.str();
 }
 
+int Report(runtime::Expected<LockstepRun> run, const std::string& run_dir, std::ostream& out,
+           std::ostream& err) {
+  if (!run) {
+    err << "activedoor sim: " << run.message() << "\n";
+    return 2;
+  }
+  out << sim::FormatResults(run->results) << (run->passed() ? "PASS" : "FAIL") << ": "
+      << run->scenario_name << ", " << run->simulated_s << " s simulated in " << run->wall_s
+      << " s (" << (run->wall_s > 0 ? run->simulated_s / run->wall_s : 0.0)
+      << "x real time)\nreport: " << run_dir << "/summary.md\n";
+  return run->passed() ? 0 : 1;
+}
+
+int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
+        const runtime::ComponentRegistry& registry, std::ostream& out, std::ostream& err) {
+  if (!lockstep.parameters.empty() || lockstep.deployment != kSimLockstepDeployment) {
+    err << "activedoor sim: --set and --deployment are for lock-step runs; --hil uses "
+           "deployment/door_*_ecu.yaml\n";
+    return 2;
+  }
+  HilRunOptions options;
+  options.scenario = lockstep.scenario;
+  options.run_dir = lockstep.run_dir;
+  options.interface = hil.interface;
+  if (hil.domain) {
+    options.domain = *hil.domain;
+  } else if (const char* env = std::getenv("ACTIVEDOOR_DOMAIN")) {
+    options.domain = std::atoi(env);
+  }
+  out << "activedoor sim: " << options.scenario << " in real time on "
+      << options.interface << ", DDS domain " << options.domain
+      << " (ECU processes: hal, control)\n"
+      << std::flush;
+  return Report(RunScenarioHil(options, registry), options.run_dir, out, err);
+}
+
 }  // namespace
 
 int SimCommand(const std::vector<std::string>& argv, const runtime::ComponentRegistry& registry,
                std::ostream& out, std::ostream& err) {
   bool quiet = false;
-  std::optional<LockstepRunOptions> options = Parse(argv, quiet, err);
+  HilArgs hil;
+  std::optional<LockstepRunOptions> options = Parse(argv, quiet, hil, err);
   if (!options) return 2;
   if (options->run_dir.empty()) options->run_dir = DefaultRunDir(options->scenario);
+  if (hil.enabled) return Hil(*options, hil, registry, out, err);
   out << "activedoor sim: " << options->scenario << " in lock-step\n";
   if (!quiet) {
     options->progress = [&out](const sim::TraceSample& s) {
@@ -88,16 +147,7 @@ int SimCommand(const std::vector<std::string>& argv, const runtime::ComponentReg
           << std::defaultfloat << std::flush;
     };
   }
-  auto run = RunScenarioLockstep(*options, registry);
-  if (!run) {
-    err << "activedoor sim: " << run.message() << "\n";
-    return 2;
-  }
-  out << sim::FormatResults(run->results) << (run->passed() ? "PASS" : "FAIL") << ": "
-      << run->scenario_name << ", " << run->simulated_s << " s simulated in " << run->wall_s
-      << " s (" << (run->wall_s > 0 ? run->simulated_s / run->wall_s : 0.0)
-      << "x real time)\nreport: " << options->run_dir << "/summary.md\n";
-  return run->passed() ? 0 : 1;
+  return Report(RunScenarioLockstep(*options, registry), options->run_dir, out, err);
 }
 
 }  // namespace activedoor::tools

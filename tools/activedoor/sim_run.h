@@ -42,3 +42,26 @@ runtime::Expected<LockstepRun> RunScenarioLockstep(const LockstepRunOptions& opt
                                                    const runtime::ComponentRegistry& registry);
 
 }  // namespace activedoor::tools
+
+namespace activedoor::tools {
+
+struct HilRunOptions {
+  std::string scenario;
+  std::string run_dir;
+  std::string interface = "vcan0";  // the CAN interface every process uses
+  int domain = 42;
+  double start_delay = 2.0;  // [s] discovery and settling before the scenario's time 0
+  // The door's ECUs, each its own process (`activedoor launch`), and the world's deployment.
+  std::vector<std::string> ecu_deployments = {ACTIVEDOOR_SOURCE_DIR "/deployment/door_hal_ecu.yaml",
+                                              ACTIVEDOOR_SOURCE_DIR
+                                              "/deployment/door_control_ecu.yaml"};
+  std::string world_deployment = ACTIVEDOOR_SOURCE_DIR "/deployment/sim_1dof_hil_world.yaml";
+};
+
+// The scenario in real time: every ECU deployment as its own process over DDS, the simulated
+// door ECUs and the world in this process, all on the (v)CAN interface. The ECU processes'
+// output goes to <run_dir>/<ecu>.log.
+runtime::Expected<LockstepRun> RunScenarioHil(const HilRunOptions& options,
+                                              const runtime::ComponentRegistry& registry);
+
+}  // namespace activedoor::tools

@@ -261,6 +261,18 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
       case ExpectationKind::kAngleDrift:
         r = AngleDrift(trace, x);
         break;
+      case ExpectationKind::kWithinPhiObs: {
+        r.expectation = Format("angle <= smallest phi_obs + %.4f rad", x.value);
+        double limit = kInf;
+        for (const TraceSample& v : trace.samples) {
+          if (v.phi_obs > 0) limit = std::min(limit, v.phi_obs);
+        }
+        const TraceSample* s = Extreme(trace, [](const TraceSample& v) { return v.angle; });
+        r.measured = Format("phi_obs %.4f rad, peak angle %.4f rad at t = %.3f s", limit,
+                            s ? s->angle : 0.0, s ? s->t : 0.0);
+        r.passed = s != nullptr && s->angle <= limit + x.value;
+        break;
+      }
     }
     results.push_back(std::move(r));
   }

@@ -238,10 +238,14 @@ void ScenarioWorld::ExchangeFrames(std::int64_t now) {
 void ScenarioWorld::Cycle() {
   const std::int64_t now = Now().count();
   if (inproc_ != nullptr) inproc_->set_now(now);
-  if (!start_ns_) start_ns_ = now;
+  if (!start_ns_) start_ns_ = now + static_cast<std::int64_t>(std::llround(start_delay_ * 1e9));
   const double t = Seconds(now - *start_ns_);
   const double dt = scenario_->step;
   const SwingDoorState& door = simulator_->plant().state();
+  if (t < 0.0) {  // before the scenario starts: the door ECUs run, nobody touches the door
+    ExchangeFrames(now);
+    return;
+  }
 
   PublishButtons(t);
   ApplyScript(t);

@@ -574,11 +574,15 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
       x.kind = ExpectationKind::kAngleDrift;
       x.value = p.Number(e, path, "value", 0.0, true, 0.0, 3.0);
       if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
+    } else if (kind == "within_phi_obs") {
+      x.kind = ExpectationKind::kWithinPhiObs;
+      x.value = p.Number(e, path, "value", 0.0, false, 0.0, 0.5);
+      if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
     } else if (!kind.empty()) {
       p.Fail(Line(e["kind"]), path + ".kind", kind,
              "expected no_collision, min_clearance, final_angle, final_joints, latched, "
              "max_clamping_force, max_speed, max_angle, mode_sequence, latch_speed, "
-             "safe_state_within, opening_limit, reaches_speed or angle_drift");
+             "safe_state_within, opening_limit, reaches_speed, angle_drift or within_phi_obs");
     }
     s.expectations.push_back(x);
   }

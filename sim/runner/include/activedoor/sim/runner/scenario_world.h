@@ -108,6 +108,15 @@ class ScenarioWorld final : public runtime::Component {
        .min = 0.0,
        .max = 0.5,
        .description = "a body part closer than this to the closing door raises a warning"}};
+  runtime::Parameter<double> start_delay_{
+      *this,
+      {.name = "start_delay",
+       .unit = "s",
+       .default_value = 0.0,
+       .min = 0.0,
+       .max = 60.0,
+       .description = "the door ECUs run this long before the scenario's time 0 (lets separate "
+                      "processes discover each other and the stack settle)"}};
   runtime::Parameter<double> touch_force_{
       *this,
       {.name = "touch_force",

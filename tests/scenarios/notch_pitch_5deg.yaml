@@ -1,0 +1,15 @@
+schema: activedoor.scenario/1
+name: notch_pitch_5deg
+description: "The door notch holds the door where the user left it on a car with pitch 5 deg."
+source: "5.2.4.3 Eq. (5.18)"
+door:
+  type: swing
+  params: swing_door_bmw3_like.yaml
+  geometry: door_geometry_bmw6.yaml
+  initial: {angle: 0.3, latched: false}
+vehicle: {pitch_deg: 5}
+simulation: {duration: 7.0, step: 0.001, seed: 15}
+user:
+  - {at: 0.2, action: move_to, target: 0.6}
+expect:
+  - {kind: angle_drift, by: 3.0, value: 0.0087}   # < 0.5 deg in 4 s after the hand let go

@@ -1,0 +1,86 @@
+// The scenario tests of the 1-DOF door (see the YAML files beside this one for what each
+// shows): each runs in lock-step through the whole stack and fails with the expectation that
+// did not hold and the value the run measured.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "all_components.h"
+#include "sim_run.h"
+
+namespace activedoor::tools {
+namespace {
+
+std::vector<std::string> ScenarioNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(ACTIVEDOOR_SCENARIO_DIR)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+runtime::Expected<LockstepRun> RunScenario(
+    const std::string& name, std::vector<std::pair<std::string, std::string>> params = {},
+    const std::string& run_suffix = "") {
+  runtime::ComponentRegistry registry;
+  RegisterAllComponents(registry);
+  LockstepRunOptions options;
+  options.scenario = std::string(ACTIVEDOOR_SCENARIO_DIR) + "/" + name + ".yaml";
+  options.run_dir = std::string(ACTIVEDOOR_SCENARIO_RUNS) + "/" + name + run_suffix;
+  options.record_topics = false;
+  options.parameters = std::move(params);
+  return RunScenarioLockstep(options, registry);
+}
+
+class Scenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Scenario, EveryExpectationHolds) {
+  auto run = RunScenario(GetParam());
+  ASSERT_TRUE(run) << run.message();
+  ASSERT_FALSE(run->results.empty()) << "a scenario test must expect something";
+  for (const sim::ExpectationResult& r : run->results) {
+    EXPECT_TRUE(r.passed) << r.expectation << ": " << r.measured;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(OneDofDoor, Scenario, ::testing::ValuesIn(ScenarioNames()),
+                         [](const auto& info) { return info.param; });
+
+// Mean |tau_user(t) - tau_user'(t)| over the run, the two runs sampled at the same times.
+double MeanTorqueDifference(const LockstepRun& a, const LockstepRun& b) {
+  const std::size_t n = std::min(a.trace.samples.size(), b.trace.samples.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += std::abs(a.trace.samples[i].user_torque - b.trace.samples[i].user_torque);
+  }
+  return n > 0 ? sum / static_cast<double>(n) : 0.0;
+}
+
+double MeanAbsTorque(const LockstepRun& a) {
+  double sum = 0.0;
+  for (const sim::TraceSample& s : a.trace.samples) sum += std::abs(s.user_torque);
+  return a.trace.samples.empty() ? 0.0 : sum / static_cast<double>(a.trace.samples.size());
+}
+
+// With the gravity feed-forward the hand needs the same torque to open the door on a level
+// car and on one rolled by 5 deg. Uncompensated, 5 deg of roll tilt the hinge so gravity adds
+// m g l_CG sin(5 deg) sin(phi) ~ 26 * 9.81 * 0.65 * 0.087 * sin(phi) ~ 14 N m sin(phi); what
+// remains with the feed-forward is the mismatch between the nominal model and the plant
+// (hinge axis, detent, packing are not modelled) — 2 N m mean is well below the 14 N m.
+TEST(GravityFeedForward, UserTorqueIsTheSameOnALevelAndAnInclinedCar) {
+  constexpr double kTolerance = 2.0;  // [N m] mean over the run
+  auto level = RunScenario("gravity_ff_roll_0deg");
+  auto inclined = RunScenario("gravity_ff_roll_5deg");
+  ASSERT_TRUE(level) << level.message();
+  ASSERT_TRUE(inclined) << inclined.message();
+  ASSERT_GT(MeanAbsTorque(*level), 1.0) << "the hand must actually work the door";
+  EXPECT_LT(MeanTorqueDifference(*level, *inclined), kTolerance);
+}
+
+}  // namespace
+}  // namespace activedoor::tools

@@ -12,14 +12,19 @@ double LockingSupport::ReferenceSpeed() const {
 
 double LockingSupport::Step(const DoorState& s) {
   const LockingSupportParams& p = params_;
-  if (s.position >= p.zone || s.velocity > 0.0) {
+  // Off outside the zone, when reopening, at the latch (the lock holds the door) and when
+  // the door has come to rest short of it (pulling it in is the cinch's job, not ours).
+  const bool at_rest = std::abs(s.velocity) < 0.5 * p.engage_speed;
+  if (s.position >= p.zone || s.velocity > 0.0 || s.position <= p.latch_tolerance ||
+      (engaged_ && at_rest)) {
     engaged_ = false;
+    weight_ = 0.0;
     return 0.0;
   }
   if (!engaged_ && s.velocity < -p.engage_speed) engaged_ = true;
   if (!engaged_) return 0.0;
-  const double ramp = std::clamp((p.zone - s.position) / p.ramp_distance, 0.0, 1.0);
-  return ramp * p.gain * (ReferenceSpeed() - s.velocity);
+  weight_ = std::clamp((p.zone - s.position) / p.ramp_distance, 0.0, 1.0);
+  return weight_ * p.gain * (ReferenceSpeed() - s.velocity);
 }
 
 }  // namespace activedoor::impedance_control

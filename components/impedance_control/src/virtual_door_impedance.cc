@@ -31,7 +31,12 @@ ImpedanceTorques VirtualDoorImpedance::Step(const DoorState& s, double phi_obs,
   t.damping = damping_.Torque(s.velocity, profile.damping);
   t.lock = lock_.Step(s);
   t.notch = notch_.Step(s, profile.door_notch && !lock_.engaged(), dt);
-  t.mass = (1.0 - inertia_compensation_ - profile.relative_mass) * door_inertia_ * s.acceleration;
+  // Where the locking support has taken over, the seal's large deceleration must not be
+  // amplified by acceleration feedback: the net feedback fades to zero with its weight. While
+  // the door stop brakes, the same: a heavy rendering would otherwise push against the brake.
+  const double w = t.stop != 0.0 ? 1.0 : lock_.weight();
+  t.mass = ((1.0 - profile.relative_mass) * (1.0 - w) - inertia_compensation_) * door_inertia_ *
+           s.acceleration;
   return t;
 }
 

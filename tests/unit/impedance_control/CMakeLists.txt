@@ -1,1 +1,13 @@
-# Unit tests of impedance_control.
+# Unit tests of impedance_control: the algorithm pieces against their equations, the law in a
+# closed loop with the simulator's detailed swing door plant, and the door.impedance_control
+# component in lock-step.
+add_executable(impedance_control_unit_tests
+  closed_loop_test.cc
+)
+target_include_directories(impedance_control_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(impedance_control_unit_tests PRIVATE activedoor_impedance_control
+                      activedoor_sim_models activedoor_sim_user GTest::gtest_main)
+target_compile_definitions(impedance_control_unit_tests PRIVATE
+  ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")
+activedoor_warnings(impedance_control_unit_tests)
+gtest_discover_tests(impedance_control_unit_tests PROPERTIES LABELS unit)

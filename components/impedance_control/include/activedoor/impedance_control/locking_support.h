@@ -8,7 +8,8 @@
 //   phi_dot_r = -sqrt(v_mid^2 + 2 E_seal / J),  v_mid = (v_min + v_max) / 2
 // (v_mid at the latch if the seal takes E_seal). g ramps from 0 at the zone's edge to 1 over
 // ramp_distance so the torque appears continuously. It engages only while closing
-// (phi_dot < -engage_speed) and only within the zone, and lets go when the door reopens.
+// (phi_dot < -engage_speed) and only within the zone; it lets go when the door reopens,
+// reaches the latch, or comes to rest short of it (below engage_speed / 2).
 #pragma once
 
 #include "activedoor/impedance_control/door_state.h"
@@ -21,8 +22,9 @@ struct LockingSupportParams {
   double seal_energy = 1.5;      // [J] the seal's work between contact and latch
   double zone = 0.15;            // [rad] the support acts below this angle
   double ramp_distance = 0.05;   // [rad] gain ramp at the zone's edge
-  double gain = 120.0;           // [N m s/rad] K_d
+  double gain = 300.0;           // [N m s/rad] K_d
   double engage_speed = 0.03;    // [rad/s] closing faster than this engages it
+  double latch_tolerance = 0.0;    // [rad] at or below this angle the door is in the lock
 };
 
 class LockingSupport {
@@ -31,16 +33,22 @@ class LockingSupport {
       : params_(params), door_inertia_(door_inertia) {}
 
   double Step(const DoorState& state);
-  void Reset() { engaged_ = false; }
+  void Reset() {
+    engaged_ = false;
+    weight_ = 0.0;
+  }
 
   double ReferenceSpeed() const;  // [rad/s] phi_dot_r < 0
   bool engaged() const { return engaged_; }
+  // g(phi) while engaged, else 0: how far the support has taken over the door [0, 1].
+  double weight() const { return engaged_ ? weight_ : 0.0; }
   const LockingSupportParams& params() const { return params_; }
 
  private:
   LockingSupportParams params_;
   double door_inertia_;
   bool engaged_ = false;
+  double weight_ = 0.0;
 };
 
 }  // namespace activedoor::impedance_control

@@ -24,7 +24,7 @@
 namespace activedoor::impedance_control {
 
 struct VariableDoorStopParams {
-  double margin = 0.02;           // [rad] phi_stop lies this far before phi_obs
+  double margin = 0.03;           // [rad] phi_stop lies this far before phi_obs
   double wall_stiffness = 3000.0; // [N m/rad] K_w of the stiff wall
   double standstill_speed = 0.03; // [rad/s] "at rest at the stop" below this speed
   double hold_zone = 0.05;        // [rad] ... within this distance before phi_stop

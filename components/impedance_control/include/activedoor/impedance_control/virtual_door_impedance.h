@@ -2,9 +2,12 @@
 //   tau_imp = tau_stp + tau_dmp + tau_nch + tau_lck + tau_mass
 // a superposition of the variable door stop, synthetic damping, stepless door notch and
 // locking support, plus the inertia shaping that renders the profile's relative mass:
-//   tau_mass = (1 - c - m_rel) J phi_ddot
+//   tau_mass = ((1 - m_rel)(1 - w) - c) J phi_ddot
 // With the model feed-forward's c J phi_ddot the net acceleration feedback is
 // (1 - m_rel) J phi_ddot, so the user feels the inertia m_rel J (Tab. 5.5: 0.6, 1.0, 1.4).
+// w is the locking support's weight (0 outside its zone), or 1 while the door stop acts: near
+// the lock and at the stop the net acceleration feedback is zero, so neither the seal's hard
+// deceleration nor the stop's braking is amplified or fought by the rendered mass.
 #pragma once
 
 #include "activedoor/impedance_control/door_notch.h"

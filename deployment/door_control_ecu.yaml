@@ -10,3 +10,5 @@ components:
     type: door.state_estimation
   - name: state_machine
     type: door.state_machine
+  - name: motion_control
+    type: door.motion_control

@@ -9,3 +9,15 @@ target_compile_definitions(scenario_tests PRIVATE
   ACTIVEDOOR_SCENARIO_RUNS="${CMAKE_CURRENT_BINARY_DIR}/scenario-runs")
 activedoor_warnings(scenario_tests)
 gtest_discover_tests(scenario_tests PROPERTIES LABELS scenario TIMEOUT 300)
+
+# A subset in real time with --hil: the hal and the control stack as separate processes over
+# DDS, the simulated door ECUs on vcan (run inside tools/vcan-sandbox by `ctest --preset hil`).
+set(hil_domain 70)
+foreach(scenario auto_open_pillar touch_during_auto_open sensor_silent)
+  add_test(NAME scenario_hil.${scenario}
+           COMMAND activedoor sim ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.yaml --hil
+                   --domain ${hil_domain} --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/scenario-runs/hil-${scenario})
+  set_tests_properties(scenario_hil.${scenario} PROPERTIES LABELS hil TIMEOUT 120)
+  math(EXPR hil_domain "${hil_domain} + 1")
+endforeach()

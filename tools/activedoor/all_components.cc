@@ -2,6 +2,7 @@
 
 #include "activedoor/demo/register.h"
 #include "activedoor/hal/register.h"
+#include "activedoor/motion_control/register.h"
 #include "activedoor/sim/ecus/register.h"
 #include "activedoor/sim/runner/register.h"
 #include "activedoor/state_estimation/register.h"
@@ -16,6 +17,7 @@ void RegisterAllComponents(runtime::ComponentRegistry& registry) {
   sim::RegisterScenarioComponents(registry);
   state_estimation::RegisterComponents(registry);
   state_machine::RegisterComponents(registry);
+  motion_control::RegisterComponents(registry);
 }
 
 }  // namespace activedoor::tools

@@ -32,18 +32,18 @@ double VariableDoorStop::Step(const DoorState& s, double phi_limit, const DoorSt
     phase_ = Phase::kReleased;
   }
 
-  const bool retract = velocity_error < -p.retract_speed;
+  // Reversing clearly (faster than retract_speed) ends a hold or a release.
+  const bool reversing = s.velocity < -p.retract_speed;
   switch (phase_) {
     case Phase::kArmed:
-      if (s.position >= phi_stop - p.hold_zone && std::abs(s.velocity) < p.standstill_speed &&
-          !retract) {
+      if (s.position >= phi_stop - p.hold_zone && std::abs(s.velocity) < p.standstill_speed) {
         phase_ = Phase::kHolding;
         held_for_ = 0.0;
       }
       break;
     case Phase::kHolding:
       held_for_ += dt;
-      if (retract || s.position < phi_stop - p.hold_zone) {
+      if (reversing || s.position < phi_stop - p.hold_zone) {
         phase_ = Phase::kArmed;
         held_for_ = 0.0;
       } else if (held_for_ >= set.release_time) {
@@ -51,7 +51,7 @@ double VariableDoorStop::Step(const DoorState& s, double phi_limit, const DoorSt
       }
       break;
     case Phase::kReleased:
-      if (s.position < phi_stop - p.rearm_distance || s.velocity < -p.retract_speed) {
+      if (s.position < phi_stop - p.rearm_distance || reversing) {
         phase_ = Phase::kArmed;
         held_for_ = 0.0;
       }

@@ -3,6 +3,8 @@
 # component in lock-step.
 add_executable(impedance_control_unit_tests
   closed_loop_test.cc
+  impedance_terms_test.cc
+  inverse_actuator_model_test.cc
 )
 target_include_directories(impedance_control_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(impedance_control_unit_tests PRIVATE activedoor_impedance_control

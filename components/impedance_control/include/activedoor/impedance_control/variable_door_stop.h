@@ -10,11 +10,13 @@
 // Sequence: kArmed -> (door comes to rest at the stop) kHolding for release_time -> kReleased:
 // wall and curve off, a pure damping -K_d phi_dot against opening lets the user push the door
 // on into the "unsafe" area (an erroneous collision estimate must not trap the door).
-// Retraction: the stop never pushes the door. It acts only while the door is faster than the
-// curve, so a user who brakes below the curve or reverses gets no torque from it; when the
-// velocity error phi_dot - v_c falls below -retract_speed (the user clearly brakes or
-// reverses) a holding or released stop re-arms (the hold timer restarts next time). A
-// released stop also re-arms when the door has left the stop zone (phi < phi_stop - rearm).
+// Retraction (the criterion of Fig. 5.20's dashed branch): the stop never pushes the door
+// open. Its brake acts only on the velocity error phi_dot - v_c(phi) > 0, so the moment the
+// user brakes the door below the curve the braking torque is gone (it retracts continuously,
+// no PD pulls the door back onto the curve). A user who clearly reverses (phi_dot <
+// -retract_speed) ends a hold or a release: the stop re-arms and its hold timer restarts the
+// next time the door rests at it. A released stop also re-arms when the door has left the
+// stop zone (phi < phi_stop - rearm_distance).
 // A door that is already beyond phi_stop when the stop first sees it (the obstacle appeared
 // closer than the door) gets only the released stop's damping, never a wall pushing it shut.
 #pragma once
@@ -28,7 +30,7 @@ struct VariableDoorStopParams {
   double wall_stiffness = 3000.0; // [N m/rad] K_w of the stiff wall
   double standstill_speed = 0.03; // [rad/s] "at rest at the stop" below this speed
   double hold_zone = 0.05;        // [rad] ... within this distance before phi_stop
-  double retract_speed = 0.1;     // [rad/s] Delta phi_dot: velocity error that retracts the stop
+  double retract_speed = 0.1;     // [rad/s] Delta phi_dot: closing faster than this retracts
   double rearm_distance = 0.05;   // [rad] a released stop re-arms below phi_stop - this
 };
 

@@ -1,0 +1,236 @@
+// The pieces of the impedance law against their equations (no plant).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "activedoor/impedance_control/impedance_controller.h"
+#include "activedoor/impedance_control/model_feed_forward.h"
+#include "activedoor/impedance_control/synthetic_damping.h"
+#include "activedoor/impedance_control/variable_door_stop.h"
+
+namespace activedoor::impedance_control {
+namespace {
+
+constexpr double kDt = 1e-3;
+
+TEST(SyntheticDamping, IsMinusDTimesSpeedOutsideTheSmallSpeedBand) {
+  const SyntheticDamping damping{SyntheticDampingParams{}};
+  const double v_th = damping.params().threshold_speed;
+  for (double d : {0.0, 5.0, 8.0}) {
+    for (double v : {v_th, 0.1, 0.5, 1.0, 2.0}) {
+      EXPECT_DOUBLE_EQ(damping.Torque(v, d), -d * v) << d << " " << v;
+      EXPECT_DOUBLE_EQ(damping.Torque(-v, d), d * v) << d << " " << -v;
+    }
+  }
+}
+
+TEST(SyntheticDamping, IsContinuousThroughZeroWithAFiniteSlope) {
+  const SyntheticDamping damping{SyntheticDampingParams{}};
+  const SyntheticDampingParams& p = damping.params();
+  const double d = 5.0;
+  // Steepest slope of the law: d + tau_s / v_s near zero speed. A step of h in speed may then
+  // change the torque by at most that slope times h: no jump anywhere, none at zero either.
+  const double slope = d + p.stiction_torque / p.slope_speed;
+  const double h = 1e-5;
+  double worst = 0.0;
+  for (double v = -0.2; v < 0.2; v += h) {
+    worst = std::max(worst, std::abs(damping.Torque(v + h, d) - damping.Torque(v, d)) / h);
+  }
+  EXPECT_LE(worst, slope * 1.0001);
+  EXPECT_DOUBLE_EQ(damping.Torque(0.0, d), 0.0);
+  // The synthesized static friction reaches tau_s at v_s and opposes the motion.
+  EXPECT_NEAR(damping.Torque(p.slope_speed, d), -p.stiction_torque - d * p.slope_speed, 1e-12);
+  EXPECT_NEAR(damping.Torque(-p.slope_speed, d), p.stiction_torque + d * p.slope_speed, 1e-12);
+}
+
+TEST(ModelFeedForward, CompensatesGravityFullyAndFortyPercentOfTheInertia) {
+  const door_model::SwingDoorModel model;
+  const ModelFeedForward ff(model, {});
+  const door_model::Inclination incl{.pitch = 0.05, .roll = -0.08};
+  const DoorState s{.position = 0.7, .velocity = 0.3, .acceleration = 2.0, .inclination = incl};
+  const FeedForwardTorques t = ff.Torque(s);
+  EXPECT_DOUBLE_EQ(t.gravity, -model.GravityTorque(0.7, incl));
+  EXPECT_DOUBLE_EQ(t.inertia, 0.4 * model.inertia() * 2.0);
+  EXPECT_NE(t.gravity, 0.0);
+  // No friction compensation: the torque does not depend on the direction of motion.
+  DoorState reverse = s;
+  reverse.velocity = -0.3;
+  EXPECT_DOUBLE_EQ(ff.Torque(reverse).Total(), t.Total());
+}
+
+TEST(VariableDoorStop, CurveFollowsTheConstantDecelerationTrajectory) {
+  EXPECT_DOUBLE_EQ(VariableDoorStop::CurveSpeed(0.5, 1.0, 1.75), std::sqrt(2 * 1.75 * 0.5));
+  EXPECT_DOUBLE_EQ(VariableDoorStop::CurveSpeed(1.0, 1.0, 1.75), 0.0);
+  EXPECT_DOUBLE_EQ(VariableDoorStop::CurveSpeed(1.1, 1.0, 1.75), 0.0);
+}
+
+TEST(VariableDoorStop, FreeBelowTheCurveBrakesBeyondItAndNeverPushes) {
+  VariableDoorStop stop{VariableDoorStopParams{}};
+  const DoorStopSettings set{};
+  const double limit = 1.0;
+  const double phi_stop = limit - stop.params().margin;
+  const double v_c = VariableDoorStop::CurveSpeed(0.5, phi_stop, set.max_deceleration);
+  EXPECT_DOUBLE_EQ(stop.Step({.position = 0.5, .velocity = 0.9 * v_c}, limit, set, kDt), 0.0);
+  EXPECT_NEAR(stop.Step({.position = 0.5, .velocity = v_c + 0.2}, limit, set, kDt),
+              -set.stop_damping * 0.2, 1e-9);
+  EXPECT_DOUBLE_EQ(stop.Step({.position = 0.5, .velocity = -1.0}, limit, set, kDt), 0.0);
+}
+
+TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
+  VariableDoorStop stop{VariableDoorStopParams{}};
+  const DoorStopSettings set{.max_deceleration = 1.75, .stop_damping = 150, .release_time = 0.5};
+  const double limit = 1.0;
+  const double phi_stop = limit - stop.params().margin;
+  const DoorState at_rest{.position = phi_stop - 0.01, .velocity = 0.0};
+  (void)stop.Step(at_rest, limit, set, kDt);
+  EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kHolding);
+  for (int i = 0; i < 490; ++i) (void)stop.Step(at_rest, limit, set, kDt);
+  EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kHolding);
+  // Holding: the wall resists a violation.
+  EXPECT_LT(stop.Step({.position = phi_stop + 0.01, .velocity = 0.0}, limit, set, kDt), -20.0);
+  for (int i = 0; i < 20; ++i) (void)stop.Step(at_rest, limit, set, kDt);
+  EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
+  // Released: no wall, only damping against further opening.
+  EXPECT_DOUBLE_EQ(stop.Step({.position = phi_stop + 0.01, .velocity = 0.0}, limit, set, kDt),
+                   0.0);
+  EXPECT_DOUBLE_EQ(stop.Step({.position = phi_stop + 0.01, .velocity = 0.1}, limit, set, kDt),
+                   -15.0);
+}
+
+TEST(VariableDoorStop, RetractsWhenTheUserReversesDuringTheHold) {
+  VariableDoorStop stop{VariableDoorStopParams{}};
+  const DoorStopSettings set{};
+  const double phi_stop = 1.0 - stop.params().margin;
+  (void)stop.Step({.position = phi_stop - 0.01, .velocity = 0.0}, 1.0, set, kDt);
+  ASSERT_EQ(stop.phase(), VariableDoorStop::Phase::kHolding);
+  (void)stop.Step({.position = phi_stop - 0.01, .velocity = -0.2}, 1.0, set, kDt);
+  EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kArmed);
+}
+
+TEST(VariableDoorStop, DoorAlreadyBeyondANewObstacleIsDampedNotPushedShut) {
+  VariableDoorStop stop{VariableDoorStopParams{}};
+  EXPECT_DOUBLE_EQ(stop.Step({.position = 0.9, .velocity = 0.0}, 0.6, {}, kDt), 0.0);
+  EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
+  EXPECT_LT(stop.Step({.position = 0.9, .velocity = 0.1}, 0.6, {}, kDt), 0.0);
+}
+
+TEST(DoorNotch, EngagesAtStandstillWhereverTheDoorStopsAndFadesOutBeyondBreakaway) {
+  DoorNotch notch{DoorNotchParams{}};
+  const DoorNotchParams& p = notch.params();
+  for (int i = 0; i < 200; ++i) (void)notch.Step({.position = 0.4321}, true, kDt);
+  ASSERT_TRUE(notch.engaged());
+  EXPECT_DOUBLE_EQ(notch.reference(), 0.4321);
+  const double breakaway = p.breakaway_torque / p.stiffness;
+  EXPECT_NEAR(notch.Step({.position = 0.4321 + 0.5 * breakaway}, true, kDt),
+              -0.5 * p.breakaway_torque, 1e-9);
+  EXPECT_NEAR(notch.Step({.position = 0.4321 + breakaway}, true, kDt), -p.breakaway_torque, 1e-9);
+  // Halfway through the fade: half the breakaway torque, continuous.
+  EXPECT_NEAR(notch.Step({.position = 0.4321 + breakaway + 0.5 * p.fade_distance}, true, kDt),
+              -0.5 * p.breakaway_torque, 1e-9);
+  EXPECT_DOUBLE_EQ(notch.Step({.position = 0.4321 + breakaway + p.fade_distance}, true, kDt), 0.0);
+  EXPECT_FALSE(notch.engaged());
+  // Moving doors do not engage it; disabled (profile notch off) gives nothing.
+  for (int i = 0; i < 500; ++i) (void)notch.Step({.position = 0.5, .velocity = 0.1}, true, kDt);
+  EXPECT_FALSE(notch.engaged());
+  for (int i = 0; i < 500; ++i) (void)notch.Step({.position = 0.5}, false, kDt);
+  EXPECT_FALSE(notch.engaged());
+}
+
+TEST(LockingSupport, ReferenceSpeedCarriesTheSealEnergyToTheWindowMiddle) {
+  const LockingSupportParams p;
+  const double J = 14.38;
+  LockingSupport lock(p, J);
+  const double v_r = lock.ReferenceSpeed();
+  const double mid = 0.5 * (p.speed_min + p.speed_max);
+  EXPECT_NEAR(0.5 * J * v_r * v_r - p.seal_energy, 0.5 * J * mid * mid, 1e-9);
+  // Only while closing inside the zone.
+  EXPECT_DOUBLE_EQ(lock.Step({.position = 0.2, .velocity = -0.2}), 0.0);
+  EXPECT_DOUBLE_EQ(lock.Step({.position = 0.1, .velocity = 0.2}), 0.0);
+  EXPECT_LT(lock.Step({.position = 0.05, .velocity = -0.1}), 0.0);
+  EXPECT_GT(lock.Step({.position = 0.05, .velocity = -1.5}), 0.0) << "brakes a slammed door";
+}
+
+TEST(UserProfiles, NamedProfilesSpanTheStudyGridOfTable55) {
+  const auto reference = FindUserProfile("default");
+  ASSERT_TRUE(reference);
+  EXPECT_EQ(reference->relative_mass, 1.0);
+  EXPECT_EQ(reference->damping, 5.0);
+  EXPECT_TRUE(reference->door_notch);
+  EXPECT_EQ(reference->max_deceleration, 1.75);
+  EXPECT_EQ(reference->stop_damping, 150.0);
+  EXPECT_EQ(reference->release_time, 0.5);
+  EXPECT_EQ(FindUserProfile("light")->relative_mass, 0.6);
+  EXPECT_EQ(FindUserProfile("heavy")->relative_mass, 1.4);
+  EXPECT_EQ(FindUserProfile("undamped")->damping, 0.0);
+  EXPECT_EQ(FindUserProfile("damped")->damping, 8.0);
+  EXPECT_EQ(FindUserProfile("gentle_stop")->max_deceleration, 1.0);
+  EXPECT_EQ(FindUserProfile("gentle_stop")->stop_damping, 75.0);
+  EXPECT_EQ(FindUserProfile("gentle_stop")->release_time, 1.5);
+  EXPECT_FALSE(FindUserProfile("no_notch")->door_notch);
+  EXPECT_FALSE(FindUserProfile("turbo"));
+  for (const UserProfile& p : NamedUserProfiles()) EXPECT_EQ(CheckUserProfile(p), "") << p.name;
+}
+
+TEST(UserProfiles, BadValueIsAnErrorNamingTheField) {
+  UserProfile p;
+  p.relative_mass = 0.2;
+  EXPECT_NE(CheckUserProfile(p).find("relative_mass = 0.2"), std::string::npos);
+  p = {};
+  p.max_deceleration = 0.0;
+  EXPECT_NE(CheckUserProfile(p).find("max_deceleration"), std::string::npos);
+}
+
+TEST(ImpedanceControllerParams, SchemesParseByNameAndBadParametersAreNamed) {
+  for (Scheme s : {Scheme::kOpenLoopForce, Scheme::kForceFeedbackPd,
+                   Scheme::kPositionBasedForceFeedback, Scheme::kPositionBasedForceObserver}) {
+    EXPECT_EQ(ParseScheme(ToString(s)), s);
+  }
+  EXPECT_FALSE(ParseScheme("admittance"));
+  EXPECT_EQ(ImpedanceControllerParams{}.scheme, Scheme::kForceFeedbackPd);
+  ImpedanceControllerParams p;
+  EXPECT_EQ(CheckImpedanceControllerParams(p), "");
+  p.feed_forward.inertia_compensation = 1.0;
+  EXPECT_NE(CheckImpedanceControllerParams(p).find("inertia_compensation = 1"),
+            std::string::npos);
+  p = {};
+  p.impedance.lock.speed_max = 0.05;
+  EXPECT_NE(CheckImpedanceControllerParams(p).find("lock_speed_max"), std::string::npos);
+}
+
+TEST(ImpedanceController, ForceFeedbackClosesOnTheMeasuredActuatorTorque) {
+  const door_model::SwingDoorModel model;
+  ImpedanceControllerParams p;
+  p.scheme = Scheme::kForceFeedbackPd;
+  ImpedanceController c(model, p, *FindUserProfile("no_notch"));
+  ControllerInput in;
+  in.state = {.position = 0.5, .velocity = 0.5};
+  const double desired = c.Step(in).desired_torque;
+  // The drive delivers 2 Nm less than asked (actuator friction): the PD adds K_p * 2 Nm.
+  in.measured_actuator_torque = desired - 2.0;
+  ControllerOutput out = c.Step(in);
+  out = c.Step(in);
+  EXPECT_NEAR(out.torque - out.desired_torque, p.force_feedback.kp * 2.0, 1e-6);
+  // Without a measurement it is the open-loop law.
+  in.measured_actuator_torque.reset();
+  out = c.Step(in);
+  EXPECT_DOUBLE_EQ(out.torque, out.desired_torque);
+}
+
+TEST(ImpedanceController, CommandIsLimitedAndReportsTheExpectedCurrent) {
+  const door_model::SwingDoorModel model;
+  ImpedanceControllerParams p;
+  p.torque_limit = 10.0;
+  ImpedanceController c(model, p, *FindUserProfile("default"));
+  ControllerInput in;
+  in.state = {.position = 0.5, .velocity = 1.5};
+  in.obstacle_position = 0.6;  // far beyond the curve: the stop brakes hard
+  const ControllerOutput out = c.Step(in);
+  EXPECT_DOUBLE_EQ(out.torque, -10.0);
+  EXPECT_TRUE(out.saturated);
+  EXPECT_DOUBLE_EQ(out.expected_current, c.actuator_model().Current(-10.0, 0.5, 1.5));
+}
+
+}  // namespace
+}  // namespace activedoor::impedance_control

@@ -90,6 +90,7 @@ void MotionControl::EndSession() {
   have_reference_ = false;
   bound_warned_ = false;
   latched_ = false;
+  seal_reached_ = false;
   tripped_ = false;
   emergency_.Reset();
   monitor_.Reset();
@@ -156,6 +157,7 @@ void MotionControl::Cycle(const msg::DoorMode& mode, const DoorFeedback& door, d
     PlanMotion(*key, door, now);
   }
   const bool to_latch = IsClosing(state) && plan_key_.goal <= latch_angle_;
+  if (to_latch && door.position <= latch_angle_ + seal_zone_) seal_reached_ = true;
   if (latched_ || (to_latch && door.position <= latch_angle_)) {
     // The closing approach brought the door into the lock: leave it to the lock.
     latched_ = true;
@@ -163,13 +165,14 @@ void MotionControl::Cycle(const msg::DoorMode& mode, const DoorFeedback& door, d
     SetMode(msg::ACTUATOR_MODE_DISABLED);
     return;
   }
-  Track(door, now, /*monitored=*/true);
+  Track(door, now, /*monitored=*/!seal_reached_);
 }
 
 void MotionControl::EnterMode(msg::DoorModeState state, const DoorFeedback& door, double now) {
   in_session_ = true;
   session_mode_ = state;
   latched_ = false;
+  seal_reached_ = false;
   bound_warned_ = false;
   monitor_.Reset();
   emergency_.Reset();

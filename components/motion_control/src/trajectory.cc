@@ -48,7 +48,7 @@ ReferenceState Trajectory::Sample(double t) const {
     return {end_state_.position + end_state_.velocity * (t - end_time_), end_state_.velocity,
             0.0};
   }
-  // At most four pieces: a linear scan beats a search.
+  // At most five pieces: a linear scan beats a search.
   std::size_t i = 0;
   while (i + 1 < count_ && t >= segments_[i + 1].start) ++i;
   const TrajectorySegment& s = segments_[i];

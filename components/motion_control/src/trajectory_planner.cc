@@ -90,7 +90,8 @@ PlanResult TrajectoryPlanner::Plan(const PlanRequest& request) const {
 
 PlanResult TrajectoryPlanner::PlanLatchApproach(const PlanRequest& request,
                                                 double closing_speed) const {
-  const double speed = std::clamp(std::abs(closing_speed), 0.0, limits_.max_velocity);
+  const double a = limits_.max_acceleration;
+  const double speed = std::abs(closing_speed);
   double latch = request.goal_position;
   bool limited = false;
   if (latch > request.upper_bound) {
@@ -98,8 +99,12 @@ PlanResult TrajectoryPlanner::PlanLatchApproach(const PlanRequest& request,
     limited = true;
   }
   Trajectory traj = Trajectory::Hold(request.from, request.start_time);
-  AppendTransition(traj, latch, -speed);
-  traj.Append(speed / limits_.max_acceleration, limits_.max_acceleration);
+  const double cruise = std::min(speed, limits_.max_velocity);
+  // Where the final speed-up from the cruise to the closing speed has to begin.
+  const double speed_up = (speed * speed - cruise * cruise) / (2.0 * a);
+  AppendTransition(traj, latch + speed_up, -cruise);
+  traj.Append((speed - cruise) / a, -a);
+  traj.Append(speed / a, a);
   return Finish(traj, limited, request.upper_bound);
 }
 

@@ -230,24 +230,73 @@ TEST(MotionControlComponent, EmergencyStopBrakesAClosingDoorWithinTheBangBangDis
   EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_BRAKE);
 }
 
-TEST(MotionControlComponent, AutoCloseLeavesTheDoorToTheLockAtTheLatch) {
-  // The lock catches at the pre-latch inside the seal; the component is told the same angle.
+// Closes with `mode` from 0.6 rad until the plant's lock catches the door (or 3 s); returns
+// the closing speed of the last step before the catch.
+double CloseIntoTheLock(World& world, msg::DoorModeState mode) {
+  world.rig.SetMode(mode, msg::LAW_MOTION_CONTROL);
+  double latch_speed = 0.0;
+  for (int i = 0; i < 3000 && !world.rig.door.plant.state().latched; ++i) {
+    latch_speed = -world.velocity();
+    world.w.loop.RunFor(1ms);
+  }
+  return latch_speed;
+}
+
+// The lock's main-latch window of the simulated door lock (sim/ecus DoorLockParams).
+constexpr double kLockSpeedMin = 0.1;  // [rad/s]
+constexpr double kLockSpeedMax = 0.6;  // [rad/s]
+
+TEST(MotionControlComponent, AutoCloseDrivesTheDoorThroughTheSealIntoTheLockWindow) {
+  World world(0.6);
+  const double latch_speed = CloseIntoTheLock(world, msg::MODE_AUTO_CLOSE);
+  ASSERT_TRUE(world.rig.door.plant.state().latched) << "the seal stopped the door";
+  EXPECT_GE(latch_speed, kLockSpeedMin);
+  EXPECT_LE(latch_speed, kLockSpeedMax);
+  world.w.loop.RunFor(100ms);
+  const msg::ActuatorCommand& last = world.rig.commands.back();
+  EXPECT_EQ(last.mode(), msg::ACTUATOR_MODE_DISABLED) << "left to the lock";
+  EXPECT_EQ(last.torque()[0], 0.0);
+  EXPECT_TRUE(world.control.faults().empty());
+}
+
+TEST(MotionControlComponent, PushCloseIsSlowButSpeedsUpForTheLock) {
+  World world(0.6);
+  world.rig.SetMode(msg::MODE_AUTO_PUSH_CLOSE, msg::LAW_MOTION_CONTROL);
+  double fastest_reference = 0.0;
+  double fastest_door = 0.0;
+  while (world.angle() > 0.15) {  // the speed-up starts 0.08 rad above the latch
+    world.w.loop.RunFor(1ms);
+    fastest_reference = std::max(fastest_reference, -world.control.reference().velocity);
+    fastest_door = std::max(fastest_door, -world.velocity());
+  }
+  EXPECT_NEAR(fastest_reference, 0.3, 1e-9) << "push_speed";
+  EXPECT_LT(fastest_door, 0.3 + 0.05) << "the detent moves the door a little off the reference";
+  const double latch_speed = CloseIntoTheLock(world, msg::MODE_AUTO_PUSH_CLOSE);
+  ASSERT_TRUE(world.rig.door.plant.state().latched);
+  EXPECT_GE(latch_speed, kLockSpeedMin);
+  EXPECT_LE(latch_speed, kLockSpeedMax);
+}
+
+TEST(MotionControlComponent, ADoorBouncingOffTheSealIsNoTrackingFault) {
+  // Too slow for the seal: the door bounces back while the reference goes on to the latch.
+  World world(0.6, {{"closing_speed", "0.3"}});
+  CloseIntoTheLock(world, msg::MODE_AUTO_CLOSE);
+  EXPECT_FALSE(world.rig.door.plant.state().latched);
+  EXPECT_TRUE(world.control.faults().empty());
+  EXPECT_LT(world.angle(), 0.03) << "pressed into the seal";
+  EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_TORQUE);
+}
+
+TEST(MotionControlComponent, PreLatchAtTheSealIsReachedAtTheClosingSpeed) {
+  // A lock that catches at the pre-latch inside the seal; the component is told its angle.
   sim::SwingDoorParams door = testing::LoadDoorParams();
   door.latch.angle = 0.012;
   World world(0.6, {{"latch_angle", "0.012"}}, door);
-  world.rig.SetMode(msg::MODE_AUTO_CLOSE, msg::LAW_MOTION_CONTROL);
-  double latch_speed = 0.0;
-  for (int i = 0; i < 3000 && !world.rig.door.plant.state().latched; ++i) {
-    latch_speed = world.velocity();
-    world.w.loop.RunFor(1ms);
-  }
+  const double latch_speed = CloseIntoTheLock(world, msg::MODE_AUTO_CLOSE);
   ASSERT_TRUE(world.rig.door.plant.state().latched);
-  EXPECT_NEAR(latch_speed, -0.15, 0.05) << "arrives with the closing speed";
-  world.w.loop.RunFor(100ms);
-  const msg::ActuatorCommand& last = world.rig.commands.back();
-  EXPECT_EQ(last.mode(), msg::ACTUATOR_MODE_DISABLED);
-  EXPECT_EQ(last.torque()[0], 0.0);
-  EXPECT_TRUE(world.control.faults().empty());
+  EXPECT_NEAR(latch_speed, 0.5, 0.05);
+  world.w.loop.RunFor(10ms);
+  EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_DISABLED);
 }
 
 TEST(MotionControlComponent, BlockedDoorTripsTheMonitorReportsAFaultAndDisablesUntilRearmed) {

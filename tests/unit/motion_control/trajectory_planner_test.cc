@@ -143,6 +143,26 @@ TEST(TrajectoryPlanner, LatchApproachReachesTheLatchWithTheClosingSpeedThenRests
   ExpectWithinLimitsAndContinuous(r.trajectory);
 }
 
+TEST(TrajectoryPlanner, SlowApproachSpeedsUpToTheClosingSpeedJustBeforeTheLatch) {
+  const TrajectoryPlanner planner({.max_velocity = 0.3, .max_acceleration = kAmax});
+  const double closing_speed = 0.5;
+  const PlanResult r =
+      planner.PlanLatchApproach({.from = {0.9, 0.0}, .goal_position = 0.0}, closing_speed);
+  const double speed_up = (0.5 * 0.5 - 0.3 * 0.3) / (2.0 * kAmax);  // 0.08 rad
+  double t = 0.0;
+  for (; r.trajectory.Sample(t).position > 0.0; t += 1e-5) {
+    const ReferenceState s = r.trajectory.Sample(t);
+    if (s.position > speed_up + 1e-6) {
+      ASSERT_LE(std::abs(s.velocity), 0.3 + kTol) << "slow until the speed-up, at " << s.position;
+    }
+  }
+  EXPECT_NEAR(r.trajectory.Sample(t).velocity, -closing_speed, 1e-4);
+  EXPECT_NEAR(r.trajectory.end_state().position, -closing_speed * closing_speed / (2.0 * kAmax),
+              1e-12);
+  EXPECT_EQ(r.trajectory.end_state().velocity, 0.0);
+  ExpectWithinLimitsAndContinuous(r.trajectory, closing_speed);
+}
+
 TEST(TrajectoryPlanner, RandomStatesReachTheirGoalsWithinTheLimits) {
   const TrajectoryPlanner planner;
   std::mt19937 rng(7);

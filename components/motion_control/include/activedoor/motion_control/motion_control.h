@@ -8,14 +8,18 @@
 //                                 beyond phi_obs - obstacle_margin; replanned from the running
 //                                 reference (continuous) when the goal or phi_obs changes.
 //   AUTO_PUSH_OPEN / _CLOSE       the same toward max_opening / the latch at push_speed.
-//   closing to the latch          the approach arrives with closing_speed; once the estimate is
-//                                 at or below latch_angle the lock has it: DISABLED (no torque).
+//   closing to the latch          the approach arrives with closing_speed (the push modes speed
+//                                 up to it just before the latch); once the estimate is at or
+//                                 below latch_angle the lock has it: DISABLED (no torque).
 //   PUSH_STOP / REGULAR_STOP      stop trajectory from the estimated state, then hold there.
 //   EMERGENCY_STOP                bang-bang: -sign(phidot) torque_limit, then BRAKE at rest.
 // The torque is tau = J (phiddot_r + Kp e + Kd e') - tau_G + friction (5.11, 5.12).
 //
 // Fault 1 (tracking error): |phi_r - phi| above tracking_error_threshold for longer than
-// tracking_error_time during AUTO_OPEN/CLOSE/PUSH_OPEN/PUSH_CLOSE. From then on the commands
+// tracking_error_time during AUTO_OPEN/CLOSE/PUSH_OPEN/PUSH_CLOSE (not once a closing door has
+// reached the seal zone: the seal, unmodelled by design, may bounce it back while the
+// reference goes on to the latch; a hand in the gap is the clamping sensor's job, and the
+// torque there is limited as everywhere). From then on the commands
 // are DISABLED until the active law leaves motion control (the state machine's safe state);
 // the fault is cleared once the door is back in READY or HAND_MODE.
 #pragma once
@@ -80,9 +84,16 @@ class MotionControl final : public runtime::Component {
   runtime::Parameter<double> push_speed_{*this, {.name = "push_speed", .unit = "rad/s",
       .default_value = 0.3, .min = 0.01, .max = 1.0,
       .description = "speed of the slow motion while APO/APC is held"}};
+  // 0.5 rad/s: the door has to compress the seal (1.5 J in sim/params/swing_door_bmw3_like)
+  // with at most torque_limit; it then reaches the lock at ~0.24 rad/s, inside the lock's
+  // window of 0.1-0.6 rad/s. Below ~0.45 rad/s it bounces off the seal.
   runtime::Parameter<double> closing_speed_{*this, {.name = "closing_speed", .unit = "rad/s",
-      .default_value = 0.15, .min = 0.01, .max = 1.0,
-      .description = "speed at which the closing approach reaches the latch (lock window)"}};
+      .default_value = 0.5, .min = 0.01, .max = 1.0,
+      .description = "reference speed at the latch angle at the end of a closing approach"}};
+  runtime::Parameter<double> seal_zone_{*this, {.name = "seal_zone", .unit = "rad",
+      .default_value = 0.03, .min = 0.0, .max = 0.2,
+      .description = "above the latch: once a closing door is this close, the seal and the "
+                     "lock take over and the tracking monitor stops"}};
   runtime::Parameter<double> latch_angle_{*this, {.name = "latch_angle", .unit = "rad",
       .default_value = 0.0, .min = -0.1, .max = 0.3,
       .description = "door angle at which the lock catches the closing door"}};
@@ -139,6 +150,7 @@ class MotionControl final : public runtime::Component {
   PlanKey plan_key_;
   bool bound_warned_ = false;
   bool latched_ = false;
+  bool seal_reached_ = false;  // a closing approach brought the door into the seal zone
   bool tripped_ = false;
   ReferenceState reference_;
   msg::ActuatorCommand command_;

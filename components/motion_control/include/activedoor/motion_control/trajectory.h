@@ -35,7 +35,7 @@ struct TrajectorySegment {
 
 class Trajectory {
  public:
-  static constexpr std::size_t kMaxSegments = 4;
+  static constexpr std::size_t kMaxSegments = 5;
 
   // A trajectory that rests at `state` from `start` on (velocity kept if non-zero).
   static Trajectory Hold(const MotionState& state, double start);

@@ -58,9 +58,11 @@ class TrajectoryPlanner {
   PlanResult Plan(const PlanRequest& request) const;
 
   // The closing approach to the latch: at the limits to the latch angle, arriving there with
-  // -closing_speed (slow enough for the lock, fast enough to engage it), then decelerating at
+  // -closing_speed (fast enough for the lock to engage through the seal), then decelerating at
   // the limit to rest closing_speed^2 / (2 max_acceleration) below the latch, so the
-  // reference ends at rest even when the lock does not catch the door.
+  // reference ends at rest even when the lock does not catch the door. A closing speed above
+  // max_velocity (the slow push modes) is reached by accelerating at the limit just before
+  // the latch; the motion before that keeps to max_velocity.
   PlanResult PlanLatchApproach(const PlanRequest& request, double closing_speed) const;
 
   // A smooth stop from `from` at max_acceleration, then rest.

@@ -97,11 +97,12 @@ void MotionControl::EndSession() {
 }
 
 void MotionControl::OnMode(const msg::DoorMode& mode) {
-  if (!SelectsMotionControl(mode.active_law())) EndSession();
-  // Back in manual operation the door is out of the safe state: the trip is history.
-  if (mode.state() == msg::MODE_READY || mode.state() == msg::MODE_HAND_MODE) {
-    ClearFault(kFaultTrackingError);
-  }
+  if (SelectsMotionControl(mode.active_law())) return;
+  // The state machine has taken the door away (safe state: drive off and braked by the hal):
+  // the trip has done its job. Clearing it lets the state machine reset; keeping it would
+  // hold the door in the safe state for good.
+  EndSession();
+  ClearFault(kFaultTrackingError);
 }
 
 void MotionControl::OnEstimate(const msg::DoorEstimate& estimate) {

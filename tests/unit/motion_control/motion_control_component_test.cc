@@ -317,13 +317,14 @@ TEST(MotionControlComponent, BlockedDoorTripsTheMonitorReportsAFaultAndDisablesU
   // Still AUTO_OPEN (the state machine has not reacted): stays disabled.
   world.w.loop.RunFor(500ms);
   EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_DISABLED);
-  // Safe state, then READY after its reset: the fault clears; a new AUTO_OPEN drives again.
+  // The state machine takes the door into its safe state: the fault clears (so it can
+  // reset), and after READY a new AUTO_OPEN drives again.
   world.rig.SetMode(msg::MODE_SAFE_STATE, msg::LAW_NONE);
   world.w.loop.RunFor(100ms);
-  EXPECT_EQ(world.control.faults().size(), 1u) << "kept while in the safe state";
+  EXPECT_TRUE(world.control.faults().empty());
+  EXPECT_FALSE(world.control.tracking_tripped());
   world.rig.SetMode(msg::MODE_READY, msg::LAW_IMPEDANCE_CONTROL);
   world.w.loop.RunFor(100ms);
-  EXPECT_TRUE(world.control.faults().empty());
   world.rig.wall = -1.0;
   world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.0);
   world.w.loop.RunFor(3s);

@@ -19,9 +19,9 @@
 // tracking_error_time during AUTO_OPEN/CLOSE/PUSH_OPEN/PUSH_CLOSE (not once a closing door has
 // reached the seal zone: the seal, unmodelled by design, may bounce it back while the
 // reference goes on to the latch; a hand in the gap is the clamping sensor's job, and the
-// torque there is limited as everywhere). From then on the commands
-// are DISABLED until the active law leaves motion control (the state machine's safe state);
-// the fault is cleared once the door is back in READY or HAND_MODE.
+// torque there is limited as everywhere). From then on the commands are DISABLED until the
+// active law leaves motion control (the state machine's safe state); then the fault is
+// cleared, so the state machine can reset, and a new automatic mode starts afresh.
 #pragma once
 
 #include <cstdint>

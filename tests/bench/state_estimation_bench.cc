@@ -4,7 +4,8 @@
 // virtual hand (5 Hz force bandwidth, up to 1.5 rad/s) through 1.0 -> 0.3 -> 0.9 -> 0.45 rad,
 // 8 s at 1 kHz, sensors with their noise (potentiometer 3.06e-8 rad^2 + 0.06 deg steps,
 // encoder 480 counts/motor turn behind a 100:1 gear, accelerometer 5.63e-5 m^2/s^4 with 20 Hz
-// bandwidth), car inclined by 5 deg roll.
+// bandwidth), car inclined by 5 deg roll, read by the inclination sensor (0.1 deg noise, 10 Hz)
+// and low-passed as door.state_estimation does.
 // Baseline: finite difference of the potentiometer, then a 3rd-order Butterworth low-pass
 // (bilinear transform with pre-warping, designed below); its cut-off is swept and the one with
 // the smallest RMS error is the baseline.
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "activedoor/state_estimation/door_ekf.h"
+#include "activedoor/state_estimation/inclination_filter.h"
 #include "simulated_swing.h"
 
 namespace {
@@ -29,6 +31,7 @@ namespace {
 using activedoor::door_model::SwingDoorModel;
 using activedoor::state_estimation::DoorEkf;
 using activedoor::state_estimation::DoorEkfParams;
+using activedoor::state_estimation::InclinationFilter;
 using activedoor::state_estimation::test_support::MatchingEkfParams;
 using activedoor::state_estimation::test_support::SimulateSwing;
 using activedoor::state_estimation::test_support::SwingSample;
@@ -112,12 +115,21 @@ Accuracy Assess(const std::vector<double>& est, const std::vector<SwingSample>& 
   return a;
 }
 
-std::vector<double> EkfVelocity(const std::vector<SwingSample>& rec, const DoorEkfParams& p) {
+// measured_inclination: the inclination sensor's 10 Hz reading through door.state_estimation's
+// low-pass (0.5 s), as behind the hal; else the true inclination.
+std::vector<double> EkfVelocity(const std::vector<SwingSample>& rec, const DoorEkfParams& p,
+                                bool measured_inclination = true) {
   DoorEkf ekf(p, SwingDoorModel{});
+  InclinationFilter inclination(0.5);
   std::vector<double> v;
   v.reserve(rec.size());
   for (const SwingSample& s : rec) {
-    ekf.Step(s.stamp_ns, s.measurement);
+    auto z = s.measurement;
+    if (measured_inclination) {
+      inclination.Update(s.stamp_ns, s.inclination_reading);
+      z.inclination = inclination.value();
+    }
+    ekf.Step(s.stamp_ns, z);
     v.push_back(ekf.velocity());
   }
   return v;
@@ -212,11 +224,14 @@ int main(int argc, char** argv) {
   }
   const DoorEkfParams params = MatchingEkfParams();
   const Accuracy ekf = Assess(EkfVelocity(rec, params), rec);
+  const Accuracy ekf_true = Assess(EkfVelocity(rec, params, false), rec);
   std::printf("\nvelocity error against ground truth (from 0.5 s on)\n");
   std::printf("  Butterworth %4.1f Hz (best cut-off): rms %.5f rad/s, lag %4.1f ms\n", best_cutoff,
               best.rms, best.lag * 1e3);
   std::printf("  EKF (q = %.0f rad^2/s^5):           rms %.5f rad/s, lag %4.1f ms\n",
               params.jerk_spectral_density, ekf.rms, ekf.lag * 1e3);
+  std::printf("  (EKF given the true inclination instead of the sensor's: rms %.5f rad/s, "
+              "lag %4.1f ms)\n", ekf_true.rms, ekf_true.lag * 1e3);
   std::printf("  ratio EKF / Butterworth: %.3f (target <= 0.333), EKF lag target < 5 ms\n",
               ekf.rms / best.rms);
 

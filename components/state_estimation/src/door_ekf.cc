@@ -7,7 +7,8 @@ namespace activedoor::state_estimation {
 namespace {
 
 constexpr int kAngle = 0;
-constexpr int kAccelerometer = 3;  // index of the sensor's low-passed specific force
+constexpr int kLowPass = 3;  // the sensor's low-passed specific force s
+constexpr int kBias = 4;     // the accelerometer's offset b
 
 std::string Bad(const char* name, double value, const char* rule) {
   return std::string("DoorEkfParams.") + name + " = " + std::to_string(value) + ": " + rule;
@@ -40,6 +41,13 @@ std::string CheckParams(const DoorEkfParams& p) {
   }
   if (!positive(p.accelerometer_range)) {
     return Bad("accelerometer_range", p.accelerometer_range, "must be > 0");
+  }
+  if (!non_negative(p.accelerometer_bias_drift)) {
+    return Bad("accelerometer_bias_drift", p.accelerometer_bias_drift, "must be >= 0");
+  }
+  if (!non_negative(p.initial_accelerometer_bias_stddev)) {
+    return Bad("initial_accelerometer_bias_stddev", p.initial_accelerometer_bias_stddev,
+               "must be >= 0");
   }
   if (!positive(p.max_gap)) return Bad("max_gap", p.max_gap, "must be > 0");
   if (!positive(p.initial_velocity_stddev)) {
@@ -86,20 +94,24 @@ std::optional<double> DoorEkf::Usable(const std::optional<double>& reading,
 void DoorEkf::Initialise(std::int64_t stamp_ns, double potentiometer, const DoorMeasurement& z) {
   const double v0 = params_.initial_velocity_stddev;
   const double a0 = params_.initial_acceleration_stddev;
-  x_ << potentiometer, 0.0, 0.0, 0.0;
+  x_ << potentiometer, 0.0, 0.0, 0.0, 0.0;
   P_.setZero();
   P_(0, 0) = potentiometer_variance_;
   P_(1, 1) = v0 * v0;
   P_(2, 2) = a0 * a0;
-  // The sensor's filter state: read it when the accelerometer is there, else expect a door at
-  // rest (h at phi_ddot = 0) with the uncertainty of the assumed acceleration.
+  // The sensor's filter state: from the reading when the accelerometer is there (s = y - b,
+  // so s carries b's uncertainty with the opposite sign), else expect a door at rest (h at
+  // phi_ddot = 0) with the uncertainty of the assumed acceleration.
+  const double b0 = params_.initial_accelerometer_bias_stddev;
+  P_(kBias, kBias) = b0 * b0;
   if (auto y = Usable(z.accelerometer, true)) {
-    x_(kAccelerometer) = *y;
-    P_(kAccelerometer, kAccelerometer) = accelerometer_variance_;
+    x_(kLowPass) = *y;
+    P_(kLowPass, kLowPass) = accelerometer_variance_ + b0 * b0;
+    P_(kLowPass, kBias) = P_(kBias, kLowPass) = -b0 * b0;
   } else {
     const double r = model_.params().accelerometer_lever;
-    x_(kAccelerometer) = model_.AccelerometerReading(potentiometer, 0.0, z.inclination);
-    P_(kAccelerometer, kAccelerometer) = r * r * a0 * a0;
+    x_(kLowPass) = model_.AccelerometerReading(potentiometer, 0.0, z.inclination);
+    P_(kLowPass, kLowPass) = r * r * a0 * a0;
   }
   if (auto e = Usable(z.encoder, false)) UpdateEncoder(*e);
   last_stamp_ns_ = stamp_ns;
@@ -128,18 +140,20 @@ void DoorEkf::Predict(double dt, const door_model::Inclination& inclination) {
   // dh/dx at the predicted door state: h = r phi_ddot - g.t(phi).
   const Eigen::RowVector3d dh(-model_.TangentialGravitySlope(door(0), inclination), 0.0, r);
 
-  Matrix4 F4 = Matrix4::Zero();
-  F4.topLeftCorner<3, 3>() = F;
-  F4.block<1, 3>(3, 0) = a * dh * F;
-  F4(3, 3) = 1.0 - a;
+  Matrix5 F5 = Matrix5::Zero();
+  F5.topLeftCorner<3, 3>() = F;
+  F5.block<1, 3>(kLowPass, 0) = a * dh * F;
+  F5(kLowPass, kLowPass) = 1.0 - a;
+  F5(kBias, kBias) = 1.0;
   // Jerk noise enters s through the door state of this step: s_k depends on x_k = F x + w.
-  Eigen::Matrix<double, 4, 3> T;
+  Eigen::Matrix<double, 5, 3> T = Eigen::Matrix<double, 5, 3>::Zero();
   T.topRows<3>().setIdentity();
-  T.row(3) = a * dh;
+  T.row(kLowPass) = a * dh;
 
   x_.head<3>() = door;
-  x_(3) = (1.0 - a) * x_(3) + a * h;
-  P_ = F4 * P_ * F4.transpose() + T * Q * T.transpose();
+  x_(kLowPass) = (1.0 - a) * x_(kLowPass) + a * h;
+  P_ = F5 * P_ * F5.transpose() + T * Q * T.transpose();
+  P_(kBias, kBias) += params_.accelerometer_bias_drift * dt;
 }
 
 void DoorEkf::UpdateEncoder(double encoder) {
@@ -150,16 +164,15 @@ void DoorEkf::UpdateEncoder(double encoder) {
     }
     encoder_offset_ = 0.0;
   }
-  Update(kAngle, encoder + *encoder_offset_, encoder_variance_);
+  Update(Vector5::Unit(kAngle), encoder + *encoder_offset_, encoder_variance_);
 }
 
-void DoorEkf::Update(int index, double measured, double variance) {
-  const Vector4 p = P_.col(index);
-  const double s = p(index) + variance;
-  const Vector4 k = p / s;
-  x_ += k * (measured - x_(index));
-  Matrix4 a = Matrix4::Identity();
-  a.col(index) -= k;
+void DoorEkf::Update(const Vector5& h, double measured, double variance) {
+  const Vector5 p = P_ * h;
+  const double s = h.dot(p) + variance;
+  const Vector5 k = p / s;
+  x_ += k * (measured - h.dot(x_));
+  const Matrix5 a = Matrix5::Identity() - k * h.transpose();
   P_ = a * P_ * a.transpose() + variance * k * k.transpose();
 }
 
@@ -179,7 +192,7 @@ StepOutcome DoorEkf::Step(std::int64_t stamp_ns, const DoorMeasurement& z) {
       Predict(dt, z.inclination);
       last_stamp_ns_ = stamp_ns;
       if (auto v = Usable(z.potentiometer, false)) {
-        Update(kAngle, *v, potentiometer_variance_);
+        Update(Vector5::Unit(kAngle), *v, potentiometer_variance_);
       } else {
         ++counters_.skipped_potentiometer;
       }
@@ -189,7 +202,7 @@ StepOutcome DoorEkf::Step(std::int64_t stamp_ns, const DoorMeasurement& z) {
         ++counters_.skipped_encoder;
       }
       if (auto v = Usable(z.accelerometer, true)) {
-        Update(kAccelerometer, *v, accelerometer_variance_);
+        Update(Vector5::Unit(kLowPass) + Vector5::Unit(kBias), *v, accelerometer_variance_);
       } else {
         ++counters_.skipped_accelerometer;
       }

@@ -36,6 +36,7 @@ runtime::Status StateEstimator::OnConfigure() {
                     .accelerometer_resolution = accelerometer_resolution_,
                     .accelerometer_bandwidth = accelerometer_bandwidth_,
                     .accelerometer_range = accelerometer_range_,
+                    .accelerometer_bias_drift = accelerometer_bias_drift_,
                     .max_gap = max_gap_,
                     .encoder_referenced_to_potentiometer = encoder_referenced_};
   if (std::string why = CheckParams(ekf); !why.empty()) return runtime::Error{name() + ": " + why};
@@ -46,6 +47,7 @@ runtime::Status StateEstimator::OnConfigure() {
     return runtime::Error{name() + ": " + why};
   }
   ekf_.emplace(ekf, model);
+  inclination_.emplace(inclination_time_constant_);
   observer_.emplace(observer, model);
   out_.covariance(std::vector<double>(9, 0.0));
   return {};
@@ -54,8 +56,7 @@ runtime::Status StateEstimator::OnConfigure() {
 runtime::Status StateEstimator::OnActivate() {
   ekf_->Reset();
   observer_->Reset();
-  inclination_ = {};
-  inclination_stamp_ns_.reset();
+  inclination_->Reset();
   potentiometer_lost_since_ns_.reset();
   potentiometer_fault_ = false;
   silent_ = false;
@@ -75,24 +76,13 @@ DoorMeasurement StateEstimator::Measure(const msg::SensorFrame& frame, std::int6
     }
   }
   if (Has(frame, msg::SENSOR_ACCELEROMETER) && !frame.acceleration().empty()) {
-    z.accelerometer = frame.acceleration()[0];
+    z.accelerometer = frame.acceleration()[0];  // dropped below while the inclination is unknown
   }
-  // The car stands while the door moves: a slow low-pass takes the inclination sensor's noise
-  // out of g . t(phi) (it would otherwise read as door acceleration).
-  const double pitch = frame.inclination()[0];
-  const double roll = frame.inclination()[1];
-  if (Has(frame, msg::SENSOR_INCLINATION) && std::isfinite(pitch) && std::isfinite(roll)) {
-    if (!inclination_stamp_ns_ || inclination_time_constant_ <= 0.0) {
-      inclination_ = {.pitch = pitch, .roll = roll};
-    } else if (stamp_ns > *inclination_stamp_ns_) {
-      const double dt = static_cast<double>(stamp_ns - *inclination_stamp_ns_) * 1e-9;
-      const double alpha = 1.0 - std::exp(-dt / inclination_time_constant_);
-      inclination_.pitch += alpha * (pitch - inclination_.pitch);
-      inclination_.roll += alpha * (roll - inclination_.roll);
-    }
-    inclination_stamp_ns_ = stamp_ns;
+  if (Has(frame, msg::SENSOR_INCLINATION)) {
+    inclination_->Update(stamp_ns, {.pitch = frame.inclination()[0], .roll = frame.inclination()[1]});
   }
-  z.inclination = inclination_;
+  z.inclination = inclination_->value();
+  if (!inclination_->has_value()) z.accelerometer.reset();
   return z;
 }
 
@@ -162,7 +152,7 @@ void StateEstimator::Publish(bool valid) {
   out_.covariance(std::move(covariance));
   out_.external_torque({observer_->estimate().torque});
   out_.external_torque_variance({observer_->estimate().variance});
-  out_.inclination({inclination_.pitch, inclination_.roll});
+  out_.inclination({inclination_->value().pitch, inclination_->value().roll});
   out_.valid(valid);
   if (auto s = estimate_.Publish(out_); !s) {
     logger().WarnThrottled(Now(), std::chrono::seconds(1), s.message());

@@ -28,6 +28,7 @@ struct Errors {
   double acceleration_mean = 0.0;   // [rad/s^2] bias
   double predicted_velocity_stddev = 0.0;  // [rad/s] mean sqrt(P11) over the same samples
   double peak_speed = 0.0;          // [rad/s] of the truth
+  double largest_offset = 0.0;      // [m/s^2] largest |accelerometer offset| estimated
 };
 
 // Runs the filter over the record; errors from 0.5 s on (after initial convergence).
@@ -47,6 +48,7 @@ Errors RunFilter(const std::vector<SwingSample>& record, const DoorEkfParams& pa
     sb += ekf.acceleration() - s.acceleration;
     sp += std::sqrt(ekf.covariance()(1, 1));
     e.peak_speed = std::max(e.peak_speed, std::abs(s.velocity));
+    e.largest_offset = std::max(e.largest_offset, std::abs(ekf.accelerometer_bias()));
     ++n;
   }
   e.velocity_rms = std::sqrt(sv / n);
@@ -81,16 +83,22 @@ TEST(DoorEkf, InclinationOfFiveDegreesDoesNotBiasTheEstimate) {
   const Errors inclined = RunFilter(record, MatchingEkfParams());
   const Errors ignored = RunFilter(record, MatchingEkfParams(), /*use_inclination=*/false);
   std::printf("acceleration bias: inclined %.4f, inclination ignored %.4f rad/s^2; velocity rms "
-              "flat %.5f, inclined %.5f, ignored %.5f rad/s\n",
+              "flat %.5f, inclined %.5f, ignored %.5f rad/s; largest offset estimate inclined "
+              "%.4f, ignored %.4f m/s^2\n",
               inclined.acceleration_mean, ignored.acceleration_mean, flat.velocity_rms,
-              inclined.velocity_rms, ignored.velocity_rms);
-  // What ignoring 5 deg would cost: g.t changes by up to g sin(5 deg) = 0.86 m/s^2 over the
-  // swing, i.e. r phi_ddot is misread by that much. With the inclination the mean acceleration
-  // error stays at the accelerometer's resolution over r (0.01 rad/s^2).
+              inclined.velocity_rms, ignored.velocity_rms, inclined.largest_offset,
+              ignored.largest_offset);
+  // With the inclination the mean acceleration error stays below the accelerometer's
+  // resolution over r (0.01 rad/s^2), the velocity is as good as on a level car, and the
+  // accelerometer-offset state has little to take up (within two converter steps).
   EXPECT_LT(std::abs(inclined.acceleration_mean), 0.01);
   EXPECT_LT(inclined.velocity_rms, 1.5 * flat.velocity_rms);
+  EXPECT_LT(inclined.largest_offset, 2.0 * MatchingEkfParams().accelerometer_resolution);
+  // Ignoring 5 deg misreads g.t(phi) by up to g sin(5 deg) = 0.86 m/s^2, varying with phi over
+  // the swing: the offset state has to chase it and the acceleration goes biased.
+  EXPECT_GT(ignored.largest_offset, 0.3);
   EXPECT_GT(std::abs(ignored.acceleration_mean), 5.0 * std::abs(inclined.acceleration_mean));
-  EXPECT_GT(ignored.velocity_rms, 2.0 * inclined.velocity_rms);
+  EXPECT_GT(ignored.velocity_rms, inclined.velocity_rms);
 }
 
 TEST(DoorEkf, CovarianceShrinksFromInitialisationAndStaysPositiveDefinite) {

@@ -50,6 +50,7 @@ std::vector<SwingSample> SimulateSwing(const SwingSpec& spec) {
   std::vector<SwingSample> out;
   out.reserve(steps);
   std::size_t next_target = 0;
+  door_model::Inclination inclination_reading;
   double idle_for = spec.pause - 0.2;  // the first move starts after 0.2 s at rest
   for (std::size_t i = 0; i < steps; ++i) {
     double torque = spec.constant_user_torque;
@@ -78,6 +79,8 @@ std::vector<SwingSample> SimulateSwing(const SwingSpec& spec) {
     s.measurement.encoder = EncoderAngle(plant->state().angle);
     s.measurement.accelerometer = r.acceleration;
     s.measurement.inclination = {.pitch = spec.pitch, .roll = spec.roll};
+    if (i % 100 == 0) inclination_reading = {.pitch = r.inclination.pitch, .roll = r.inclination.roll};
+    s.inclination_reading = inclination_reading;
     out.push_back(s);
   }
   return out;

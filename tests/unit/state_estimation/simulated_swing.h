@@ -3,7 +3,8 @@
 // (5 Hz force bandwidth, up to 1.5 rad/s), sampled at 1 kHz by the simulated sensors with
 // their noise: potentiometer (3.06e-8 rad^2, 0.06 deg steps), handle accelerometer
 // (5.63e-5 m^2/s^4, 0.001 g steps, 20 Hz bandwidth, lever 1 m) and the drive's encoder as the
-// simulated drive ECU counts it (floor of gear_ratio phi / (2 pi / 480)).
+// simulated drive ECU counts it (floor of gear_ratio phi / (2 pi / 480)); the inclination
+// sensor's reading every 100 ms as the sensor node's slow frame carries it.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,8 @@ struct SwingSample {
   double acceleration = 0.0;  // [rad/s^2] mean over the last step
   double user_torque = 0.0;   // [N m]
   DoorMeasurement measurement;  // what the sensors read (inclination: the true one)
+  // What the inclination sensor read at its last 10 Hz sample (0.1 deg noise), held.
+  door_model::Inclination inclination_reading;
 };
 
 struct SwingSpec {

@@ -11,16 +11,22 @@
 //   potentiometer  z = phi + n,  R = sigma_pot^2 + res_pot^2 / 12 (noise, then the converter's
 //                  0.06 deg steps)
 //   encoder        z = phi + n,  R = step^2 / 12, step = 2 pi / (counts per turn * gear ratio)
-//   accelerometer  y = LP(r phi_ddot - g . t(phi)) + n,  R = sigma_acc^2 + res_acc^2 / 12
+//   accelerometer  y = LP(r phi_ddot - g . t(phi)) + b + n,  R = sigma_acc^2 + res_acc^2 / 12
 // The handle accelerometer of 5.2.1.3 has a first-order bandwidth of 20 Hz: taking its reading
 // as the instantaneous r phi_ddot - g.t(phi) would make phi_ddot lag by 1/(2 pi 20 Hz) = 8 ms,
 // more than the whole velocity-lag budget of 5 ms. The filter therefore carries the sensor's
-// own low-pass output s as a fourth, internal state,
+// own low-pass output s as an internal state,
 //   s_k = (1 - a) s_{k-1} + a h(phi_k, phi_ddot_k),  a = 1 - exp(-2 pi f_c dt),
 //   h(phi, phi_ddot) = r phi_ddot - g . t(phi)      (SwingDoorModel::AccelerometerReading)
-// which is measured directly (y = s + n). The nonlinearity in phi sits in h; its Jacobian uses
-// SwingDoorModel::TangentialGravitySlope. With bandwidth 0 (an unfiltered sensor) a = 1 and
-// s = h(x): the classic nonlinear measurement y = r phi_ddot - g . t(phi).
+// The nonlinearity in phi sits in h; its Jacobian uses SwingDoorModel::TangentialGravitySlope.
+// With bandwidth 0 (an unfiltered sensor) a = 1 and s = h(x): the classic nonlinear
+// measurement y = r phi_ddot - g . t(phi).
+// The second internal state b (random walk, spectral density accelerometer_bias_drift) takes
+// up what the accelerometer reads beside the model: its offset and, above all, the error of
+// g . t(phi) from the inclination sensor (0.1 deg of inclination error is 0.017 m/s^2 of
+// tangential gravity). Without it such an offset is integrated into a velocity error that the
+// precise encoder corrects only slowly (0.013 rad/s seen behind the hal); with it, it is
+// estimated from the encoder within a fraction of a second.
 //
 // Life cycle: the first finite potentiometer reading initialises the filter (phi from it,
 // velocity and acceleration zero with wide variances); a gap between frames longer than
@@ -50,6 +56,8 @@ struct DoorEkfParams {
   double accelerometer_resolution = 0.00981;   // [m/s^2] 0.001 g, 5.2.2.1
   double accelerometer_bandwidth = 20.0;       // [Hz] sensor's first-order low-pass; 0 = none
   double accelerometer_range = 16.0;           // [m/s^2] |reading| >= this: saturated, skipped
+  double accelerometer_bias_drift = 1e-3;      // [(m/s^2)^2/s] random walk of the offset b
+  double initial_accelerometer_bias_stddev = 0.05;  // [m/s^2] b at initialisation
   double max_gap = 0.02;                       // [s] a longer gap between frames resets
   // false: the encoder angle is absolute (zero = closed door, as the simulated drive counts).
   // true: an incremental encoder with an unknown zero; its offset is taken from the filter's
@@ -109,20 +117,22 @@ class DoorEkf {
   double angle() const { return x_(0); }
   double velocity() const { return x_(1); }
   double acceleration() const { return x_(2); }
-  // The accelerometer's low-passed specific force the filter expects to read [m/s^2].
-  double expected_accelerometer() const { return x_(3); }
+  // The accelerometer reading the filter expects (s + b) and the offset b [m/s^2].
+  double expected_accelerometer() const { return x_(3) + x_(4); }
+  double accelerometer_bias() const { return x_(4); }
   const DoorEkfCounters& counters() const { return counters_; }
   const DoorEkfParams& params() const { return params_; }
 
  private:
-  using Vector4 = Eigen::Matrix<double, 4, 1>;
-  using Matrix4 = Eigen::Matrix<double, 4, 4>;
+  // Full filter state: door [phi, phi_dot, phi_ddot], sensor low-pass s, accelerometer offset b.
+  using Vector5 = Eigen::Matrix<double, 5, 1>;
+  using Matrix5 = Eigen::Matrix<double, 5, 5>;
 
   void Initialise(std::int64_t stamp_ns, double potentiometer, const DoorMeasurement& z);
   void Predict(double dt, const door_model::Inclination& inclination);
   void UpdateEncoder(double encoder);
-  // Scalar update z = x(index) + n, var(n) = variance (Joseph form keeps P symmetric PSD).
-  void Update(int index, double measured, double variance);
+  // Scalar update z = h x + n, var(n) = variance (Joseph form keeps P symmetric PSD).
+  void Update(const Vector5& h, double measured, double variance);
   // The reading if it is present and usable; counts the ones that are not.
   std::optional<double> Usable(const std::optional<double>& reading, bool is_accelerometer);
 
@@ -134,8 +144,8 @@ class DoorEkf {
   bool initialised_ = false;
   std::optional<double> encoder_offset_;  // [rad] added to encoder readings
   std::int64_t last_stamp_ns_ = 0;
-  Vector4 x_ = Vector4::Zero();
-  Matrix4 P_ = Matrix4::Zero();
+  Vector5 x_ = Vector5::Zero();
+  Matrix5 P_ = Matrix5::Zero();
   DoorEkfCounters counters_;
 };
 

@@ -11,7 +11,8 @@
 //   kFaultPotentiometerLost   the potentiometer bit of valid_mask stayed clear for longer than
 //                             potentiometer_timeout (the encoder is incremental and the
 //                             accelerometer blind to the angle, so no absolute angle remains)
-// Both clear once their cause is gone. The encoder angle is encoder_angle[0] when the frame
+// Both clear once their cause is gone. The accelerometer is used only once an inclination
+// reading has come (the hal's slow frame, 10 Hz): without it g . t(phi) is unknown. The encoder angle is encoder_angle[0] when the frame
 // carries one, else (encoder_count[0] + 1/2) counts of 2 pi / (encoder_counts_per_rev *
 // gear_ratio): the drive floors its count, the half count centres the quantisation error.
 #pragma once
@@ -24,6 +25,7 @@
 #include "activedoor/runtime/ports.h"
 #include "activedoor/state_estimation/door_ekf.h"
 #include "activedoor/state_estimation/external_torque_observer.h"
+#include "activedoor/state_estimation/inclination_filter.h"
 
 namespace activedoor::state_estimation {
 
@@ -78,6 +80,10 @@ class StateEstimator final : public runtime::Component {
   runtime::Parameter<double> accelerometer_range_{*this, {.name = "accelerometer_range",
       .unit = "m/s^2", .default_value = DoorEkfParams{}.accelerometer_range, .min = 0.1,
       .max = 1e3, .description = "readings at or beyond +-range are saturated and skipped"}};
+  runtime::Parameter<double> accelerometer_bias_drift_{*this, {.name = "accelerometer_bias_drift",
+      .unit = "m^2/s^5", .default_value = DoorEkfParams{}.accelerometer_bias_drift, .min = 0.0,
+      .max = 10.0, .description = "random walk of the accelerometer offset (incl. the "
+                                  "inclination sensor's error)"}};
   runtime::Parameter<double> accelerometer_lever_{*this, {.name = "accelerometer_lever",
       .unit = "m", .default_value = door_model::SwingDoorModelParams{}.accelerometer_lever,
       .min = 0.05, .max = 2.0, .description = "hinge axis to the handle accelerometer"}};
@@ -117,8 +123,7 @@ class StateEstimator final : public runtime::Component {
   std::optional<DoorEkf> ekf_;
   std::optional<ExternalTorqueObserver> observer_;
   double encoder_step_ = 0.0;  // [rad] hinge angle per count
-  door_model::Inclination inclination_;
-  std::optional<std::int64_t> inclination_stamp_ns_;
+  std::optional<InclinationFilter> inclination_;
   std::optional<std::int64_t> potentiometer_lost_since_ns_;
   bool potentiometer_fault_ = false;
   bool silent_ = false;

@@ -192,7 +192,7 @@ TEST(MotionControlComponent, PhiObsChangesReplanWithoutAJumpAndTheDoorStaysBelow
     max_angle = std::max(max_angle, world.angle());
   }
   EXPECT_LT(max_angle, 0.9);
-  EXPECT_NEAR(world.angle(), 0.9 - 0.01, 0.5 * kDeg) << "phi_obs - obstacle_margin";
+  EXPECT_NEAR(world.angle(), 0.9 - 0.005, 0.5 * kDeg) << "phi_obs - obstacle_margin";
 }
 
 TEST(MotionControlComponent, RegularStopStopsWithinTheAccelerationLimitAndHolds) {

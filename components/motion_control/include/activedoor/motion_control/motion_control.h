@@ -100,8 +100,10 @@ class MotionControl final : public runtime::Component {
   runtime::Parameter<double> max_opening_{*this, {.name = "max_opening", .unit = "rad",
       .default_value = 1.2, .min = 0.1, .max = 2.0,
       .description = "fully open: goal of AUTO_OPEN without a target and of AUTO_PUSH_OPEN"}};
+  // 5 mrad (5.5 mm at the outer handle): twice the largest overshoot of the door past its
+  // reference in the tests against the simulated door (2.7 mrad).
   runtime::Parameter<double> obstacle_margin_{*this, {.name = "obstacle_margin", .unit = "rad",
-      .default_value = 0.01, .min = 0.0, .max = 0.3,
+      .default_value = 0.005, .min = 0.0, .max = 0.3,
       .description = "the goal stays this far below phi_obs"}};
   runtime::Parameter<double> replan_tolerance_{*this, {.name = "replan_tolerance",
       .unit = "rad", .default_value = 0.002, .min = 0.0, .max = 0.1,

@@ -191,8 +191,10 @@ int main(int argc, char** argv) {
   const std::vector<SwingSample> rec = SimulateSwing(spec);
   double peak = 0.0;
   for (const SwingSample& s : rec) peak = std::max(peak, std::abs(s.velocity));
-  std::printf("door state estimation: %zu samples at 1 kHz, user swing up to %.2f rad/s, "
-              "car rolled 5 deg\n\n", rec.size(), peak);
+  std::printf(
+      "door state estimation: %zu samples at 1 kHz, user swing up to %.2f rad/s, "
+      "car rolled 5 deg\n\n",
+      rec.size(), peak);
 
   std::printf("baseline: potentiometer finite difference + 3rd-order Butterworth\n");
   double best_cutoff = 0.0;
@@ -212,14 +214,16 @@ int main(int argc, char** argv) {
     slam.constant_user_torque = 40.0;
     slam.duration = 3.0;
     const std::vector<SwingSample> slam_rec = SimulateSwing(slam);
-    std::printf("\nEKF process noise sweep (jerk spectral density q): swing | slam into end stop\n");
+    std::printf(
+        "\nEKF process noise sweep (jerk spectral density q): swing | slam into end stop\n");
     for (double q : {1e1, 1e2, 3e2, 1e3, 2e3, 5e3, 1e4, 3e4, 1e5, 1e6}) {
       DoorEkfParams p = MatchingEkfParams();
       p.jerk_spectral_density = q;
       const Accuracy a = Assess(EkfVelocity(rec, p), rec);
       const Accuracy b = Assess(EkfVelocity(slam_rec, p), slam_rec);
-      std::printf("  q %8.0f rad^2/s^5: rms %.5f rad/s, lag %4.1f ms | rms %.5f rad/s, lag %4.1f ms\n",
-                  q, a.rms, a.lag * 1e3, b.rms, b.lag * 1e3);
+      std::printf(
+          "  q %8.0f rad^2/s^5: rms %.5f rad/s, lag %4.1f ms | rms %.5f rad/s, lag %4.1f ms\n", q,
+          a.rms, a.lag * 1e3, b.rms, b.lag * 1e3);
     }
   }
   const DoorEkfParams params = MatchingEkfParams();
@@ -230,13 +234,17 @@ int main(int argc, char** argv) {
               best.rms, best.lag * 1e3);
   std::printf("  EKF (q = %.0f rad^2/s^5):           rms %.5f rad/s, lag %4.1f ms\n",
               params.jerk_spectral_density, ekf.rms, ekf.lag * 1e3);
-  std::printf("  (EKF given the true inclination instead of the sensor's: rms %.5f rad/s, "
-              "lag %4.1f ms)\n", ekf_true.rms, ekf_true.lag * 1e3);
+  std::printf(
+      "  (EKF given the true inclination instead of the sensor's: rms %.5f rad/s, "
+      "lag %4.1f ms)\n",
+      ekf_true.rms, ekf_true.lag * 1e3);
   std::printf("  ratio EKF / Butterworth: %.3f (target <= 0.333), EKF lag target < 5 ms\n",
               ekf.rms / best.rms);
 
   const Cost c = TimeEkf(rec, repeats);
-  std::printf("\nEKF cost per update (%d x %zu updates, one thread): median %.0f ns  p99 %.0f ns  "
-              "max %.0f ns\n", repeats, rec.size(), c.median, c.p99, c.max);
+  std::printf(
+      "\nEKF cost per update (%d x %zu updates, one thread): median %.0f ns  p99 %.0f ns  "
+      "max %.0f ns\n",
+      repeats, rec.size(), c.median, c.p99, c.max);
   return 0;
 }

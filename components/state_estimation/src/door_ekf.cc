@@ -62,13 +62,13 @@ std::string CheckParams(const DoorEkfParams& p) {
 DoorEkf::DoorEkf(const DoorEkfParams& params, const door_model::SwingDoorModel& model)
     : params_(params),
       model_(model),
-      potentiometer_variance_(params.potentiometer_variance +
-                              params.potentiometer_resolution * params.potentiometer_resolution /
-                                  12.0),
+      potentiometer_variance_(params.potentiometer_variance + params.potentiometer_resolution *
+                                                                  params.potentiometer_resolution /
+                                                                  12.0),
       encoder_variance_(params.encoder_resolution * params.encoder_resolution / 12.0),
-      accelerometer_variance_(params.accelerometer_variance +
-                              params.accelerometer_resolution * params.accelerometer_resolution /
-                                  12.0) {}
+      accelerometer_variance_(params.accelerometer_variance + params.accelerometer_resolution *
+                                                                  params.accelerometer_resolution /
+                                                                  12.0) {}
 
 void DoorEkf::Reset() {
   initialised_ = false;
@@ -77,8 +77,7 @@ void DoorEkf::Reset() {
   P_.setZero();
 }
 
-std::optional<double> DoorEkf::Usable(const std::optional<double>& reading,
-                                      bool is_accelerometer) {
+std::optional<double> DoorEkf::Usable(const std::optional<double>& reading, bool is_accelerometer) {
   if (!reading) return std::nullopt;
   if (!std::isfinite(*reading)) {
     ++counters_.non_finite;
@@ -132,9 +131,10 @@ void DoorEkf::Predict(double dt, const door_model::Inclination& inclination) {
   Q *= params_.jerk_spectral_density;
 
   const Vector3 door = F * x_.head<3>();
-  const double a = params_.accelerometer_bandwidth > 0.0
-                       ? 1.0 - std::exp(-2.0 * std::numbers::pi * params_.accelerometer_bandwidth * dt)
-                       : 1.0;
+  const double a =
+      params_.accelerometer_bandwidth > 0.0
+          ? 1.0 - std::exp(-2.0 * std::numbers::pi * params_.accelerometer_bandwidth * dt)
+          : 1.0;
   const double r = model_.params().accelerometer_lever;
   const double h = model_.AccelerometerReading(door(0), door(2), inclination);
   // dh/dx at the predicted door state: h = r phi_ddot - g.t(phi).

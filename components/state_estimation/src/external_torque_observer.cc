@@ -7,8 +7,8 @@ namespace activedoor::state_estimation {
 
 std::string CheckParams(const ExternalTorqueObserverParams& p) {
   const auto bad = [](const char* name, double v, const char* rule) {
-    return std::string("ExternalTorqueObserverParams.") + name + " = " + std::to_string(v) +
-           ": " + rule;
+    return std::string("ExternalTorqueObserverParams.") + name + " = " + std::to_string(v) + ": " +
+           rule;
   };
   if (!std::isfinite(p.time_constant) || p.time_constant < 0.0) {
     return bad("time_constant", p.time_constant, "must be >= 0 (0: no smoothing)");
@@ -33,12 +33,11 @@ ExternalTorqueEstimate ExternalTorqueObserver::Raw(const Eigen::Vector3d& x,
   const double phi = x(0);
   const double speed = std::abs(x(1));
   // 0 at standstill, 1 once clearly moving: the share of the friction term that is known.
-  const double moving =
-      std::clamp((speed - params_.moving_speed) / params_.moving_speed, 0.0, 1.0);
+  const double moving = std::clamp((speed - params_.moving_speed) / params_.moving_speed, 0.0, 1.0);
   const double friction = moving * params_.hinge_friction * (x(1) > 0.0 ? 1.0 : -1.0);
   ExternalTorqueEstimate e;
-  e.torque = model_.inertia() * x(2) - model_.GravityTorque(phi, inclination) - applied_torque +
-             friction;
+  e.torque =
+      model_.inertia() * x(2) - model_.GravityTorque(phi, inclination) - applied_torque + friction;
   const Eigen::RowVector3d g(-model_.GravityTorqueSlope(phi, inclination), 0.0, model_.inertia());
   const double unknown_friction = (1.0 - moving) * params_.hinge_friction;
   e.variance = (g * P * g.transpose())(0, 0) + unknown_friction * unknown_friction / 3.0;

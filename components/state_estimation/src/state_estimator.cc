@@ -14,8 +14,7 @@ bool Has(const msg::SensorFrame& frame, msg::SensorSignal signal) {
 
 }  // namespace
 
-StateEstimator::StateEstimator(runtime::ComponentContext context)
-    : Component(std::move(context)) {
+StateEstimator::StateEstimator(runtime::ComponentContext context) : Component(std::move(context)) {
   frames_.set_on_deadline_missed([this] { OnSensorSilent("sensor frames missed their deadline"); });
   frames_.set_on_writer_lost([this] { OnSensorSilent("the sensor frame writer was lost"); });
 }
@@ -26,8 +25,8 @@ runtime::Status StateEstimator::OnConfigure() {
   model_params.hinge_friction = hinge_friction_;
   const door_model::SwingDoorModel model(model_params);
 
-  encoder_step_ = 2.0 * std::numbers::pi /
-                  (static_cast<double>(encoder_counts_per_rev_.value()) * gear_ratio_);
+  encoder_step_ =
+      2.0 * std::numbers::pi / (static_cast<double>(encoder_counts_per_rev_.value()) * gear_ratio_);
   DoorEkfParams ekf{.jerk_spectral_density = jerk_spectral_density_,
                     .potentiometer_variance = potentiometer_variance_,
                     .potentiometer_resolution = potentiometer_resolution_,
@@ -79,7 +78,8 @@ DoorMeasurement StateEstimator::Measure(const msg::SensorFrame& frame, std::int6
     z.accelerometer = frame.acceleration()[0];  // dropped below while the inclination is unknown
   }
   if (Has(frame, msg::SENSOR_INCLINATION)) {
-    inclination_->Update(stamp_ns, {.pitch = frame.inclination()[0], .roll = frame.inclination()[1]});
+    inclination_->Update(stamp_ns,
+                         {.pitch = frame.inclination()[0], .roll = frame.inclination()[1]});
   }
   z.inclination = inclination_->value();
   if (!inclination_->has_value()) z.accelerometer.reset();
@@ -134,8 +134,7 @@ void StateEstimator::OnFrame(const msg::SensorFrame& frame) {
     observer_->Reset();
   }
   const bool converged =
-      ekf_->initialised() &&
-      std::sqrt(ekf_->covariance()(1, 1)) < valid_velocity_stddev_.value();
+      ekf_->initialised() && std::sqrt(ekf_->covariance()(1, 1)) < valid_velocity_stddev_.value();
   Publish(converged && !potentiometer_fault_);
 }
 

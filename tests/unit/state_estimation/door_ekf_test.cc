@@ -23,17 +23,17 @@ using test_support::SwingSpec;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Errors {
-  double velocity_rms = 0.0;        // [rad/s]
-  double angle_rms = 0.0;           // [rad]
-  double acceleration_mean = 0.0;   // [rad/s^2] bias
+  double velocity_rms = 0.0;               // [rad/s]
+  double angle_rms = 0.0;                  // [rad]
+  double acceleration_mean = 0.0;          // [rad/s^2] bias
   double predicted_velocity_stddev = 0.0;  // [rad/s] mean sqrt(P11) over the same samples
-  double peak_speed = 0.0;          // [rad/s] of the truth
-  double largest_offset = 0.0;      // [m/s^2] largest |accelerometer offset| estimated
+  double peak_speed = 0.0;                 // [rad/s] of the truth
+  double largest_offset = 0.0;             // [m/s^2] largest |accelerometer offset| estimated
 };
 
 // Runs the filter over the record; errors from 0.5 s on (after initial convergence).
 Errors RunFilter(const std::vector<SwingSample>& record, const DoorEkfParams& params,
-           bool use_inclination = true) {
+                 bool use_inclination = true) {
   DoorEkf ekf(params, door_model::SwingDoorModel{});
   Errors e;
   double sv = 0.0, sa = 0.0, sb = 0.0, sp = 0.0;
@@ -61,9 +61,10 @@ Errors RunFilter(const std::vector<SwingSample>& record, const DoorEkfParams& pa
 TEST(DoorEkf, VelocityOfASimulatedUserSwingIsWithinTheNoiseBound) {
   const auto record = SimulateSwing({});
   const Errors e = RunFilter(record, MatchingEkfParams());
-  std::printf("velocity rms %.5f rad/s (filter's own stddev %.5f), angle rms %.2e rad, "
-              "peak speed %.2f rad/s\n",
-              e.velocity_rms, e.predicted_velocity_stddev, e.angle_rms, e.peak_speed);
+  std::printf(
+      "velocity rms %.5f rad/s (filter's own stddev %.5f), angle rms %.2e rad, "
+      "peak speed %.2f rad/s\n",
+      e.velocity_rms, e.predicted_velocity_stddev, e.angle_rms, e.peak_speed);
   ASSERT_GT(e.peak_speed, 1.0) << "the swing must be a real one";
   // Bound from the noise: differencing the encoder alone over 10 ms (two quantisation errors
   // of step/sqrt(12)) gives step/sqrt(6)/0.01 s = 5.3e-3 rad/s; fusing the accelerometer must
@@ -82,12 +83,12 @@ TEST(DoorEkf, InclinationOfFiveDegreesDoesNotBiasTheEstimate) {
   const Errors flat = RunFilter(SimulateSwing({}), MatchingEkfParams());
   const Errors inclined = RunFilter(record, MatchingEkfParams());
   const Errors ignored = RunFilter(record, MatchingEkfParams(), /*use_inclination=*/false);
-  std::printf("acceleration bias: inclined %.4f, inclination ignored %.4f rad/s^2; velocity rms "
-              "flat %.5f, inclined %.5f, ignored %.5f rad/s; largest offset estimate inclined "
-              "%.4f, ignored %.4f m/s^2\n",
-              inclined.acceleration_mean, ignored.acceleration_mean, flat.velocity_rms,
-              inclined.velocity_rms, ignored.velocity_rms, inclined.largest_offset,
-              ignored.largest_offset);
+  std::printf(
+      "acceleration bias: inclined %.4f, inclination ignored %.4f rad/s^2; velocity rms "
+      "flat %.5f, inclined %.5f, ignored %.5f rad/s; largest offset estimate inclined "
+      "%.4f, ignored %.4f m/s^2\n",
+      inclined.acceleration_mean, ignored.acceleration_mean, flat.velocity_rms,
+      inclined.velocity_rms, ignored.velocity_rms, inclined.largest_offset, ignored.largest_offset);
   // With the inclination the mean acceleration error stays below the accelerometer's
   // resolution over r (0.01 rad/s^2), the velocity is as good as on a level car, and the
   // accelerometer-offset state has little to take up (within two converter steps).
@@ -153,10 +154,19 @@ TEST(DoorEkf, NonFiniteAndSaturatedReadingsAreSkippedAndCounted) {
     DoorMeasurement z = record[i].measurement;
     if (i > 0 && i % 10 == 0) {  // every tenth frame one bad reading, rotating over the sensors
       switch ((i / 10) % 4) {
-        case 0: z.potentiometer = std::numeric_limits<double>::quiet_NaN(); break;
-        case 1: z.encoder = std::numeric_limits<double>::infinity(); break;
-        case 2: z.accelerometer = -std::numeric_limits<double>::infinity(); break;
-        default: z.accelerometer = 16.0; ++clipped; break;  // the CAN signal's range end
+        case 0:
+          z.potentiometer = std::numeric_limits<double>::quiet_NaN();
+          break;
+        case 1:
+          z.encoder = std::numeric_limits<double>::infinity();
+          break;
+        case 2:
+          z.accelerometer = -std::numeric_limits<double>::infinity();
+          break;
+        default:
+          z.accelerometer = 16.0;
+          ++clipped;
+          break;  // the CAN signal's range end
       }
       ++corrupted;
     }
@@ -178,8 +188,7 @@ TEST(DoorEkf, ShortGapIsBridgedLongGapReinitialises) {
   EXPECT_NEAR(ekf.velocity(), record[1508].velocity, 0.01);
   EXPECT_EQ(ekf.counters().gap_resets, 0u);
   // A repeated stamp is ignored.
-  EXPECT_EQ(ekf.Step(record[1508].stamp_ns, record[1508].measurement),
-            StepOutcome::kRejectedStamp);
+  EXPECT_EQ(ekf.Step(record[1508].stamp_ns, record[1508].measurement), StepOutcome::kRejectedStamp);
   EXPECT_EQ(ekf.counters().rejected_stamps, 1u);
   // 50 ms lost, longer than max_gap (20 ms): start again from the potentiometer.
   EXPECT_EQ(ekf.Step(record[1558].stamp_ns, record[1558].measurement), StepOutcome::kInitialised);

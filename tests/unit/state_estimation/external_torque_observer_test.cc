@@ -20,7 +20,8 @@ const door_model::SwingDoorModel kModel;
 Eigen::Vector3d StateFor(double phi, double velocity, double tau_ext, double tau_a,
                          const door_model::Inclination& incl) {
   const double friction = velocity > 0 ? 4.0 : (velocity < 0 ? -4.0 : 0.0);
-  const double a = (kModel.GravityTorque(phi, incl) + tau_a + tau_ext - friction) / kModel.inertia();
+  const double a =
+      (kModel.GravityTorque(phi, incl) + tau_a + tau_ext - friction) / kModel.inertia();
   return {phi, velocity, a};
 }
 
@@ -91,8 +92,8 @@ void ExpectRecoversConstantUserTorque(double roll) {
   }
   const double bias = sum / n;
   const double rms = std::sqrt(sum_sq / n);
-  std::printf("roll %.0f deg: bias %.3f N m, rms %.3f N m, reported stddev %.3f N m\n",
-              roll / kDeg, bias, rms, stddev / n);
+  std::printf("roll %.0f deg: bias %.3f N m, rms %.3f N m, reported stddev %.3f N m\n", roll / kDeg,
+              bias, rms, stddev / n);
   // Plant and nominal model share inertia, gravity and the 4 N m friction; what remains is
   // the ventilation (zero beyond 0.1 rad) and the estimate's noise: J * 0.02 rad/s^2 = 0.3 N m.
   EXPECT_LT(std::abs(bias), 0.3);

@@ -79,7 +79,8 @@ std::vector<SwingSample> SimulateSwing(const SwingSpec& spec) {
     s.measurement.encoder = EncoderAngle(plant->state().angle);
     s.measurement.accelerometer = r.acceleration;
     s.measurement.inclination = {.pitch = spec.pitch, .roll = spec.roll};
-    if (i % 100 == 0) inclination_reading = {.pitch = r.inclination.pitch, .roll = r.inclination.roll};
+    if (i % 100 == 0)
+      inclination_reading = {.pitch = r.inclination.pitch, .roll = r.inclination.roll};
     s.inclination_reading = inclination_reading;
     out.push_back(s);
   }

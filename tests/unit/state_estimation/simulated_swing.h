@@ -17,10 +17,10 @@ namespace activedoor::state_estimation::test_support {
 
 struct SwingSample {
   std::int64_t stamp_ns = 0;
-  double angle = 0.0;         // [rad] ground truth
-  double velocity = 0.0;      // [rad/s]
-  double acceleration = 0.0;  // [rad/s^2] mean over the last step
-  double user_torque = 0.0;   // [N m]
+  double angle = 0.0;           // [rad] ground truth
+  double velocity = 0.0;        // [rad/s]
+  double acceleration = 0.0;    // [rad/s^2] mean over the last step
+  double user_torque = 0.0;     // [N m]
   DoorMeasurement measurement;  // what the sensors read (inclination: the true one)
   // What the inclination sensor read at its last 10 Hz sample (0.1 deg noise), held.
   door_model::Inclination inclination_reading;
@@ -30,17 +30,17 @@ struct SwingSpec {
   double pitch = 0.0;  // [rad] vehicle inclination
   double roll = 0.0;
   std::vector<double> targets = {1.0, 0.3, 0.9, 0.45};  // [rad] where the hand guides the door
-  double initial_angle = 0.35;  // [rad] at rest (a detent rest position)
-  double pause = 0.3;           // [s] between reaching a target and the next move
-  double duration = 6.0;        // [s]
+  double initial_angle = 0.35;                          // [rad] at rest (a detent rest position)
+  double pause = 0.3;     // [s] between reaching a target and the next move
+  double duration = 6.0;  // [s]
   std::uint64_t seed = 7;
-  bool detent = true;           // false: the detent table zeroed (the nominal model's door)
+  bool detent = true;                 // false: the detent table zeroed (the nominal model's door)
   double constant_user_torque = 0.0;  // [N m] instead of the hand, when non-zero
 };
 
-inline constexpr double kGearRatio = 100.0;       // DoorEcuConfig::gear_ratio
-inline constexpr double kCountsPerRev = 480.0;    // 5.2.2.1
-double EncoderStep();                             // [rad] hinge angle per count
+inline constexpr double kGearRatio = 100.0;     // DoorEcuConfig::gear_ratio
+inline constexpr double kCountsPerRev = 480.0;  // 5.2.2.1
+double EncoderStep();                           // [rad] hinge angle per count
 // The encoder reading as door.state_estimation converts a count: centre of the count's step.
 double EncoderAngle(double angle);
 

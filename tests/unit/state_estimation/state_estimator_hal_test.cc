@@ -80,11 +80,11 @@ TEST(StateEstimatorBehindTheHal, TracksTheSimulatedDoorDrivenThroughCan) {
   can::InProcessBus bus;
   hal::ScopedInProcessBus registration{"state_estimation_test", bus};
   LockstepWorld w;
-  auto& ecus = w.Add<sim::ecus::DoorEcus>(
-      "ecus", {{"can_interface", "inproc:state_estimation_test"},
-               {"initial_angle", "0.35"},
-               {"inclination_roll", "0.0873"},
-               {"seed", "5"}});
+  auto& ecus =
+      w.Add<sim::ecus::DoorEcus>("ecus", {{"can_interface", "inproc:state_estimation_test"},
+                                          {"initial_angle", "0.35"},
+                                          {"inclination_roll", "0.0873"},
+                                          {"seed", "5"}});
   w.Add<hal::DoorHal>("hal",
                       {{"can_interface", "inproc:state_estimation_test"}, {"torque_limit", "40"}});
   auto& controller = w.Add<TorqueController>("controller");
@@ -105,9 +105,10 @@ TEST(StateEstimatorBehindTheHal, TracksTheSimulatedDoorDrivenThroughCan) {
   ASSERT_GT(recorder.compared, 1000);
   const double velocity_rms = std::sqrt(recorder.sum_velocity_error_sq / recorder.compared);
   const double angle_rms = std::sqrt(recorder.sum_angle_error_sq / recorder.compared);
-  std::printf("behind the hal: velocity rms %.5f rad/s, angle rms %.2e rad, peak speed %.2f "
-              "rad/s, largest angle %.3f rad\n", velocity_rms, angle_rms, recorder.peak_speed,
-              recorder.largest_angle);
+  std::printf(
+      "behind the hal: velocity rms %.5f rad/s, angle rms %.2e rad, peak speed %.2f "
+      "rad/s, largest angle %.3f rad\n",
+      velocity_rms, angle_rms, recorder.peak_speed, recorder.largest_angle);
   // The same bounds as on the recorded swing (DoorEkf tests): the encoder's 10 ms difference
   // and two encoder steps.
   const double step = 2.0 * std::numbers::pi / 48000.0;

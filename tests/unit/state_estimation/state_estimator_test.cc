@@ -48,8 +48,8 @@ class FrameSource final : public runtime::Component {
     f.encoder_count({static_cast<std::int32_t>(std::floor(phi / step))});
     f.acceleration({model.AccelerometerReading(phi, 0.0, inclination)});
     f.inclination({inclination.pitch, inclination.roll});
-    std::uint32_t mask = Bit(msg::SENSOR_ENCODER) | Bit(msg::SENSOR_ACCELEROMETER) |
-                         Bit(msg::SENSOR_INCLINATION);
+    std::uint32_t mask =
+        Bit(msg::SENSOR_ENCODER) | Bit(msg::SENSOR_ACCELEROMETER) | Bit(msg::SENSOR_INCLINATION);
     if (potentiometer_valid) mask |= Bit(msg::SENSOR_POTENTIOMETER);
     f.valid_mask(mask);
     (void)frames_.Publish(f);
@@ -70,8 +70,9 @@ class EstimateProbe final : public runtime::Component {
   std::vector<msg::DoorEstimate> received;
 
  private:
-  runtime::Input<msg::DoorEstimate> in_{*this, "door_estimate", "control",
-                                        [this](const msg::DoorEstimate& e) { received.push_back(e); }};
+  runtime::Input<msg::DoorEstimate> in_{
+      *this, "door_estimate", "control",
+      [this](const msg::DoorEstimate& e) { received.push_back(e); }};
 };
 
 bool HasFault(const StateEstimator& e, std::uint32_t code) {
@@ -86,8 +87,10 @@ struct World {
   FrameSource& source;
   StateEstimator& estimator;
   EstimateProbe& probe;
-  explicit World(const runtime::ParameterMap& params = {})
-      : source(w.Add<FrameSource>("source")),
+  explicit World(const runtime::ParameterMap& params = {},
+                 runtime::QosTable qos = runtime::QosTable::Defaults())
+      : w(std::move(qos)),
+        source(w.Add<FrameSource>("source")),
         estimator(w.Add<StateEstimator>("estimator", params)),
         probe(w.Add<EstimateProbe>("probe")) {}
 };
@@ -128,9 +131,10 @@ TEST(StateEstimator, PublishesOneEstimatePerFrameValidOnceConverged) {
   EXPECT_NEAR(last.inclination()[1], 5.0 * std::numbers::pi / 180.0, 1e-9);
   // At constant speed nothing but gravity and friction act: tau_ext = -tau_G + tau_F.
   const door_model::SwingDoorModel model;
-  const double expected = -model.GravityTorque(world.source.TrueAngle(),
-                                               {.pitch = 0.0, .roll = 5.0 * std::numbers::pi / 180.0}) +
-                          4.0;
+  const double expected =
+      -model.GravityTorque(world.source.TrueAngle(),
+                           {.pitch = 0.0, .roll = 5.0 * std::numbers::pi / 180.0}) +
+      4.0;
   EXPECT_NEAR(last.external_torque()[0], expected, 0.5);
   EXPECT_TRUE(world.estimator.faults().empty());
 }
@@ -175,6 +179,23 @@ TEST(StateEstimator, FramesThatStopGiveAFaultAndAnInvalidEstimateThenRecover) {
   EXPECT_TRUE(world.probe.received.back().valid());
 }
 
+TEST(StateEstimator, LostSensorFrameWriterIsAFault) {
+  // Without a deadline only the writer's liveliness (50 ms lease here) tells it is gone.
+  runtime::QosTable qos = runtime::QosTable::Defaults();
+  qos.Set({"control", runtime::Reliability::kBestEffort, runtime::Durability::kVolatile, 1,
+           runtime::Duration{0}, std::chrono::milliseconds(50)});
+  World world({}, qos);
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(100ms);
+  ASSERT_TRUE(world.probe.received.back().valid());
+  world.w.transport.Silence("test_ecu/source");
+  world.w.loop.RunFor(40ms);
+  EXPECT_FALSE(HasFault(world.estimator, StateEstimator::kFaultSensorSilent)) << "lease not over";
+  world.w.loop.RunFor(20ms);
+  EXPECT_TRUE(HasFault(world.estimator, StateEstimator::kFaultSensorSilent));
+  EXPECT_FALSE(world.probe.received.back().valid());
+}
+
 TEST(StateEstimator, PotentiometerInvalidForLongerThanItsTimeoutIsAFault) {
   World world(runtime::ParameterMap{{"potentiometer_timeout", "0.01"}});
   ASSERT_TRUE(world.w.executor.ActivateAll());
@@ -194,7 +215,8 @@ TEST(StateEstimator, PotentiometerInvalidForLongerThanItsTimeoutIsAFault) {
 
 TEST(StateEstimator, OutOfRangeParameterIsAConfigureErrorNamingIt) {
   LockstepWorld w;
-  auto c = std::make_unique<StateEstimator>(w.executor.MakeContext("estimator", "front_left", {}, 1));
+  auto c =
+      std::make_unique<StateEstimator>(w.executor.MakeContext("estimator", "front_left", {}, 1));
   const runtime::Status s = w.executor.Add(std::move(c), {{"accelerometer_bandwidth", "-5"}});
   ASSERT_FALSE(s);
   EXPECT_NE(s.message().find("accelerometer_bandwidth"), std::string::npos) << s.message();

@@ -48,23 +48,23 @@ struct DoorEkfParams {
   // [(rad/s^3)^2/Hz] q, process noise. 1e3 is the best trade in state_estimation_bench --sweep
   // between a smooth hand-guided swing (best near 1e2) and a slam into the end stop (best 1e3).
   double jerk_spectral_density = 1.0e3;
-  double potentiometer_variance = 3.06e-8;     // [rad^2] 5.2.3.3
+  double potentiometer_variance = 3.06e-8;                            // [rad^2] 5.2.3.3
   double potentiometer_resolution = 0.06 * std::numbers::pi / 180.0;  // [rad] converter, 5.2.2.1
   // [rad] hinge angle per count: 480 counts per motor turn (5.2.2.1) behind the drive's 100:1
   double encoder_resolution = 2.0 * std::numbers::pi / (480.0 * 100.0);
-  double accelerometer_variance = 5.63e-5;     // [m^2/s^4] 5.2.3.3
-  double accelerometer_resolution = 0.00981;   // [m/s^2] 0.001 g, 5.2.2.1
-  double accelerometer_bandwidth = 20.0;       // [Hz] sensor's first-order low-pass; 0 = none
-  double accelerometer_range = 16.0;           // [m/s^2] |reading| >= this: saturated, skipped
-  double accelerometer_bias_drift = 1e-3;      // [(m/s^2)^2/s] random walk of the offset b
+  double accelerometer_variance = 5.63e-5;          // [m^2/s^4] 5.2.3.3
+  double accelerometer_resolution = 0.00981;        // [m/s^2] 0.001 g, 5.2.2.1
+  double accelerometer_bandwidth = 20.0;            // [Hz] sensor's first-order low-pass; 0 = none
+  double accelerometer_range = 16.0;                // [m/s^2] |reading| >= this: saturated, skipped
+  double accelerometer_bias_drift = 1e-3;           // [(m/s^2)^2/s] random walk of the offset b
   double initial_accelerometer_bias_stddev = 0.05;  // [m/s^2] b at initialisation
-  double max_gap = 0.02;                       // [s] a longer gap between frames resets
+  double max_gap = 0.02;                            // [s] a longer gap between frames resets
   // false: the encoder angle is absolute (zero = closed door, as the simulated drive counts).
   // true: an incremental encoder with an unknown zero; its offset is taken from the filter's
   // angle (i.e. the potentiometer) at the first encoder reading after initialisation.
   bool encoder_referenced_to_potentiometer = false;
-  double initial_velocity_stddev = 1.0;        // [rad/s] at initialisation
-  double initial_acceleration_stddev = 5.0;    // [rad/s^2] at initialisation
+  double initial_velocity_stddev = 1.0;      // [rad/s] at initialisation
+  double initial_acceleration_stddev = 5.0;  // [rad/s^2] at initialisation
 };
 
 // Returns an empty string when the parameters are usable, else what is wrong with which one.
@@ -87,11 +87,11 @@ enum class StepOutcome {
 };
 
 struct DoorEkfCounters {
-  std::uint64_t non_finite = 0;         // readings that were NaN or infinite
-  std::uint64_t saturated = 0;          // accelerometer readings at the range limit
-  std::uint64_t rejected_stamps = 0;    // frames whose stamp did not advance
-  std::uint64_t gap_resets = 0;         // resets after a gap longer than max_gap
-  std::uint64_t skipped_encoder = 0;    // updated frames without an encoder reading
+  std::uint64_t non_finite = 0;             // readings that were NaN or infinite
+  std::uint64_t saturated = 0;              // accelerometer readings at the range limit
+  std::uint64_t rejected_stamps = 0;        // frames whose stamp did not advance
+  std::uint64_t gap_resets = 0;             // resets after a gap longer than max_gap
+  std::uint64_t skipped_encoder = 0;        // updated frames without an encoder reading
   std::uint64_t skipped_accelerometer = 0;  // ... without a usable accelerometer reading
   std::uint64_t skipped_potentiometer = 0;  // ... without a usable potentiometer reading
 };

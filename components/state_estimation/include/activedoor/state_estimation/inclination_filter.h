@@ -18,7 +18,10 @@ class InclinationFilter {
 
   // A reading taken at `stamp_ns` [rad]; non-finite readings and repeated stamps are ignored.
   void Update(std::int64_t stamp_ns, const door_model::Inclination& reading);
-  void Reset() { stamp_ns_.reset(); value_ = {}; }
+  void Reset() {
+    stamp_ns_.reset();
+    value_ = {};
+  }
 
   // Whether any reading has come since construction or Reset().
   bool has_value() const { return stamp_ns_.has_value(); }

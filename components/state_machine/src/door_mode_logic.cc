@@ -82,6 +82,9 @@ CycleResult DoorModeLogic::Step(const CycleInputs& in) {
     if (const Transition* row = machine_.Fire(signal, context)) {
       Enter(*row, in, result.signals);
       result.transition = TransitionRecord{from, row->to, signal, in.time, row};
+      if (signal != Signal::kTouch && result.signals.Contains(Signal::kTouch)) {
+        deriver_.RepeatTouch();
+      }
       break;
     }
   }

@@ -84,6 +84,7 @@ runtime::Status DoorStateMachineComponent::OnConfigure() {
   p.hand_dwell = hand_dwell_;
   p.reverse_distance = reverse_distance_;
   p.release_timeout = release_timeout_;
+  p.clamping_warning_stops_short = clamping_warning_stops_short_;
   p.auto_reset = auto_reset_;
   p.reset_time = reset_time_;
   if (p.stall_time < p.standstill_dwell) {

@@ -33,7 +33,17 @@ std::optional<EmergencyCause> SignalDeriver::Emergency(const CycleInputs& in, Mo
   if (in.user_event && in.user_event->request == Request::kEmergencyStop) {
     return EmergencyCause::kUser;
   }
-  if (in.clamping != ClampLevel::kNone && IsClosingMotion(mode)) return EmergencyCause::kClamping;
+  const bool stop_level =
+      in.clamping == ClampLevel::kStop ||
+      (in.clamping == ClampLevel::kWarning && parameters_.clamping_warning_stops_short);
+  if (in.clamping != ClampLevel::kNone && IsClosingMotion(mode)) {
+    return stop_level ? EmergencyCause::kClampingStop : EmergencyCause::kClamping;
+  }
+  const bool still_closing = in.velocity <= -parameters_.standstill_speed;
+  if (stop_level && still_closing &&
+      (mode == Mode::kRegularStop || mode == Mode::kPushStop)) {
+    return EmergencyCause::kClampingStop;
+  }
   if ((in.danger == Danger::kStop || in.danger == Danger::kCollision) && IsAutomaticMotion(mode)) {
     return EmergencyCause::kObstacle;
   }

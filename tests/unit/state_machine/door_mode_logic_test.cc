@@ -138,15 +138,47 @@ TEST(DoorModeLogic, ClampingDuringAutoCloseStopsAndReverses) {
                                             Mode::kReady}));
 }
 
-TEST(DoorModeLogic, ClampingStopDuringPushCloseAlsoReverses) {
+TEST(DoorModeLogic, ClampingStopDuringPushCloseStopsShortAndReverses) {
   SimpleDoor door = ReadyDoor(0.9);
   door.Request(Request::kPushClose, std::nullopt, true);
   door.RunFor(0.5);
   ASSERT_EQ(door.mode(), Mode::kAutoPushClose);
   door.in.clamping = ClampLevel::kStop;
   ASSERT_TRUE(door.RunUntilMode(Mode::kAutoOpen, 2.0));
-  EXPECT_EQ(door.transitions.front().to, Mode::kAutoPushClose);
-  EXPECT_EQ(door.transitions[1].to, Mode::kRegularStop);
+  EXPECT_EQ(door.Path(),
+            (std::vector<Mode>{Mode::kAutoPushClose, Mode::kEmergencyStop, Mode::kAutoOpen}));
+}
+
+// The warning came too late for a smooth stop: the STOP level while the door still closes
+// escalates to the emergency brake, and the reversal follows all the same.
+TEST(DoorModeLogic, ClampingStopDuringTheRegularStopBrakesShortAndStillReverses) {
+  SimpleDoor door = ReadyDoor(0.9);
+  door.Request(Request::kAutoClose);
+  door.RunFor(0.8);
+  door.in.clamping = ClampLevel::kWarning;
+  door.RunFor(0.05);
+  ASSERT_EQ(door.mode(), Mode::kRegularStop);
+  ASSERT_LT(door.in.velocity, -0.3);
+  door.in.clamping = ClampLevel::kStop;
+  door.Step();
+  EXPECT_EQ(door.mode(), Mode::kEmergencyStop);
+  EXPECT_EQ(door.out().law, ControlLaw::kEmergencyBrake);
+  ASSERT_TRUE(door.RunUntilMode(Mode::kAutoOpen, 1.0));
+  const double rest = door.in.position;
+  EXPECT_NEAR(*door.out().goal, rest + P{}.reverse_distance, 1e-4);
+  EXPECT_EQ(door.Path(), (std::vector<Mode>{Mode::kAutoClose, Mode::kRegularStop,
+                                            Mode::kEmergencyStop, Mode::kAutoOpen}));
+}
+
+TEST(DoorModeLogic, AClampingStopOnceTheDoorStandsDoesNotEscalate) {
+  SimpleDoor door = ReadyDoor(0.9);
+  door.Request(Request::kAutoClose);
+  door.RunFor(0.8);
+  door.in.clamping = ClampLevel::kWarning;
+  ASSERT_TRUE(door.RunUntil([&] { return std::abs(door.in.velocity) < 0.01; }, 1.0));
+  door.in.clamping = ClampLevel::kStop;
+  ASSERT_TRUE(door.RunUntilMode(Mode::kAutoOpen, 1.0));
+  EXPECT_EQ(door.Path(), (std::vector<Mode>{Mode::kAutoClose, Mode::kRegularStop, Mode::kAutoOpen}));
 }
 
 TEST(DoorModeLogic, ClampingWhileOpeningIsIgnored) {
@@ -364,6 +396,17 @@ TEST(DoorModeLogic, AutoCloseIntoTheMainLatchFinishes) {
   door.Request(Request::kAutoClose);  // closed already
   door.Step();
   EXPECT_EQ(door.mode(), Mode::kReady);
+}
+
+TEST(DoorModeLogic, ATouchThatComesWithARequestStillStopsTheMotion) {
+  SimpleDoor door = ReadyDoor(0.4);
+  door.in.touch = true;
+  door.Request(Request::kAutoOpen);
+  door.Step();
+  EXPECT_EQ(door.mode(), Mode::kAutoOpen);
+  door.Step();
+  EXPECT_EQ(door.mode(), Mode::kRegularStop);
+  EXPECT_EQ(door.transitions.back().signal, Signal::kTouch);
 }
 
 TEST(DoorModeLogic, AHandOnTheDoorInReadyIsHandMode) {

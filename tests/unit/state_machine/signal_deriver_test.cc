@@ -114,6 +114,23 @@ TEST(SignalDeriver, EmergencyCausesAndTheirPriority) {
   EXPECT_EQ(deriver.Derive(in, In(Mode::kAutoClose)).count, 0u);
 }
 
+TEST(SignalDeriver, AClampingWarningCanBeMadeToStopShort) {
+  CycleInputs in = Clean();
+  in.velocity = -0.3;
+  in.clamping = ClampLevel::kWarning;
+  SignalDeriver smooth{P{}};
+  EXPECT_EQ(smooth.Derive(in, In(Mode::kAutoClose)).emergency_cause, EmergencyCause::kClamping);
+  EXPECT_EQ(smooth.Derive(in, In(Mode::kRegularStop)).count, 0u);
+  P p;
+  p.clamping_warning_stops_short = true;
+  SignalDeriver hard{p};
+  EXPECT_EQ(hard.Derive(in, In(Mode::kAutoClose)).emergency_cause, EmergencyCause::kClampingStop);
+  EXPECT_EQ(hard.Derive(in, In(Mode::kRegularStop)).emergency_cause,
+            EmergencyCause::kClampingStop);
+  in.velocity = 0.0;  // at rest the stop is done: nothing to escalate
+  EXPECT_EQ(hard.Derive(in, In(Mode::kRegularStop)).count, 0u);
+}
+
 TEST(SignalDeriver, TouchIsTheRisingEdge) {
   SignalDeriver deriver{P{}};
   CycleInputs in = Clean();

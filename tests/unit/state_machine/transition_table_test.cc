@@ -20,9 +20,10 @@ GuardContext OnlyGuardHolds(Guard guard) {
   c.touch = guard == Guard::kTouchOn;
   c.latched = guard != Guard::kNotLatched;
   c.fault_present = guard != Guard::kFaultCleared;
-  c.emergency_cause = guard == Guard::kClamping   ? EmergencyCause::kClamping
-                      : guard == Guard::kObstacle ? EmergencyCause::kObstacle
-                                                  : EmergencyCause::kUser;
+  c.emergency_cause = guard == Guard::kClamping       ? EmergencyCause::kClamping
+                      : guard == Guard::kClampingStop ? EmergencyCause::kClampingStop
+                      : guard == Guard::kObstacle     ? EmergencyCause::kObstacle
+                                                      : EmergencyCause::kUser;
   c.reverse_armed = guard == Guard::kReverseArmed;
   return c;
 }
@@ -87,9 +88,9 @@ std::vector<std::size_t> GuardedRows() {
 INSTANTIATE_TEST_SUITE_P(TransitionTable, EveryGuardedRow, ::testing::ValuesIn(GuardedRows()),
                          TestName);
 
-TEST(TransitionTable, HasSixtyFiveRows) {
+TEST(TransitionTable, HasSeventyRows) {
   // A changed count means a changed table: update the report and this number together.
-  EXPECT_EQ(kTransitionTable.size(), 65u);
+  EXPECT_EQ(kTransitionTable.size(), 70u);
 }
 
 TEST(TransitionTable, EveryModeButSafeStateGoesToSafeStateOnFault) {
@@ -156,6 +157,18 @@ TEST(TransitionTable, TheReversalAfterClampingBeatsAHandStillOnTheDoor) {
   DoorStateMachine machine(Mode::kRegularStop);
   machine.Fire(Signal::kFinish, context);
   EXPECT_EQ(machine.mode(), Mode::kAutoOpen);
+}
+
+TEST(TransitionTable, AUsersEmergencyStopCancelsTheReversal) {
+  GuardContext context;
+  context.emergency_cause = EmergencyCause::kUser;
+  DoorStateMachine machine(Mode::kRegularStop);
+  const Transition* row = machine.Fire(Signal::kEmergency, context);
+  ASSERT_NE(row, nullptr);
+  EXPECT_EQ(row->effect, Effect::kNone) << "the reversal is not re-armed";
+  context.reverse_armed = false;
+  machine.Fire(Signal::kFinish, context);
+  EXPECT_EQ(machine.mode(), Mode::kReady);
 }
 
 TEST(TransitionTable, ClosingRequestsDoNothingOnALatchedDoor) {

@@ -1,14 +1,15 @@
 // DoorModeLogic: one control cycle of the door's discrete state control (thesis 5.2.3.1).
 // Derives the signals from the inputs (SignalDeriver), fires at most one row of the transition
 // table (DoorStateMachine; the highest-priority signal that has a row wins, the others of that
-// cycle are dropped) and computes what the mode asks of the rest of the door:
+// cycle are dropped, except a TOUCH, which is raised again next cycle) and computes what the mode asks of the rest of the door:
 //
 //   law          LawFor(mode): impedance in READY and HAND_MODE, motion control in the automatic
 //                modes and their smooth stops, emergency brake in EMERGENCY_STOP, none in
 //                SAFE_STATE.
 //   goal         AUTO_OPEN: min(requested target, or max_opening, max_opening), never below the
 //                position the motion starts from (an opening never closes the door);
-//                after a clamping stop: min(rest position + reverse_distance, max_opening).
+//                after a clamping stop (Regular or Emergency Stop with the reversal armed):
+//                min(rest position + reverse_distance, max_opening).
 //                AUTO_PUSH_OPEN: max_opening. AUTO_CLOSE, AUTO_PUSH_CLOSE: 0 (the latch).
 //                No goal in the other modes. Bounding by phi_obs is motion control's job.
 //   motion_hold  an opening that starts with the door in the latch (PRE_LATCH, MAIN_LATCH or

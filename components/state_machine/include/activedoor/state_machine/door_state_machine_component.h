@@ -83,6 +83,10 @@ class DoorStateMachineComponent final : public runtime::Component {
   runtime::Parameter<double> release_timeout_{*this, {.name = "release_timeout", .unit = "s",
       .default_value = 2.0, .min = 0.1, .max = 30.0,
       .description = "an opening waits this long for the latch to release, then gives up"}};
+  runtime::Parameter<bool> clamping_warning_stops_short_{*this, {
+      .name = "clamping_warning_stops_short", .default_value = false,
+      .description = "a clamping WARNING while closing brakes short (EMERGENCY_STOP) like a STOP "
+                     "instead of a Regular Stop; for warnings that come too late for a smooth stop"}};
   runtime::Parameter<bool> auto_reset_{*this, {.name = "auto_reset", .default_value = true,
       .description = "leave SAFE_STATE by itself once the inputs are clean for reset_time "
                      "(otherwise only a STOP request resets)"}};

@@ -13,6 +13,8 @@ struct ModeParameters {
   double hand_dwell = 1.0;          // [s] hand mode: let go and at rest this long -> READY
   double reverse_distance = 0.2;    // [rad] opening after a clamping stop ("stop and reverse")
   double release_timeout = 2.0;     // [s] AO waits this long for the latch to open, then gives up
+  bool clamping_warning_stops_short = false;  // a clamping WARNING brakes like a STOP (when the
+                                              // warning comes too late for a smooth stop)
   bool auto_reset = true;           // leave SAFE_STATE by itself once the inputs are clean
   double reset_time = 0.1;          // [s] clean this long before the automatic RESET
 };

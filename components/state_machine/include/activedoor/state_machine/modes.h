@@ -48,7 +48,13 @@ enum class LockAction : std::uint8_t { kNone, kRelease, kCinch };
 enum class Latch : std::uint8_t { kUnknown, kOpen, kPreLatch, kMainLatch, kReleasing, kFault };
 
 // Why an EMERGENCY signal was raised; the transition table's guards tell them apart.
-enum class EmergencyCause : std::uint8_t { kNone, kUser, kClamping, kObstacle };
+enum class EmergencyCause : std::uint8_t {
+  kNone,
+  kUser,
+  kClamping,      // clamping WARNING while closing
+  kClampingStop,  // clamping STOP while closing: the body part is about to be caught
+  kObstacle,
+};
 
 std::string_view ToString(Mode mode);
 std::string_view ToString(Signal signal);

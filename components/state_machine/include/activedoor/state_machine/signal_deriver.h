@@ -3,8 +3,11 @@
 //
 //   FAULT      every cycle while a watched component reports a fault or the estimate is invalid
 //              or silent (level: SAFE_STATE has no FAULT row, so it simply stays).
-//   EMERGENCY  the user's EMERGENCY_STOP request (any mode); a clamping WARNING or STOP during
-//              AUTO_CLOSE / AUTO_PUSH_CLOSE (cause kClamping); collision DANGER_STOP or
+//   EMERGENCY  the user's EMERGENCY_STOP request (any mode); a clamping WARNING (kClamping) or
+//              STOP (kClampingStop) during AUTO_CLOSE / AUTO_PUSH_CLOSE; a clamping STOP during
+//              REGULAR_STOP / PUSH_STOP while the door still closes (kClampingStop); with
+//              clamping_warning_stops_short a WARNING counts as a STOP; collision
+//              DANGER_STOP or
 //              COLLISION during an automatic motion (cause kObstacle). A user emergency beats
 //              clamping, clamping beats an obstacle (reversing frees a trapped body part).
 //   AO AC      on the AUTO_OPEN / AUTO_CLOSE request.
@@ -60,6 +63,10 @@ class SignalDeriver {
   explicit SignalDeriver(const ModeParameters& parameters) : parameters_(parameters) {}
 
   DerivedSignals Derive(const CycleInputs& in, const ModeView& view);
+
+  // The TOUCH of this cycle lost to a signal of higher priority: raise it again next cycle if
+  // the hand is still there, so a touch that comes with a request still stops the motion.
+  void RepeatTouch() { touch_before_ = false; }
 
  private:
   std::optional<Signal> UserSignal(const UserEvent& event, Mode mode) const;

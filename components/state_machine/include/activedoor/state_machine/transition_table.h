@@ -10,8 +10,12 @@
 //    press of the running motion's own button too) is a Regular Stop, not a retarget.
 //  * A stop always completes: requests that arrive during PUSH_STOP, REGULAR_STOP or
 //    EMERGENCY_STOP are dropped; the user presses again once the door is at rest.
-//  * Clamping while closing is an EMERGENCY whose answer is "stop and reverse": a Regular Stop
-//    that arms the reversal, and its FINISH opens the door by the reversing distance.
+//  * Clamping while closing is an EMERGENCY whose answer is "stop and reverse": a clamping
+//    WARNING is a Regular Stop that arms the reversal, and its FINISH opens the door by the
+//    reversing distance. A clamping STOP (the body part is about to be caught) stops short
+//    instead: EMERGENCY_STOP, also out of a Regular Stop that has not brought the door to rest
+//    yet (a smooth stop within the automatic deceleration limit may be too long for the gap),
+//    and it keeps the reversal armed. A user's emergency stop cancels the reversal.
 //  * An imminent collision while opening is a Regular Stop (motion control bounds the opening
 //    by phi_obs anyway); while closing it is an Emergency Stop.
 //  * EMERGENCY in READY does nothing (the door is at rest and held); in HAND_MODE the user's
@@ -41,7 +45,8 @@ enum class Guard : std::uint8_t {
   kTouchOn,       // the user still touches the door
   kNotLatched,    // the door is not in the latch
   kFaultCleared,  // no fault present any more
-  kClamping,      // the EMERGENCY comes from a clamping warning
+  kClamping,      // the EMERGENCY comes from clamping (WARNING or STOP)
+  kClampingStop,  // the EMERGENCY comes from a clamping STOP
   kObstacle,      // the EMERGENCY comes from the collision monitor
   kReverseArmed,  // this stop was caused by clamping while closing
 };
@@ -98,6 +103,7 @@ inline constexpr Transition kRows[] = {
   {M::kAutoClose,      S::kAPC,       G::kNone,          M::kRegularStop,    E::kNone,       "new triggering signal: stop"},
   {M::kAutoClose,      S::kStop,      G::kNone,          M::kRegularStop,    E::kNone,       "stop requested"},
   {M::kAutoClose,      S::kTouch,     G::kNone,          M::kRegularStop,    E::kNone,       "touched during the motion: stop"},
+  {M::kAutoClose,      S::kEmergency, G::kClampingStop,  M::kEmergencyStop,  E::kArmReverse, "about to clamp: stop short and reverse"},
   {M::kAutoClose,      S::kEmergency, G::kClamping,      M::kRegularStop,    E::kArmReverse, "clamping while closing: stop and reverse"},
   {M::kAutoClose,      S::kEmergency, G::kNone,          M::kEmergencyStop,  E::kNone,       "emergency or collision while closing: stop short"},
   {M::kAutoClose,      S::kFinish,    G::kNone,          M::kReady,          E::kNone,       "in the latch, door at rest"},
@@ -120,6 +126,7 @@ inline constexpr Transition kRows[] = {
   {M::kAutoPushClose,  S::kAPO,       G::kNone,          M::kRegularStop,    E::kNone,       "new triggering signal: stop"},
   {M::kAutoPushClose,  S::kStop,      G::kNone,          M::kRegularStop,    E::kNone,       "stop requested"},
   {M::kAutoPushClose,  S::kTouch,     G::kNone,          M::kRegularStop,    E::kNone,       "touched during the motion: stop"},
+  {M::kAutoPushClose,  S::kEmergency, G::kClampingStop,  M::kEmergencyStop,  E::kArmReverse, "about to clamp: stop short and reverse"},
   {M::kAutoPushClose,  S::kEmergency, G::kClamping,      M::kRegularStop,    E::kArmReverse, "clamping while closing: stop and reverse"},
   {M::kAutoPushClose,  S::kEmergency, G::kNone,          M::kEmergencyStop,  E::kNone,       "emergency or collision while closing: stop short"},
   {M::kAutoPushClose,  S::kFinish,    G::kNone,          M::kReady,          E::kNone,       "in the latch while still held"},
@@ -127,15 +134,18 @@ inline constexpr Transition kRows[] = {
 
   {M::kPushStop,       S::kFinish,    G::kTouchOn,       M::kHandMode,       E::kNone,       "at rest and still touched: manual operation"},
   {M::kPushStop,       S::kFinish,    G::kNone,          M::kReady,          E::kNone,       "at rest"},
+  {M::kPushStop,       S::kEmergency, G::kClampingStop,  M::kEmergencyStop,  E::kArmReverse, "about to clamp while still closing: stop short and reverse"},
   {M::kPushStop,       S::kEmergency, G::kNone,          M::kEmergencyStop,  E::kNone,       "emergency: stop short"},
   {M::kPushStop,       S::kFault,     G::kNone,          M::kSafeState,      E::kNone,       "fault: actuator off and braked"},
 
   {M::kRegularStop,    S::kFinish,    G::kReverseArmed,  M::kAutoOpen,       E::kReverse,    "stopped after clamping: reverse by the reversing distance"},
   {M::kRegularStop,    S::kFinish,    G::kTouchOn,       M::kHandMode,       E::kNone,       "at rest and still touched: manual operation"},
   {M::kRegularStop,    S::kFinish,    G::kNone,          M::kReady,          E::kNone,       "at rest"},
+  {M::kRegularStop,    S::kEmergency, G::kClampingStop,  M::kEmergencyStop,  E::kArmReverse, "about to clamp while still closing: stop short and reverse"},
   {M::kRegularStop,    S::kEmergency, G::kNone,          M::kEmergencyStop,  E::kNone,       "emergency: stop short"},
   {M::kRegularStop,    S::kFault,     G::kNone,          M::kSafeState,      E::kNone,       "fault: actuator off and braked"},
 
+  {M::kEmergencyStop,  S::kFinish,    G::kReverseArmed,  M::kAutoOpen,       E::kReverse,    "stopped short of a clamp: reverse by the reversing distance"},
   {M::kEmergencyStop,  S::kFinish,    G::kNone,          M::kReady,          E::kNone,       "at rest"},
   {M::kEmergencyStop,  S::kFault,     G::kNone,          M::kSafeState,      E::kNone,       "fault: actuator off and braked"},
 

@@ -40,8 +40,8 @@ Figures Time(int n, const std::function<void()>& call) {
     v = std::chrono::duration<double, std::nano>(t1 - t0).count();
   }
   std::sort(ns.begin(), ns.end());
-  return {ns[ns.size() / 2], ns[static_cast<std::size_t>(0.99 * static_cast<double>(ns.size() - 1))],
-          ns.back()};
+  return {ns[ns.size() / 2],
+          ns[static_cast<std::size_t>(0.99 * static_cast<double>(ns.size() - 1))], ns.back()};
 }
 
 void Print(const char* name, const Figures& f) {
@@ -65,8 +65,11 @@ Figures LogicStep(int cycles) {
       case Mode::kAutoOpen:
         if (phase_step % 700 == 0) door.in.touch = true;
         break;
-      case Mode::kHandMode: door.in.touch = false; break;
-      default: break;
+      case Mode::kHandMode:
+        door.in.touch = false;
+        break;
+      default:
+        break;
     }
     door.Step();
   });

@@ -38,10 +38,15 @@ void DoorModeLogic::Enter(const Transition& row, const CycleInputs& in,
       view_.goal = std::max(std::min(wanted, p.max_opening), std::max(in.position, 0.0));
       break;
     }
-    case Mode::kAutoPushOpen: view_.goal = p.max_opening; break;
+    case Mode::kAutoPushOpen:
+      view_.goal = p.max_opening;
+      break;
     case Mode::kAutoClose:
-    case Mode::kAutoPushClose: view_.goal = 0.0; break;
-    default: break;
+    case Mode::kAutoPushClose:
+      view_.goal = 0.0;
+      break;
+    default:
+      break;
   }
   if (IsOpeningMotion(row.to) && LatchHoldsDoor(in.latch)) {
     view_.motion_held = true;
@@ -56,8 +61,8 @@ ModeOutputs DoorModeLogic::ComputeOutputs(const CycleInputs& in) const {
   out.law = LawFor(out.mode);
   out.motion_hold = view_.motion_held;
   out.goal = view_.motion_held ? std::optional<double>(hold_position_) : view_.goal;
-  const bool cinch_mode = out.mode == Mode::kReady || out.mode == Mode::kHandMode ||
-                          IsClosingMotion(out.mode);
+  const bool cinch_mode =
+      out.mode == Mode::kReady || out.mode == Mode::kHandMode || IsClosingMotion(out.mode);
   if (view_.motion_held) {
     out.lock = LockAction::kRelease;
   } else if (in.latch == Latch::kPreLatch && cinch_mode && in.clamping == ClampLevel::kNone) {

@@ -20,17 +20,28 @@ namespace {
 
 msg::DoorSignal ToMessage(Signal s) {
   switch (s) {
-    case Signal::kAO: return msg::SIGNAL_AO;
-    case Signal::kAC: return msg::SIGNAL_AC;
-    case Signal::kAPO: return msg::SIGNAL_APO;
-    case Signal::kAPC: return msg::SIGNAL_APC;
-    case Signal::kRelease: return msg::SIGNAL_RELEASE;
-    case Signal::kStop: return msg::SIGNAL_NONE;  // DoorSignal has no STOP (yet)
-    case Signal::kTouch: return msg::SIGNAL_TOUCH;
-    case Signal::kEmergency: return msg::SIGNAL_EMERGENCY;
-    case Signal::kFinish: return msg::SIGNAL_FINISH;
-    case Signal::kFault: return msg::SIGNAL_FAULT;
-    case Signal::kReset: return msg::SIGNAL_RESET;
+    case Signal::kAO:
+      return msg::SIGNAL_AO;
+    case Signal::kAC:
+      return msg::SIGNAL_AC;
+    case Signal::kAPO:
+      return msg::SIGNAL_APO;
+    case Signal::kAPC:
+      return msg::SIGNAL_APC;
+    case Signal::kRelease:
+      return msg::SIGNAL_RELEASE;
+    case Signal::kStop:
+      return msg::SIGNAL_NONE;  // DoorSignal has no STOP (yet)
+    case Signal::kTouch:
+      return msg::SIGNAL_TOUCH;
+    case Signal::kEmergency:
+      return msg::SIGNAL_EMERGENCY;
+    case Signal::kFinish:
+      return msg::SIGNAL_FINISH;
+    case Signal::kFault:
+      return msg::SIGNAL_FAULT;
+    case Signal::kReset:
+      return msg::SIGNAL_RESET;
   }
   return msg::SIGNAL_NONE;
 }
@@ -54,7 +65,8 @@ std::vector<std::string> SplitNames(const std::string& text) {
 
 DoorStateMachineComponent::DoorStateMachineComponent(runtime::ComponentContext context)
     : Component(std::move(context)) {
-  estimate_.set_on_deadline_missed([this] { OnEstimateSilent("door_estimate missed its deadline"); });
+  estimate_.set_on_deadline_missed(
+      [this] { OnEstimateSilent("door_estimate missed its deadline"); });
   estimate_.set_on_writer_lost([this] { OnEstimateSilent("the door_estimate writer was lost"); });
 }
 
@@ -88,10 +100,10 @@ runtime::Status DoorStateMachineComponent::OnConfigure() {
   p.auto_reset = auto_reset_;
   p.reset_time = reset_time_;
   if (p.stall_time < p.standstill_dwell) {
-    return runtime::Error{name() + ": parameter stall_time = " + std::to_string(p.stall_time) +
-                          " s is shorter than standstill_dwell = " +
-                          std::to_string(p.standstill_dwell) +
-                          " s; a motion would be given up before its goal could count as reached"};
+    return runtime::Error{
+        name() + ": parameter stall_time = " + std::to_string(p.stall_time) +
+        " s is shorter than standstill_dwell = " + std::to_string(p.standstill_dwell) +
+        " s; a motion would be given up before its goal could count as reached"};
   }
   logic_ = std::make_unique<DoorModeLogic>(p);
   return {};
@@ -170,12 +182,12 @@ void DoorStateMachineComponent::Evaluate(bool heartbeat) {
 
   const CycleResult result = logic_->Step(in);
   const ModeOutputs& o = result.outputs;
-  const bool changed = !published_ || result.transition ||
-                       static_cast<int>(o.mode) != static_cast<int>(out_.state()) ||
-                       static_cast<int>(o.law) != static_cast<int>(out_.active_law()) ||
-                       static_cast<int>(o.lock) != static_cast<int>(out_.lock_request()) ||
-                       (o.goal ? std::vector<double>{*o.goal} : std::vector<double>{}) !=
-                           out_.target_position();
+  const bool changed =
+      !published_ || result.transition ||
+      static_cast<int>(o.mode) != static_cast<int>(out_.state()) ||
+      static_cast<int>(o.law) != static_cast<int>(out_.active_law()) ||
+      static_cast<int>(o.lock) != static_cast<int>(out_.lock_request()) ||
+      (o.goal ? std::vector<double>{*o.goal} : std::vector<double>{}) != out_.target_position();
   if (!changed && !heartbeat) return;
   out_.state(static_cast<msg::DoorModeState>(o.mode));
   out_.active_law(static_cast<msg::ControlLaw>(o.law));

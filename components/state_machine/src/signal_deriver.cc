@@ -12,8 +12,10 @@ bool DerivedSignals::Contains(Signal s) const {
 
 std::optional<Signal> SignalDeriver::UserSignal(const UserEvent& event, Mode mode) const {
   switch (event.request) {
-    case Request::kAutoOpen: return Signal::kAO;
-    case Request::kAutoClose: return Signal::kAC;
+    case Request::kAutoOpen:
+      return Signal::kAO;
+    case Request::kAutoClose:
+      return Signal::kAC;
     case Request::kPushOpen:
       if (event.active) return Signal::kAPO;
       if (mode == Mode::kAutoPushOpen) return Signal::kRelease;
@@ -22,9 +24,12 @@ std::optional<Signal> SignalDeriver::UserSignal(const UserEvent& event, Mode mod
       if (event.active) return Signal::kAPC;
       if (mode == Mode::kAutoPushClose) return Signal::kRelease;
       return std::nullopt;
-    case Request::kStop: return mode == Mode::kSafeState ? Signal::kReset : Signal::kStop;
-    case Request::kEmergencyStop: return Signal::kEmergency;
-    case Request::kNone: return std::nullopt;
+    case Request::kStop:
+      return mode == Mode::kSafeState ? Signal::kReset : Signal::kStop;
+    case Request::kEmergencyStop:
+      return Signal::kEmergency;
+    case Request::kNone:
+      return std::nullopt;
   }
   return std::nullopt;
 }
@@ -40,8 +45,7 @@ std::optional<EmergencyCause> SignalDeriver::Emergency(const CycleInputs& in, Mo
     return stop_level ? EmergencyCause::kClampingStop : EmergencyCause::kClamping;
   }
   const bool still_closing = in.velocity <= -parameters_.standstill_speed;
-  if (stop_level && still_closing &&
-      (mode == Mode::kRegularStop || mode == Mode::kPushStop)) {
+  if (stop_level && still_closing && (mode == Mode::kRegularStop || mode == Mode::kPushStop)) {
     return EmergencyCause::kClampingStop;
   }
   if ((in.danger == Danger::kStop || in.danger == Danger::kCollision) && IsAutomaticMotion(mode)) {

@@ -178,7 +178,8 @@ TEST(DoorModeLogic, AClampingStopOnceTheDoorStandsDoesNotEscalate) {
   ASSERT_TRUE(door.RunUntil([&] { return std::abs(door.in.velocity) < 0.01; }, 1.0));
   door.in.clamping = ClampLevel::kStop;
   ASSERT_TRUE(door.RunUntilMode(Mode::kAutoOpen, 1.0));
-  EXPECT_EQ(door.Path(), (std::vector<Mode>{Mode::kAutoClose, Mode::kRegularStop, Mode::kAutoOpen}));
+  EXPECT_EQ(door.Path(),
+            (std::vector<Mode>{Mode::kAutoClose, Mode::kRegularStop, Mode::kAutoOpen}));
 }
 
 TEST(DoorModeLogic, ClampingWhileOpeningIsIgnored) {

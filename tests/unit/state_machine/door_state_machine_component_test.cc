@@ -29,8 +29,8 @@ class Feeder final : public runtime::Component {
   bool touch = false;
   bool touch_valid = true;
   msg::LatchState latch = msg::LATCH_OPEN;
-  std::optional<msg::UserCommand> command;        // published at the next tick
-  std::optional<msg::ClampingLevel> clamping;     // published every tick while set
+  std::optional<msg::UserCommand> command;     // published at the next tick
+  std::optional<msg::ClampingLevel> clamping;  // published every tick while set
 
  private:
   void Tick() {

@@ -125,8 +125,7 @@ TEST(SignalDeriver, AClampingWarningCanBeMadeToStopShort) {
   p.clamping_warning_stops_short = true;
   SignalDeriver hard{p};
   EXPECT_EQ(hard.Derive(in, In(Mode::kAutoClose)).emergency_cause, EmergencyCause::kClampingStop);
-  EXPECT_EQ(hard.Derive(in, In(Mode::kRegularStop)).emergency_cause,
-            EmergencyCause::kClampingStop);
+  EXPECT_EQ(hard.Derive(in, In(Mode::kRegularStop)).emergency_cause, EmergencyCause::kClampingStop);
   in.velocity = 0.0;  // at rest the stop is done: nothing to escalate
   EXPECT_EQ(hard.Derive(in, In(Mode::kRegularStop)).count, 0u);
 }

@@ -31,7 +31,7 @@ struct SimpleDoor {
 
   DoorModeLogic logic;
   CycleInputs in;
-  std::optional<double> hand_velocity;  // [rad/s] the user moves the door in impedance modes
+  std::optional<double> hand_velocity;         // [rad/s] the user moves the door in impedance modes
   Latch latch_on_contact = Latch::kMainLatch;  // what the lock reports once the door reaches 0
   std::vector<TransitionRecord> transitions;
   CycleResult last;
@@ -99,7 +99,9 @@ struct SimpleDoor {
         v = hand_velocity ? *hand_velocity : Toward(v, 0.0, kBrake);
         break;
       case ControlLaw::kEmergencyBrake:
-      case ControlLaw::kNone: v = Toward(v, 0.0, kBrake); break;
+      case ControlLaw::kNone:
+        v = Toward(v, 0.0, kBrake);
+        break;
     }
     const double before = x;
     x += v * kDt;

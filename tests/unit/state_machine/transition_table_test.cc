@@ -127,17 +127,28 @@ TEST(TransitionTable, SignalsWithoutARowLeaveTheModeUnchanged) {
     Signal signal;
   };
   const Case cases[] = {
-      {Mode::kReady, Signal::kFinish},         {Mode::kReady, Signal::kRelease},
-      {Mode::kReady, Signal::kEmergency},      {Mode::kReady, Signal::kReset},
-      {Mode::kReady, Signal::kStop},           {Mode::kAutoOpen, Signal::kRelease},
-      {Mode::kAutoOpen, Signal::kReset},       {Mode::kAutoClose, Signal::kRelease},
-      {Mode::kAutoPushOpen, Signal::kAPO},     {Mode::kAutoPushClose, Signal::kAPC},
-      {Mode::kPushStop, Signal::kAO},          {Mode::kPushStop, Signal::kAPO},
-      {Mode::kPushStop, Signal::kTouch},       {Mode::kRegularStop, Signal::kAO},
-      {Mode::kRegularStop, Signal::kAC},       {Mode::kRegularStop, Signal::kTouch},
-      {Mode::kEmergencyStop, Signal::kAO},     {Mode::kEmergencyStop, Signal::kTouch},
-      {Mode::kEmergencyStop, Signal::kEmergency}, {Mode::kHandMode, Signal::kTouch},
-      {Mode::kHandMode, Signal::kRelease},     {Mode::kHandMode, Signal::kStop},
+      {Mode::kReady, Signal::kFinish},
+      {Mode::kReady, Signal::kRelease},
+      {Mode::kReady, Signal::kEmergency},
+      {Mode::kReady, Signal::kReset},
+      {Mode::kReady, Signal::kStop},
+      {Mode::kAutoOpen, Signal::kRelease},
+      {Mode::kAutoOpen, Signal::kReset},
+      {Mode::kAutoClose, Signal::kRelease},
+      {Mode::kAutoPushOpen, Signal::kAPO},
+      {Mode::kAutoPushClose, Signal::kAPC},
+      {Mode::kPushStop, Signal::kAO},
+      {Mode::kPushStop, Signal::kAPO},
+      {Mode::kPushStop, Signal::kTouch},
+      {Mode::kRegularStop, Signal::kAO},
+      {Mode::kRegularStop, Signal::kAC},
+      {Mode::kRegularStop, Signal::kTouch},
+      {Mode::kEmergencyStop, Signal::kAO},
+      {Mode::kEmergencyStop, Signal::kTouch},
+      {Mode::kEmergencyStop, Signal::kEmergency},
+      {Mode::kHandMode, Signal::kTouch},
+      {Mode::kHandMode, Signal::kRelease},
+      {Mode::kHandMode, Signal::kStop},
   };
   GuardContext context;
   context.touch = true;
@@ -185,8 +196,8 @@ TEST(TransitionTable, ClosingRequestsDoNothingOnALatchedDoor) {
 
 TEST(TransitionTable, EveryNewTriggerDuringAnAutomaticMotionIsARegularStop) {
   for (Mode mode : {Mode::kAutoOpen, Mode::kAutoClose, Mode::kAutoPushOpen, Mode::kAutoPushClose}) {
-    std::set<Signal> triggers = {Signal::kAO, Signal::kAC, Signal::kAPO, Signal::kAPC,
-                                 Signal::kStop, Signal::kTouch};
+    std::set<Signal> triggers = {Signal::kAO,  Signal::kAC,   Signal::kAPO,
+                                 Signal::kAPC, Signal::kStop, Signal::kTouch};
     if (mode == Mode::kAutoPushOpen) triggers.erase(Signal::kAPO);  // already held
     if (mode == Mode::kAutoPushClose) triggers.erase(Signal::kAPC);
     for (Signal signal : triggers) {

@@ -14,7 +14,7 @@ enum class Request : std::uint8_t {
   kNone,
   kAutoOpen,
   kAutoClose,
-  kPushOpen,   // held: `active` true while pressed, false when released
+  kPushOpen,  // held: `active` true while pressed, false when released
   kPushClose,
   kStop,
   kEmergencyStop,
@@ -23,18 +23,18 @@ enum class Request : std::uint8_t {
 // One user command that arrived since the previous cycle.
 struct UserEvent {
   Request request = Request::kNone;
-  bool active = false;            // push requests: still pressed
-  std::optional<double> target;   // [rad] requested goal; none = fully open / closed
+  bool active = false;           // push requests: still pressed
+  std::optional<double> target;  // [rad] requested goal; none = fully open / closed
 };
 
 enum class ClampLevel : std::uint8_t { kNone, kWarning, kStop };
 enum class Danger : std::uint8_t { kNone, kWarning, kStop, kCollision };
 
 struct CycleInputs {
-  double time = 0.0;          // [s] on the component's clock
+  double time = 0.0;  // [s] on the component's clock
   // Door estimate.
-  double position = 0.0;      // [rad]
-  double velocity = 0.0;      // [rad/s]
+  double position = 0.0;  // [rad]
+  double velocity = 0.0;  // [rad/s]
   bool estimate_valid = false;
   bool estimate_fresh = false;  // false after a deadline miss, a lost writer or a timeout
   // User and sensors.

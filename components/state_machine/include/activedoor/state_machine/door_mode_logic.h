@@ -1,7 +1,8 @@
 // DoorModeLogic: one control cycle of the door's discrete state control (thesis 5.2.3.1).
 // Derives the signals from the inputs (SignalDeriver), fires at most one row of the transition
 // table (DoorStateMachine; the highest-priority signal that has a row wins, the others of that
-// cycle are dropped, except a TOUCH, which is raised again next cycle) and computes what the mode asks of the rest of the door:
+// cycle are dropped, except a TOUCH, which is raised again next cycle) and computes what the mode
+// asks of the rest of the door:
 //
 //   law          LawFor(mode): impedance in READY and HAND_MODE, motion control in the automatic
 //                modes and their smooth stops, emergency brake in EMERGENCY_STOP, none in
@@ -34,7 +35,7 @@ struct ModeOutputs {
   ControlLaw law = ControlLaw::kNone;
   std::optional<double> goal;  // [rad] goal for motion control (the hold position while held)
   LockAction lock = LockAction::kNone;
-  bool motion_hold = false;    // the opening waits for the latch
+  bool motion_hold = false;  // the opening waits for the latch
 
   bool operator==(const ModeOutputs&) const = default;
 };
@@ -43,7 +44,7 @@ struct TransitionRecord {
   Mode from = Mode::kSafeState;
   Mode to = Mode::kSafeState;
   Signal signal = Signal::kFault;
-  double time = 0.0;               // [s]
+  double time = 0.0;                // [s]
   const Transition* row = nullptr;  // the row of kTransitionTable that fired
 };
 

@@ -67,15 +67,19 @@ std::string_view ToString(LockAction action);
 constexpr ControlLaw LawFor(Mode mode) {
   switch (mode) {
     case Mode::kReady:
-    case Mode::kHandMode: return ControlLaw::kImpedanceControl;
+    case Mode::kHandMode:
+      return ControlLaw::kImpedanceControl;
     case Mode::kAutoOpen:
     case Mode::kAutoClose:
     case Mode::kAutoPushOpen:
     case Mode::kAutoPushClose:
     case Mode::kPushStop:
-    case Mode::kRegularStop: return ControlLaw::kMotionControl;
-    case Mode::kEmergencyStop: return ControlLaw::kEmergencyBrake;
-    case Mode::kSafeState: return ControlLaw::kNone;
+    case Mode::kRegularStop:
+      return ControlLaw::kMotionControl;
+    case Mode::kEmergencyStop:
+      return ControlLaw::kEmergencyBrake;
+    case Mode::kSafeState:
+      return ControlLaw::kNone;
   }
   return ControlLaw::kNone;
 }

@@ -52,10 +52,10 @@ struct DerivedSignals {
 // What the deriver needs to know about the mode the machine is in.
 struct ModeView {
   Mode mode = Mode::kSafeState;
-  double motion_since = 0.0;     // [s] mode entry, or when the latch let the motion go
-  std::optional<double> goal;    // [rad] of an automatic motion
-  bool motion_held = false;      // opening waits for the latch to release
-  double held_since = 0.0;       // [s]
+  double motion_since = 0.0;   // [s] mode entry, or when the latch let the motion go
+  std::optional<double> goal;  // [rad] of an automatic motion
+  bool motion_held = false;    // opening waits for the latch to release
+  double held_since = 0.0;     // [s]
 };
 
 class SignalDeriver {

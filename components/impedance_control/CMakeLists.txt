@@ -14,3 +14,14 @@ add_library(activedoor_impedance_control STATIC
 target_include_directories(activedoor_impedance_control PUBLIC include)
 target_link_libraries(activedoor_impedance_control PUBLIC Eigen3::Eigen activedoor_door_model)
 activedoor_warnings(activedoor_impedance_control)
+
+# door.impedance_control: binds the law to door_estimate / door_mode / user_command /
+# collision_state / sensor_frame -> actuator_command.
+add_library(activedoor_impedance_control_component STATIC
+  src/impedance_control_component.cc
+  src/register.cc
+)
+target_include_directories(activedoor_impedance_control_component PUBLIC include)
+target_link_libraries(activedoor_impedance_control_component PUBLIC activedoor_impedance_control
+                      activedoor_runtime)
+activedoor_warnings(activedoor_impedance_control_component)

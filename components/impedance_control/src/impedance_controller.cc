@@ -131,8 +131,8 @@ double ImpedanceController::PositionBased(double admittance_torque, const Contro
   const AdmittanceParams& a = params_.admittance;
   const DoorState& s = in.state;
   const bool observer = !acceleration_ff;
-  const double inertia = observer ? profile_.relative_mass * model_.inertia()
-                                  : a.actuator_admittance_inertia;
+  const double inertia =
+      observer ? profile_.relative_mass * model_.inertia() : a.actuator_admittance_inertia;
   const double damping = observer ? a.door_damping : a.actuator_admittance_damping;
   if (!have_reference_) {
     have_reference_ = true;
@@ -184,8 +184,7 @@ ControllerOutput ImpedanceController::Step(const ControllerInput& in) {
   out.torque = std::clamp(command, -limit, limit);
   out.saturated = out.torque != command;
   last_command_ = out.torque;
-  out.expected_current =
-      actuator_.Current(out.torque, in.state.position, in.state.velocity);
+  out.expected_current = actuator_.Current(out.torque, in.state.position, in.state.velocity);
   return out;
 }
 

@@ -12,8 +12,8 @@ std::string CheckInverseActuatorModelParams(const InverseActuatorModelParams& p)
     s << "inverse actuator model: la = " << p.la << ", lc = " << p.lc << ", lm = " << p.lm
       << " do not form a triangle (need |la - lc| < lm < la + lc)";
   } else if (!(p.ratio > 0 && p.torque_constant > 0)) {
-    s << "inverse actuator model: ratio = " << p.ratio << " and torque_constant = "
-      << p.torque_constant << " must be > 0";
+    s << "inverse actuator model: ratio = " << p.ratio
+      << " and torque_constant = " << p.torque_constant << " must be > 0";
   } else if (!(p.efficiency_motoring > 0 && p.efficiency_motoring <= 1 &&
                p.efficiency_generating > 0 && p.efficiency_generating <= 1)) {
     s << "inverse actuator model: efficiencies " << p.efficiency_motoring << ", "

@@ -3,11 +3,12 @@
 # component in lock-step.
 add_executable(impedance_control_unit_tests
   closed_loop_test.cc
+  impedance_control_component_test.cc
   impedance_terms_test.cc
   inverse_actuator_model_test.cc
 )
 target_include_directories(impedance_control_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(impedance_control_unit_tests PRIVATE activedoor_impedance_control
+target_link_libraries(impedance_control_unit_tests PRIVATE activedoor_impedance_control_component
                       activedoor_sim_models activedoor_sim_user GTest::gtest_main)
 target_compile_definitions(impedance_control_unit_tests PRIVATE
   ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")

@@ -59,18 +59,17 @@ struct Loop {
   std::optional<sim::SwingDoorPlant> plant;
   std::optional<ImpedanceController> controller;
   door_model::Inclination inclination;
-  double obstacle = 10.0;       // [rad] phi_obs
+  double obstacle = 10.0;  // [rad] phi_obs
   double previous_acceleration = 0.0;
   double previous_user = 0.0;
-  double sent = 0.0;            // [N m] after limit and rate limit
-  double torque_limit = 50.0;   // [N m] hal default
-  double rate_limit = 2000.0;   // [N m/s] hal default
-  bool control = true;          // false: the actuator is off (passive door)
+  double sent = 0.0;           // [N m] after limit and rate limit
+  double torque_limit = 50.0;  // [N m] hal default
+  double rate_limit = 2000.0;  // [N m/s] hal default
+  bool control = true;         // false: the actuator is off (passive door)
   ControllerOutput last;
   double time = 0.0;
 
-  explicit Loop(ImpedanceControllerParams cp = {}, UserProfile profile = {},
-                double angle = 0.5) {
+  explicit Loop(ImpedanceControllerParams cp = {}, UserProfile profile = {}, double angle = 0.5) {
     auto d = std::make_unique<HingeTorqueDrive>();
     drive = d.get();
     auto p = sim::SwingDoorPlant::Create(params, std::move(d));
@@ -98,8 +97,7 @@ struct Loop {
     in.measured_actuator_torque = sent;  // what the ideal drive delivers
     in.dt = kDt;
     last = controller->Step(in);
-    const double wanted =
-        control ? std::clamp(last.torque, -torque_limit, torque_limit) : 0.0;
+    const double wanted = control ? std::clamp(last.torque, -torque_limit, torque_limit) : 0.0;
     sent = std::clamp(wanted, sent - rate_limit * kDt, sent + rate_limit * kDt);
     plant->Step(kDt, {.user_torque = user_torque, .actuator_command = sent});
     previous_acceleration = plant->acceleration();

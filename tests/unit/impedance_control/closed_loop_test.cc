@@ -1,12 +1,13 @@
 // The impedance law against the simulator's detailed door (closed_loop.h): each test states
 // the model figure its tolerance comes from.
+#include "impedance_control/closed_loop.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "activedoor/sim/user/virtual_hand.h"
-#include "impedance_control/closed_loop.h"
 
 namespace activedoor::impedance_control::testing {
 namespace {
@@ -105,15 +106,13 @@ void ExpectNotchHolds(double pitch, double roll, double angle) {
     drift = std::max(drift, std::abs(loop.angle() - start));
   }
   const auto& model = loop.plant->model();
-  const double residual =
-      model.SmoothTorque(start, 0.0) - model.Torques(start, 0.0).gravity +
-      (model.Torques(start, 0.0).gravity - (-loop.last.feed_forward.gravity));
+  const double residual = model.SmoothTorque(start, 0.0) - model.Torques(start, 0.0).gravity +
+                          (model.Torques(start, 0.0).gravity - (-loop.last.feed_forward.gravity));
   // Once the notch spring yields the door slides, so the dynamic level applies; 1 mrad covers
   // the detent's slope over the deflection and the late acceleration.
-  const double bound =
-      std::max(0.0, std::abs(residual) - model.DynamicFriction(start)) /
-          loop.controller->params().impedance.notch.stiffness +
-      1e-3;
+  const double bound = std::max(0.0, std::abs(residual) - model.DynamicFriction(start)) /
+                           loop.controller->params().impedance.notch.stiffness +
+                       1e-3;
   EXPECT_LE(drift, bound) << "pitch " << pitch << " roll " << roll << " at " << angle
                           << " residual " << residual;
   EXPECT_LT(drift, 0.5 * kDeg);
@@ -298,8 +297,7 @@ TEST(ClosedLoopProfiles, SwitchingTheProfileAtRunTimeTakesEffectAtOnce) {
 // to rest within the door's range when the user has let go.
 TEST(ClosedLoopSchemes, EachSchemeGivesABoundedStableStepResponse) {
   for (Scheme scheme : {Scheme::kOpenLoopForce, Scheme::kForceFeedbackPd,
-                        Scheme::kPositionBasedForceFeedback,
-                        Scheme::kPositionBasedForceObserver}) {
+                        Scheme::kPositionBasedForceFeedback, Scheme::kPositionBasedForceObserver}) {
     ImpedanceControllerParams p;
     p.scheme = scheme;
     Loop loop(p, Profile("default"), 0.4);

@@ -15,6 +15,10 @@ namespace {
 
 constexpr double kDt = 1e-3;
 
+DoorState At(double position, double velocity = 0.0) {
+  return {.position = position, .velocity = velocity, .acceleration = 0.0, .inclination = {}};
+}
+
 TEST(SyntheticDamping, IsMinusDTimesSpeedOutsideTheSmallSpeedBand) {
   const SyntheticDamping damping{SyntheticDampingParams{}};
   const double v_th = damping.params().threshold_speed;
@@ -72,10 +76,9 @@ TEST(VariableDoorStop, FreeBelowTheCurveBrakesBeyondItAndNeverPushes) {
   const double limit = 1.0;
   const double phi_stop = limit - stop.params().margin;
   const double v_c = VariableDoorStop::CurveSpeed(0.5, phi_stop, set.max_deceleration);
-  EXPECT_DOUBLE_EQ(stop.Step({.position = 0.5, .velocity = 0.9 * v_c}, limit, set, kDt), 0.0);
-  EXPECT_NEAR(stop.Step({.position = 0.5, .velocity = v_c + 0.2}, limit, set, kDt),
-              -set.stop_damping * 0.2, 1e-9);
-  EXPECT_DOUBLE_EQ(stop.Step({.position = 0.5, .velocity = -1.0}, limit, set, kDt), 0.0);
+  EXPECT_DOUBLE_EQ(stop.Step(At(0.5, 0.9 * v_c), limit, set, kDt), 0.0);
+  EXPECT_NEAR(stop.Step(At(0.5, v_c + 0.2), limit, set, kDt), -set.stop_damping * 0.2, 1e-9);
+  EXPECT_DOUBLE_EQ(stop.Step(At(0.5, -1.0), limit, set, kDt), 0.0);
 }
 
 TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
@@ -83,58 +86,55 @@ TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
   const DoorStopSettings set{.max_deceleration = 1.75, .stop_damping = 150, .release_time = 0.5};
   const double limit = 1.0;
   const double phi_stop = limit - stop.params().margin;
-  const DoorState at_rest{.position = phi_stop - 0.01, .velocity = 0.0};
+  const DoorState at_rest = At(phi_stop - 0.01);
   (void)stop.Step(at_rest, limit, set, kDt);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kHolding);
   for (int i = 0; i < 490; ++i) (void)stop.Step(at_rest, limit, set, kDt);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kHolding);
   // Holding: the wall resists a violation.
-  EXPECT_LT(stop.Step({.position = phi_stop + 0.01, .velocity = 0.0}, limit, set, kDt), -20.0);
+  EXPECT_LT(stop.Step(At(phi_stop + 0.01, 0.0), limit, set, kDt), -20.0);
   for (int i = 0; i < 20; ++i) (void)stop.Step(at_rest, limit, set, kDt);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
   // Released: no wall, only damping against further opening.
-  EXPECT_DOUBLE_EQ(stop.Step({.position = phi_stop + 0.01, .velocity = 0.0}, limit, set, kDt),
-                   0.0);
-  EXPECT_DOUBLE_EQ(stop.Step({.position = phi_stop + 0.01, .velocity = 0.1}, limit, set, kDt),
-                   -15.0);
+  EXPECT_DOUBLE_EQ(stop.Step(At(phi_stop + 0.01, 0.0), limit, set, kDt), 0.0);
+  EXPECT_DOUBLE_EQ(stop.Step(At(phi_stop + 0.01, 0.1), limit, set, kDt), -15.0);
 }
 
 TEST(VariableDoorStop, RetractsWhenTheUserReversesDuringTheHold) {
   VariableDoorStop stop{VariableDoorStopParams{}};
   const DoorStopSettings set{};
   const double phi_stop = 1.0 - stop.params().margin;
-  (void)stop.Step({.position = phi_stop - 0.01, .velocity = 0.0}, 1.0, set, kDt);
+  (void)stop.Step(At(phi_stop - 0.01, 0.0), 1.0, set, kDt);
   ASSERT_EQ(stop.phase(), VariableDoorStop::Phase::kHolding);
-  (void)stop.Step({.position = phi_stop - 0.01, .velocity = -0.2}, 1.0, set, kDt);
+  (void)stop.Step(At(phi_stop - 0.01, -0.2), 1.0, set, kDt);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kArmed);
 }
 
 TEST(VariableDoorStop, DoorAlreadyBeyondANewObstacleIsDampedNotPushedShut) {
   VariableDoorStop stop{VariableDoorStopParams{}};
-  EXPECT_DOUBLE_EQ(stop.Step({.position = 0.9, .velocity = 0.0}, 0.6, {}, kDt), 0.0);
+  EXPECT_DOUBLE_EQ(stop.Step(At(0.9, 0.0), 0.6, {}, kDt), 0.0);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
-  EXPECT_LT(stop.Step({.position = 0.9, .velocity = 0.1}, 0.6, {}, kDt), 0.0);
+  EXPECT_LT(stop.Step(At(0.9, 0.1), 0.6, {}, kDt), 0.0);
 }
 
 TEST(DoorNotch, EngagesAtStandstillWhereverTheDoorStopsAndFadesOutBeyondBreakaway) {
   DoorNotch notch{DoorNotchParams{}};
   const DoorNotchParams& p = notch.params();
-  for (int i = 0; i < 200; ++i) (void)notch.Step({.position = 0.4321}, true, kDt);
+  for (int i = 0; i < 200; ++i) (void)notch.Step(At(0.4321), true, kDt);
   ASSERT_TRUE(notch.engaged());
   EXPECT_DOUBLE_EQ(notch.reference(), 0.4321);
   const double breakaway = p.breakaway_torque / p.stiffness;
-  EXPECT_NEAR(notch.Step({.position = 0.4321 + 0.5 * breakaway}, true, kDt),
-              -0.5 * p.breakaway_torque, 1e-9);
-  EXPECT_NEAR(notch.Step({.position = 0.4321 + breakaway}, true, kDt), -p.breakaway_torque, 1e-9);
+  EXPECT_NEAR(notch.Step(At(0.4321 + 0.5 * breakaway), true, kDt), -0.5 * p.breakaway_torque, 1e-9);
+  EXPECT_NEAR(notch.Step(At(0.4321 + breakaway), true, kDt), -p.breakaway_torque, 1e-9);
   // Halfway through the fade: half the breakaway torque, continuous.
-  EXPECT_NEAR(notch.Step({.position = 0.4321 + breakaway + 0.5 * p.fade_distance}, true, kDt),
+  EXPECT_NEAR(notch.Step(At(0.4321 + breakaway + 0.5 * p.fade_distance), true, kDt),
               -0.5 * p.breakaway_torque, 1e-9);
-  EXPECT_DOUBLE_EQ(notch.Step({.position = 0.4321 + breakaway + p.fade_distance}, true, kDt), 0.0);
+  EXPECT_DOUBLE_EQ(notch.Step(At(0.4321 + breakaway + p.fade_distance), true, kDt), 0.0);
   EXPECT_FALSE(notch.engaged());
   // Moving doors do not engage it; disabled (profile notch off) gives nothing.
-  for (int i = 0; i < 500; ++i) (void)notch.Step({.position = 0.5, .velocity = 0.1}, true, kDt);
+  for (int i = 0; i < 500; ++i) (void)notch.Step(At(0.5, 0.1), true, kDt);
   EXPECT_FALSE(notch.engaged());
-  for (int i = 0; i < 500; ++i) (void)notch.Step({.position = 0.5}, false, kDt);
+  for (int i = 0; i < 500; ++i) (void)notch.Step(At(0.5), false, kDt);
   EXPECT_FALSE(notch.engaged());
 }
 
@@ -146,10 +146,10 @@ TEST(LockingSupport, ReferenceSpeedCarriesTheSealEnergyToTheWindowMiddle) {
   const double mid = 0.5 * (p.speed_min + p.speed_max);
   EXPECT_NEAR(0.5 * J * v_r * v_r - p.seal_energy, 0.5 * J * mid * mid, 1e-9);
   // Only while closing inside the zone.
-  EXPECT_DOUBLE_EQ(lock.Step({.position = 0.2, .velocity = -0.2}), 0.0);
-  EXPECT_DOUBLE_EQ(lock.Step({.position = 0.1, .velocity = 0.2}), 0.0);
-  EXPECT_LT(lock.Step({.position = 0.05, .velocity = -0.1}), 0.0);
-  EXPECT_GT(lock.Step({.position = 0.05, .velocity = -1.5}), 0.0) << "brakes a slammed door";
+  EXPECT_DOUBLE_EQ(lock.Step(At(0.2, -0.2)), 0.0);
+  EXPECT_DOUBLE_EQ(lock.Step(At(0.1, 0.2)), 0.0);
+  EXPECT_LT(lock.Step(At(0.05, -0.1)), 0.0);
+  EXPECT_GT(lock.Step(At(0.05, -1.5)), 0.0) << "brakes a slammed door";
 }
 
 TEST(UserProfiles, NamedProfilesSpanTheStudyGridOfTable55) {
@@ -192,8 +192,7 @@ TEST(ImpedanceControllerParams, SchemesParseByNameAndBadParametersAreNamed) {
   ImpedanceControllerParams p;
   EXPECT_EQ(CheckImpedanceControllerParams(p), "");
   p.feed_forward.inertia_compensation = 1.0;
-  EXPECT_NE(CheckImpedanceControllerParams(p).find("inertia_compensation = 1"),
-            std::string::npos);
+  EXPECT_NE(CheckImpedanceControllerParams(p).find("inertia_compensation = 1"), std::string::npos);
   p = {};
   p.impedance.lock.speed_max = 0.05;
   EXPECT_NE(CheckImpedanceControllerParams(p).find("lock_speed_max"), std::string::npos);
@@ -205,7 +204,7 @@ TEST(ImpedanceController, ForceFeedbackClosesOnTheMeasuredActuatorTorque) {
   p.scheme = Scheme::kForceFeedbackPd;
   ImpedanceController c(model, p, *FindUserProfile("no_notch"));
   ControllerInput in;
-  in.state = {.position = 0.5, .velocity = 0.5};
+  in.state = At(0.5, 0.5);
   const double desired = c.Step(in).desired_torque;
   // The drive delivers 2 Nm less than asked (actuator friction): the PD adds K_p * 2 Nm.
   in.measured_actuator_torque = desired - 2.0;
@@ -224,7 +223,7 @@ TEST(ImpedanceController, CommandIsLimitedAndReportsTheExpectedCurrent) {
   p.torque_limit = 10.0;
   ImpedanceController c(model, p, *FindUserProfile("default"));
   ControllerInput in;
-  in.state = {.position = 0.5, .velocity = 1.5};
+  in.state = At(0.5, 1.5);
   in.obstacle_position = 0.6;  // far beyond the curve: the stop brakes hard
   const ControllerOutput out = c.Step(in);
   EXPECT_DOUBLE_EQ(out.torque, -10.0);

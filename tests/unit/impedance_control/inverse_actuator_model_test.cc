@@ -15,8 +15,8 @@ namespace activedoor::impedance_control {
 namespace {
 
 sim::SpindleParams Spindle() {
-  auto p = sim::LoadSpindleParams(std::string(ACTIVEDOOR_SIM_PARAMS_DIR) +
-                                  "/spindle_actuator.yaml");
+  auto p =
+      sim::LoadSpindleParams(std::string(ACTIVEDOOR_SIM_PARAMS_DIR) + "/spindle_actuator.yaml");
   EXPECT_TRUE(p) << p.message();
   return *p;
 }

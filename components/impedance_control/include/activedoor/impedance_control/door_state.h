@@ -7,9 +7,9 @@ namespace activedoor::impedance_control {
 
 // The estimated door state (door_estimate), opening positive.
 struct DoorState {
-  double position = 0.0;      // [rad] phi, 0 = closed (latch)
-  double velocity = 0.0;      // [rad/s] phi_dot
-  double acceleration = 0.0;  // [rad/s^2] phi_ddot (the inertia terms need it, 5.2.4.2)
+  double position = 0.0;                // [rad] phi, 0 = closed (latch)
+  double velocity = 0.0;                // [rad/s] phi_dot
+  double acceleration = 0.0;            // [rad/s^2] phi_ddot (the inertia terms need it, 5.2.4.2)
   door_model::Inclination inclination;  // vehicle pitch and roll the estimate used
 };
 

@@ -45,18 +45,18 @@ const char* ToString(Scheme scheme);
 std::optional<Scheme> ParseScheme(const std::string& name);
 
 struct ForceFeedbackParams {
-  double kp = 0.5;                // [1] K_p of (5.21), low gain
-  double kd = 0.002;              // [s] K_d of (5.21)
+  double kp = 0.5;                   // [1] K_p of (5.21), low gain
+  double kd = 0.002;                 // [s] K_d of (5.21)
   double derivative_filter = 0.005;  // [s] time constant of the low-pass on de/dt
 };
 
 struct AdmittanceParams {
-  double bandwidth = 10.0;           // [rad/s] omega of the motion controller
-  double actuator_inertia = 0.05;    // [kg m^2] m_Theta, acceleration feed-forward of (5.22)
+  double bandwidth = 10.0;         // [rad/s] omega of the motion controller
+  double actuator_inertia = 0.05;  // [kg m^2] m_Theta, acceleration feed-forward of (5.22)
   double actuator_admittance_inertia = 2.0;  // [kg m^2] Theta' of (5.22)
   double actuator_admittance_damping = 3.0;  // [N m s/rad] d' of (5.22) (500 N s/m at the rod)
-  double door_damping = 2.0;         // [N m s/rad] d'_D of (5.23)
-  double max_reference_error = 0.1;  // [rad] phi_r is kept this close to phi (no windup)
+  double door_damping = 2.0;                 // [N m s/rad] d'_D of (5.23)
+  double max_reference_error = 0.1;          // [rad] phi_r is kept this close to phi (no windup)
 };
 
 struct ImpedanceControllerParams {

@@ -24,7 +24,7 @@ struct LockingSupportParams {
   double ramp_distance = 0.05;   // [rad] gain ramp at the zone's edge
   double gain = 300.0;           // [N m s/rad] K_d
   double engage_speed = 0.03;    // [rad/s] closing faster than this engages it
-  double latch_tolerance = 0.0;    // [rad] at or below this angle the door is in the lock
+  double latch_tolerance = 0.0;  // [rad] at or below this angle the door is in the lock
 };
 
 class LockingSupport {

@@ -13,9 +13,9 @@
 namespace activedoor::impedance_control {
 
 struct SyntheticDampingParams {
-  double stiction_torque = 1.5;    // [N m] tau_s, >= 0
-  double slope_speed = 0.01;       // [rad/s] v_s, > 0
-  double threshold_speed = 0.08;   // [rad/s] v_th, > v_s
+  double stiction_torque = 1.5;   // [N m] tau_s, >= 0
+  double slope_speed = 0.01;      // [rad/s] v_s, > 0
+  double threshold_speed = 0.08;  // [rad/s] v_th, > v_s
 };
 
 class SyntheticDamping {

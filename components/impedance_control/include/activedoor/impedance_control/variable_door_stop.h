@@ -26,15 +26,15 @@
 namespace activedoor::impedance_control {
 
 struct VariableDoorStopParams {
-  double margin = 0.03;           // [rad] phi_stop lies this far before phi_obs
-  double wall_stiffness = 3000.0; // [N m/rad] K_w of the stiff wall
-  double standstill_speed = 0.03; // [rad/s] "at rest at the stop" below this speed
-  double hold_zone = 0.05;        // [rad] ... within this distance before phi_stop
-  double retract_speed = 0.1;     // [rad/s] Delta phi_dot: closing faster than this retracts
-  double rearm_distance = 0.05;   // [rad] a released stop re-arms below phi_stop - this
+  double margin = 0.03;            // [rad] phi_stop lies this far before phi_obs
+  double wall_stiffness = 3000.0;  // [N m/rad] K_w of the stiff wall
+  double standstill_speed = 0.03;  // [rad/s] "at rest at the stop" below this speed
+  double hold_zone = 0.05;         // [rad] ... within this distance before phi_stop
+  double retract_speed = 0.1;      // [rad/s] Delta phi_dot: closing faster than this retracts
+  double rearm_distance = 0.05;    // [rad] a released stop re-arms below phi_stop - this
 };
 
-struct DoorStopSettings {       // from the user profile
+struct DoorStopSettings {          // from the user profile
   double max_deceleration = 1.75;  // [rad/s^2] a_max
   double stop_damping = 150.0;     // [Nms/rad] K_d
   double release_time = 0.5;       // [s]
@@ -61,7 +61,7 @@ class VariableDoorStop {
  private:
   VariableDoorStopParams params_;
   Phase phase_ = Phase::kArmed;
-  bool seen_ = false;   // the first Step after a reset decides whether the door is beyond
+  bool seen_ = false;  // the first Step after a reset decides whether the door is beyond
   double held_for_ = 0.0;
   double stop_position_ = 0.0;
 };

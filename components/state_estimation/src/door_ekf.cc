@@ -118,19 +118,19 @@ void DoorEkf::Initialise(std::int64_t stamp_ns, double potentiometer, const Door
 }
 
 void DoorEkf::Predict(double dt, const door_model::Inclination& inclination) {
-  Matrix3 F;
-  F << 1.0, dt, 0.5 * dt * dt,  //
+  Matrix3 f;
+  f << 1.0, dt, 0.5 * dt * dt,  //
       0.0, 1.0, dt,             //
       0.0, 0.0, 1.0;
   const double dt2 = dt * dt;
   const double dt3 = dt2 * dt;
-  Matrix3 Q;
-  Q << dt3 * dt2 / 20.0, dt2 * dt2 / 8.0, dt3 / 6.0,  //
+  Matrix3 q;
+  q << dt3 * dt2 / 20.0, dt2 * dt2 / 8.0, dt3 / 6.0,  //
       dt2 * dt2 / 8.0, dt3 / 3.0, dt2 / 2.0,          //
       dt3 / 6.0, dt2 / 2.0, dt;
-  Q *= params_.jerk_spectral_density;
+  q *= params_.jerk_spectral_density;
 
-  const Vector3 door = F * x_.head<3>();
+  const Vector3 door = f * x_.head<3>();
   const double a =
       params_.accelerometer_bandwidth > 0.0
           ? 1.0 - std::exp(-2.0 * std::numbers::pi * params_.accelerometer_bandwidth * dt)
@@ -140,19 +140,19 @@ void DoorEkf::Predict(double dt, const door_model::Inclination& inclination) {
   // dh/dx at the predicted door state: h = r phi_ddot - g.t(phi).
   const Eigen::RowVector3d dh(-model_.TangentialGravitySlope(door(0), inclination), 0.0, r);
 
-  Matrix5 F5 = Matrix5::Zero();
-  F5.topLeftCorner<3, 3>() = F;
-  F5.block<1, 3>(kLowPass, 0) = a * dh * F;
-  F5(kLowPass, kLowPass) = 1.0 - a;
-  F5(kBias, kBias) = 1.0;
-  // Jerk noise enters s through the door state of this step: s_k depends on x_k = F x + w.
-  Eigen::Matrix<double, 5, 3> T = Eigen::Matrix<double, 5, 3>::Zero();
-  T.topRows<3>().setIdentity();
-  T.row(kLowPass) = a * dh;
+  Matrix5 f5 = Matrix5::Zero();
+  f5.topLeftCorner<3, 3>() = f;
+  f5.block<1, 3>(kLowPass, 0) = a * dh * f;
+  f5(kLowPass, kLowPass) = 1.0 - a;
+  f5(kBias, kBias) = 1.0;
+  // Jerk noise enters s through the door state of this step: s_k depends on x_k = f x + w.
+  Eigen::Matrix<double, 5, 3> t = Eigen::Matrix<double, 5, 3>::Zero();
+  t.topRows<3>().setIdentity();
+  t.row(kLowPass) = a * dh;
 
   x_.head<3>() = door;
   x_(kLowPass) = (1.0 - a) * x_(kLowPass) + a * h;
-  P_ = F5 * P_ * F5.transpose() + T * Q * T.transpose();
+  P_ = f5 * P_ * f5.transpose() + t * q * t.transpose();
   P_(kBias, kBias) += params_.accelerometer_bias_drift * dt;
 }
 

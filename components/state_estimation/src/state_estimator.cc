@@ -143,10 +143,10 @@ void StateEstimator::Publish(bool valid) {
   out_.position({f.angle()});
   out_.velocity({f.velocity()});
   out_.acceleration({f.acceleration()});
-  const Eigen::Matrix3d P = f.covariance();
+  const Eigen::Matrix3d p = f.covariance();
   std::vector<double> covariance(9);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) covariance[static_cast<std::size_t>(3 * r + c)] = P(r, c);
+  for (Eigen::Index r = 0; r < 3; ++r) {
+    for (Eigen::Index c = 0; c < 3; ++c) covariance[static_cast<std::size_t>(3 * r + c)] = p(r, c);
   }
   out_.covariance(std::move(covariance));
   out_.external_torque({observer_->estimate().torque});

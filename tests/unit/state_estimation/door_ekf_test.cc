@@ -111,9 +111,9 @@ TEST(DoorEkf, CovarianceShrinksFromInitialisationAndStaysPositiveDefinite) {
   double largest_asymmetry = 0.0;
   for (std::size_t i = 1; i < record.size(); ++i) {
     ASSERT_EQ(ekf.Step(record[i].stamp_ns, record[i].measurement), StepOutcome::kUpdated);
-    const Eigen::Matrix3d P = ekf.covariance();
-    largest_asymmetry = std::max(largest_asymmetry, (P - P.transpose()).cwiseAbs().maxCoeff());
-    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues();
+    const Eigen::Matrix3d p = ekf.covariance();
+    largest_asymmetry = std::max(largest_asymmetry, (p - p.transpose()).cwiseAbs().maxCoeff());
+    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(p).eigenvalues();
     smallest_eigenvalue = std::min(smallest_eigenvalue, eig.minCoeff());
   }
   const Eigen::Matrix3d final_p = ekf.covariance();

@@ -14,19 +14,18 @@ namespace activedoor::state_estimation {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-const door_model::SwingDoorModel kModel;
+const door_model::SwingDoorModel model;
 
 // The door state the nominal model gives for the torques named.
 Eigen::Vector3d StateFor(double phi, double velocity, double tau_ext, double tau_a,
                          const door_model::Inclination& incl) {
   const double friction = velocity > 0 ? 4.0 : (velocity < 0 ? -4.0 : 0.0);
-  const double a =
-      (kModel.GravityTorque(phi, incl) + tau_a + tau_ext - friction) / kModel.inertia();
+  const double a = (model.GravityTorque(phi, incl) + tau_a + tau_ext - friction) / model.inertia();
   return {phi, velocity, a};
 }
 
 TEST(ExternalTorqueObserver, InvertsTheDoorModelAndLeavesTheActuatorTorqueOut) {
-  ExternalTorqueObserver observer({}, kModel);
+  ExternalTorqueObserver observer({}, model);
   const door_model::Inclination incl{.pitch = 2.0 * kDeg, .roll = 5.0 * kDeg};
   for (double v : {-0.8, 0.5}) {
     const Eigen::Vector3d x = StateFor(0.6, v, 7.0, 30.0, incl);
@@ -37,29 +36,29 @@ TEST(ExternalTorqueObserver, InvertsTheDoorModelAndLeavesTheActuatorTorqueOut) {
 }
 
 TEST(ExternalTorqueObserver, VarianceComesFromTheCovarianceAndTheUnknownStaticFriction) {
-  ExternalTorqueObserver observer({}, kModel);
+  ExternalTorqueObserver observer({}, model);
   const door_model::Inclination incl{};
-  Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
-  P(2, 2) = 0.01;  // (0.1 rad/s^2)^2
+  Eigen::Matrix3d p = Eigen::Matrix3d::Zero();
+  p(2, 2) = 0.01;  // (0.1 rad/s^2)^2
   const Eigen::Vector3d moving(0.6, 0.5, 0.0);
-  EXPECT_NEAR(observer.Raw(moving, P, incl, 0.0).variance,
-              kModel.inertia() * kModel.inertia() * 0.01, 1e-9);
+  EXPECT_NEAR(observer.Raw(moving, p, incl, 0.0).variance, model.inertia() * model.inertia() * 0.01,
+              1e-9);
   // At rest the friction may hold anything within +-tau_F: uniform, variance tau_F^2/3, and
   // its term is left out of the estimate.
   const Eigen::Vector3d resting(0.6, 0.0, 0.0);
-  const ExternalTorqueEstimate rest = observer.Raw(resting, P, incl, 0.0);
-  EXPECT_NEAR(rest.variance, kModel.inertia() * kModel.inertia() * 0.01 + 16.0 / 3.0, 1e-9);
-  EXPECT_NEAR(rest.torque, -kModel.GravityTorque(0.6, incl), 1e-9);
+  const ExternalTorqueEstimate rest = observer.Raw(resting, p, incl, 0.0);
+  EXPECT_NEAR(rest.variance, model.inertia() * model.inertia() * 0.01 + 16.0 / 3.0, 1e-9);
+  EXPECT_NEAR(rest.torque, -model.GravityTorque(0.6, incl), 1e-9);
 }
 
 TEST(ExternalTorqueObserver, SmoothingFollowsAStepWithItsTimeConstant) {
-  ExternalTorqueObserver observer({.time_constant = 0.01}, kModel);
+  ExternalTorqueObserver observer({.time_constant = 0.01}, model);
   const door_model::Inclination incl{};
-  const Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
-  observer.Update(0, StateFor(0.6, 0.5, 0.0, 0.0, incl), P, incl, 0.0);
+  const Eigen::Matrix3d p = Eigen::Matrix3d::Zero();
+  observer.Update(0, StateFor(0.6, 0.5, 0.0, 0.0, incl), p, incl, 0.0);
   EXPECT_NEAR(observer.estimate().torque, 0.0, 1e-9);
   for (int ms = 1; ms <= 10; ++ms) {
-    observer.Update(ms * 1'000'000, StateFor(0.6, 0.5, 10.0, 0.0, incl), P, incl, 0.0);
+    observer.Update(ms * 1'000'000LL, StateFor(0.6, 0.5, 10.0, 0.0, incl), p, incl, 0.0);
   }
   EXPECT_NEAR(observer.estimate().torque, 10.0 * (1.0 - std::exp(-1.0)), 1e-6);
 }
@@ -74,8 +73,8 @@ void ExpectRecoversConstantUserTorque(double roll) {
   spec.roll = roll;
   spec.duration = 0.9;
   const auto record = test_support::SimulateSwing(spec);
-  DoorEkf ekf(test_support::MatchingEkfParams(), kModel);
-  ExternalTorqueObserver observer({}, kModel);
+  DoorEkf ekf(test_support::MatchingEkfParams(), model);
+  ExternalTorqueObserver observer({}, model);
   double sum = 0.0, sum_sq = 0.0, stddev = 0.0;
   int n = 0;
   for (const auto& s : record) {

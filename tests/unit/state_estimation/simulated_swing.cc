@@ -79,8 +79,9 @@ std::vector<SwingSample> SimulateSwing(const SwingSpec& spec) {
     s.measurement.encoder = EncoderAngle(plant->state().angle);
     s.measurement.accelerometer = r.acceleration;
     s.measurement.inclination = {.pitch = spec.pitch, .roll = spec.roll};
-    if (i % 100 == 0)
+    if (i % 100 == 0) {  // the sensor node's 10 Hz slow frame
       inclination_reading = {.pitch = r.inclination.pitch, .roll = r.inclination.roll};
+    }
     s.inclination_reading = inclination_reading;
     out.push_back(s);
   }

@@ -125,9 +125,9 @@ TEST(StateEstimator, PublishesOneEstimatePerFrameValidOnceConverged) {
   EXPECT_NEAR(last.velocity()[0], kSpeed, 0.005);
   EXPECT_NEAR(last.acceleration()[0], 0.0, 0.05);
   ASSERT_EQ(last.covariance().size(), 9u);
-  Eigen::Matrix3d P;
-  for (int i = 0; i < 9; ++i) P(i / 3, i % 3) = last.covariance()[static_cast<std::size_t>(i)];
-  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(P).eigenvalues().minCoeff(), 0.0);
+  Eigen::Matrix3d p;
+  for (int i = 0; i < 9; ++i) p(i / 3, i % 3) = last.covariance()[static_cast<std::size_t>(i)];
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(p).eigenvalues().minCoeff(), 0.0);
   EXPECT_NEAR(last.inclination()[1], 5.0 * std::numbers::pi / 180.0, 1e-9);
   // At constant speed nothing but gravity and friction act: tau_ext = -tau_G + tau_F.
   const door_model::SwingDoorModel model;

@@ -40,3 +40,10 @@ target_link_libraries(state_machine_bench PRIVATE activedoor_state_machine_compo
 activedoor_warnings(state_machine_bench)
 add_test(NAME state_machine_bench COMMAND state_machine_bench)
 set_tests_properties(state_machine_bench PROPERTIES LABELS bench TIMEOUT 120)
+
+# impedance_control: one cycle of the full impedance law, per scheme.
+add_executable(impedance_control_bench impedance_control_bench.cc)
+target_link_libraries(impedance_control_bench PRIVATE activedoor_impedance_control)
+activedoor_warnings(impedance_control_bench)
+add_test(NAME impedance_control_bench COMMAND impedance_control_bench)
+set_tests_properties(impedance_control_bench PROPERTIES LABELS bench TIMEOUT 120)

@@ -159,7 +159,10 @@ void StateEstimator::Publish(bool valid) {
 }
 
 void StateEstimator::OnSensorSilent(const char* why) {
-  ReportFault(kFaultSensorSilent, std::string(why) + "; filter reset, estimate invalid");
+  // The deadline fires once per period while the frames stay away: report once, but keep
+  // publishing the invalid estimate so that its readers see it is not stale.
+  if (!silent_)
+    ReportFault(kFaultSensorSilent, std::string(why) + "; filter reset, estimate invalid");
   silent_ = true;
   ekf_->Reset();
   observer_->Reset();

@@ -172,6 +172,12 @@ TEST(StateEstimator, FramesThatStopGiveAFaultAndAnInvalidEstimateThenRecover) {
   ASSERT_GT(world.probe.received.size(), before);
   EXPECT_FALSE(world.probe.received.back().valid());
   EXPECT_FALSE(world.estimator.filter()->initialised()) << "reset after the silence";
+  // Still silent: the invalid estimate keeps coming once per deadline period, the fault stays.
+  const std::size_t during = world.probe.received.size();
+  world.w.loop.RunFor(50ms);
+  EXPECT_GE(world.probe.received.size(), during + 2);
+  EXPECT_FALSE(world.probe.received.back().valid());
+  EXPECT_EQ(world.estimator.faults().size(), 1u);
 
   world.source.publishing = true;
   world.w.loop.RunFor(100ms);

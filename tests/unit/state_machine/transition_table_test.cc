@@ -36,6 +36,102 @@ GuardContext GuardFails(Guard guard) {
   return c;
 }
 
+// The table as specified (Tab. 5.4 / Fig. 5.17 plus SAFE_STATE and the decisions documented in
+// transition_table.h), written out independently of kTransitionTable so that a changed row
+// fails its own test: "FROM SIGNAL [guard] -> TO (effect)".
+const std::vector<std::string> kSpecified = {
+    "READY AO -> AUTO_OPEN",
+    "READY AC [not latched] -> AUTO_CLOSE",
+    "READY APO -> AUTO_PUSH_OPEN",
+    "READY APC [not latched] -> AUTO_PUSH_CLOSE",
+    "READY TOUCH -> HAND_MODE",
+    "READY FAULT -> SAFE_STATE",
+    "AUTO_OPEN AO -> REGULAR_STOP",
+    "AUTO_OPEN AC -> REGULAR_STOP",
+    "AUTO_OPEN APO -> REGULAR_STOP",
+    "AUTO_OPEN APC -> REGULAR_STOP",
+    "AUTO_OPEN STOP -> REGULAR_STOP",
+    "AUTO_OPEN TOUCH -> REGULAR_STOP",
+    "AUTO_OPEN EMERGENCY [obstacle] -> REGULAR_STOP",
+    "AUTO_OPEN EMERGENCY -> EMERGENCY_STOP",
+    "AUTO_OPEN FINISH -> READY",
+    "AUTO_OPEN FAULT -> SAFE_STATE",
+    "AUTO_CLOSE AO -> REGULAR_STOP",
+    "AUTO_CLOSE AC -> REGULAR_STOP",
+    "AUTO_CLOSE APO -> REGULAR_STOP",
+    "AUTO_CLOSE APC -> REGULAR_STOP",
+    "AUTO_CLOSE STOP -> REGULAR_STOP",
+    "AUTO_CLOSE TOUCH -> REGULAR_STOP",
+    "AUTO_CLOSE EMERGENCY [clamping stop] -> EMERGENCY_STOP (arm reverse)",
+    "AUTO_CLOSE EMERGENCY [clamping] -> REGULAR_STOP (arm reverse)",
+    "AUTO_CLOSE EMERGENCY -> EMERGENCY_STOP",
+    "AUTO_CLOSE FINISH -> READY",
+    "AUTO_CLOSE FAULT -> SAFE_STATE",
+    "AUTO_PUSH_OPEN RELEASE -> PUSH_STOP",
+    "AUTO_PUSH_OPEN AO -> REGULAR_STOP",
+    "AUTO_PUSH_OPEN AC -> REGULAR_STOP",
+    "AUTO_PUSH_OPEN APC -> REGULAR_STOP",
+    "AUTO_PUSH_OPEN STOP -> REGULAR_STOP",
+    "AUTO_PUSH_OPEN TOUCH -> REGULAR_STOP",
+    "AUTO_PUSH_OPEN EMERGENCY [obstacle] -> REGULAR_STOP",
+    "AUTO_PUSH_OPEN EMERGENCY -> EMERGENCY_STOP",
+    "AUTO_PUSH_OPEN FINISH -> READY",
+    "AUTO_PUSH_OPEN FAULT -> SAFE_STATE",
+    "AUTO_PUSH_CLOSE RELEASE -> PUSH_STOP",
+    "AUTO_PUSH_CLOSE AO -> REGULAR_STOP",
+    "AUTO_PUSH_CLOSE AC -> REGULAR_STOP",
+    "AUTO_PUSH_CLOSE APO -> REGULAR_STOP",
+    "AUTO_PUSH_CLOSE STOP -> REGULAR_STOP",
+    "AUTO_PUSH_CLOSE TOUCH -> REGULAR_STOP",
+    "AUTO_PUSH_CLOSE EMERGENCY [clamping stop] -> EMERGENCY_STOP (arm reverse)",
+    "AUTO_PUSH_CLOSE EMERGENCY [clamping] -> REGULAR_STOP (arm reverse)",
+    "AUTO_PUSH_CLOSE EMERGENCY -> EMERGENCY_STOP",
+    "AUTO_PUSH_CLOSE FINISH -> READY",
+    "AUTO_PUSH_CLOSE FAULT -> SAFE_STATE",
+    "PUSH_STOP FINISH [touch on] -> HAND_MODE",
+    "PUSH_STOP FINISH -> READY",
+    "PUSH_STOP EMERGENCY [clamping stop] -> EMERGENCY_STOP (arm reverse)",
+    "PUSH_STOP EMERGENCY -> EMERGENCY_STOP",
+    "PUSH_STOP FAULT -> SAFE_STATE",
+    "REGULAR_STOP FINISH [reverse armed] -> AUTO_OPEN (reverse)",
+    "REGULAR_STOP FINISH [touch on] -> HAND_MODE",
+    "REGULAR_STOP FINISH -> READY",
+    "REGULAR_STOP EMERGENCY [clamping stop] -> EMERGENCY_STOP (arm reverse)",
+    "REGULAR_STOP EMERGENCY -> EMERGENCY_STOP",
+    "REGULAR_STOP FAULT -> SAFE_STATE",
+    "EMERGENCY_STOP FINISH [reverse armed] -> AUTO_OPEN (reverse)",
+    "EMERGENCY_STOP FINISH -> READY",
+    "EMERGENCY_STOP FAULT -> SAFE_STATE",
+    "HAND_MODE AO -> AUTO_OPEN",
+    "HAND_MODE AC [not latched] -> AUTO_CLOSE",
+    "HAND_MODE APO -> AUTO_PUSH_OPEN",
+    "HAND_MODE APC [not latched] -> AUTO_PUSH_CLOSE",
+    "HAND_MODE EMERGENCY -> EMERGENCY_STOP",
+    "HAND_MODE FINISH -> READY",
+    "HAND_MODE FAULT -> SAFE_STATE",
+    "SAFE_STATE RESET [fault cleared] -> READY",
+};
+
+std::string_view EffectText(Effect e) {
+  switch (e) {
+    case Effect::kNone:
+      return "";
+    case Effect::kArmReverse:
+      return "arm reverse";
+    case Effect::kReverse:
+      return "reverse";
+  }
+  return "?";
+}
+
+std::string Render(const Transition& row) {
+  std::string text = std::string(ToString(row.from)) + " " + std::string(ToString(row.signal));
+  if (row.guard != Guard::kNone) text += " [" + std::string(ToString(row.guard)) + "]";
+  text += " -> " + std::string(ToString(row.to));
+  if (row.effect != Effect::kNone) text += " (" + std::string(EffectText(row.effect)) + ")";
+  return text;
+}
+
 std::string RowName(const Transition& row) {
   std::string name = std::string(ToString(row.from)) + "_" + std::string(ToString(row.signal));
   if (row.guard != Guard::kNone) name += "_" + std::string(ToString(row.guard));
@@ -49,6 +145,11 @@ class EveryRow : public ::testing::TestWithParam<std::size_t> {
  protected:
   const Transition& row() const { return kTransitionTable[GetParam()]; }
 };
+
+TEST_P(EveryRow, IsTheSpecifiedRow) {
+  ASSERT_LT(GetParam(), kSpecified.size());
+  EXPECT_EQ(Render(row()), kSpecified[GetParam()]);
+}
 
 TEST_P(EveryRow, FiresFromItsModeOnItsSignalWhenItsGuardHolds) {
   DoorStateMachine machine(row().from);
@@ -88,9 +189,8 @@ std::vector<std::size_t> GuardedRows() {
 INSTANTIATE_TEST_SUITE_P(TransitionTable, EveryGuardedRow, ::testing::ValuesIn(GuardedRows()),
                          TestName);
 
-TEST(TransitionTable, HasSeventyRows) {
-  // A changed count means a changed table: update the report and this number together.
-  EXPECT_EQ(kTransitionTable.size(), 70u);
+TEST(TransitionTable, HasExactlyTheSpecifiedRows) {
+  EXPECT_EQ(kTransitionTable.size(), kSpecified.size());
 }
 
 TEST(TransitionTable, EveryModeButSafeStateGoesToSafeStateOnFault) {

@@ -93,7 +93,36 @@ void SwingDoorClearance::MoveObstacles(double t) {
   }
 }
 
+void SwingDoorClearance::Tabulate(double lo, double hi, double step) {
+  table_.reset();
+  for (const Obstacle& o : obstacles_) {
+    if (o.velocity.norm() > 0) return;
+  }
+  Table t;
+  t.lo = lo;
+  t.step = step;
+  for (double phi = lo; phi <= hi + 0.5 * step; phi += step) {
+    t.rigid.push_back(Sweep(phi, false, true));
+    t.compliant.push_back(Sweep(phi, true, false));
+    t.all.push_back(Sweep(phi, false, false));
+  }
+  table_ = std::move(t);
+}
+
 Clearance SwingDoorClearance::At(double phi, bool only_compliant, bool skip_compliant) const {
+  if (table_) {
+    const long i = std::lround((phi - table_->lo) / table_->step);
+    if (i >= 0 && i < static_cast<long>(table_->all.size())) {
+      const auto k = static_cast<std::size_t>(i);
+      return only_compliant   ? table_->compliant[k]
+             : skip_compliant ? table_->rigid[k]
+                              : table_->all[k];
+    }
+  }
+  return Sweep(phi, only_compliant, skip_compliant);
+}
+
+Clearance SwingDoorClearance::Sweep(double phi, bool only_compliant, bool skip_compliant) const {
   Clearance best;
   best.distance = std::numeric_limits<double>::infinity();
   const DoorPose pose = SwingDoorPose(door_, phi);
@@ -119,7 +148,7 @@ Clearance SwingDoorClearance::At(double phi, bool only_compliant, bool skip_comp
 
 double SwingDoorClearance::FirstContact(double from, double to, double margin, double step) const {
   for (double phi = from; phi < to; phi += step) {
-    if (At(phi, false, true).distance < margin) return std::max(from, phi - step);
+    if (Sweep(phi, false, true).distance < margin) return std::max(from, phi - step);
   }
   return to;
 }

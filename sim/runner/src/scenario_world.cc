@@ -65,7 +65,7 @@ runtime::Status ScenarioWorld::OnConfigure() {
   if (!door) return runtime::Error{"scenario door.params: " + door.message()};
   door_.emplace(std::move(*door));
 
-  static_phi_obs_ = phi_obs_ = max_opening_.value();
+  phi_obs_ = max_opening_.value();
   clearance_.reset();
   if (!scenario_->obstacles.empty()) {
     if (scenario_->door.geometry_path.empty()) {
@@ -75,8 +75,9 @@ runtime::Status ScenarioWorld::OnConfigure() {
     auto geometry = DoorGeometry::Load(scenario_->door.geometry_path);
     if (!geometry) return runtime::Error{"scenario door.geometry: " + geometry.message()};
     clearance_.emplace(*geometry, *door_, scenario_->obstacles);
-    static_phi_obs_ = phi_obs_ =
-        clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
+    phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
+    // The door never leaves [-0.05, max_opening + 0.1] rad (packing and end stop).
+    clearance_->Tabulate(-0.05, max_opening_.value() + 0.1);
   }
 
   auto hand = VirtualHand::Create({});

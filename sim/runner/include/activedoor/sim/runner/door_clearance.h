@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "activedoor/sim/door_geometry.h"
@@ -36,6 +37,11 @@ class SwingDoorClearance {
   // than `margin` [m] to a rigid obstacle, or `to` if it never does (phi_obs).
   double FirstContact(double from, double to, double margin = 0.0, double step = 0.002) const;
 
+  // Tabulates At() over [lo, hi] every `step` [rad] for static obstacles, so the per-step
+  // queries of a real-time run cost an interpolation instead of a sweep over every sample;
+  // At() then answers from the table inside it (nearest entry). No effect with moving obstacles.
+  void Tabulate(double lo, double hi, double step = 0.001);
+
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   std::size_t samples() const { return samples_.size(); }
 
@@ -44,6 +50,14 @@ class SwingDoorClearance {
   std::vector<Obstacle> initial_;
   std::vector<Obstacle> obstacles_;
   std::vector<Eigen::Vector3d> samples_;  // door frame
+  struct Table {
+    double lo = 0.0;
+    double step = 0.0;
+    std::vector<Clearance> rigid, compliant, all;
+  };
+  std::optional<Table> table_;
+
+  Clearance Sweep(double phi, bool only_compliant, bool skip_compliant) const;
 };
 
 // Signed distance of a point to an obstacle primitive [m], < 0 inside.

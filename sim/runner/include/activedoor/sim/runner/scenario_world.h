@@ -154,7 +154,6 @@ class ScenarioWorld final : public runtime::Component {
   };
   std::optional<HeldButton> held_;
   double touch_until_ = -1.0;
-  double static_phi_obs_ = 0.0;
   double phi_obs_ = 0.0;
   double last_obstacles_t_ = -1.0;
   double clamping_force_ = 0.0;

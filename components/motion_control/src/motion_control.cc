@@ -57,6 +57,8 @@ runtime::Status MotionControl::OnConfigure() {
                                      .max_acceleration = max_acceleration_};
   const TrajectoryLimits push_limits{.max_velocity = push_speed_,
                                      .max_acceleration = max_acceleration_};
+  const TrajectoryLimits stop_limits{.max_velocity = max_velocity_,
+                                     .max_acceleration = stop_deceleration_};
   const MotionControllerParams control{.kp = kp_,
                                        .torque_limit = torque_limit_,
                                        .friction_compensation = friction_compensation_,
@@ -66,12 +68,14 @@ runtime::Status MotionControl::OnConfigure() {
   const TrackingErrorMonitorParams monitor{.threshold = tracking_threshold_,
                                            .duration = tracking_time_ms_ * 1e-3};
   for (const std::string& error :
-       {ValidateLimits(auto_limits), ValidateLimits(push_limits), ValidateParams(control),
+       {ValidateLimits(auto_limits), ValidateLimits(push_limits), ValidateLimits(stop_limits),
+        ValidateParams(control),
         ValidateParams(emergency), ValidateParams(monitor)}) {
     if (!error.empty()) return runtime::Error{"parameter " + error};
   }
   auto_planner_ = TrajectoryPlanner(auto_limits);
   push_planner_ = TrajectoryPlanner(push_limits);
+  stop_planner_ = TrajectoryPlanner(stop_limits);
   controller_ = MotionController(model_, control);
   emergency_ = EmergencyStop(emergency);
   monitor_ = TrackingErrorMonitor(monitor);
@@ -189,7 +193,7 @@ void MotionControl::EnterMode(msg::DoorModeState state, const DoorFeedback& door
     default:
       // A stop from where the door really is: after a touch the user may hold it, and the
       // reference must not pull it back to where the old motion would have been.
-      trajectory_ = auto_planner_.PlanStop({door.position, door.velocity}, now);
+      trajectory_ = stop_planner_.PlanStop({door.position, door.velocity}, now);
       have_reference_ = true;
       plan_key_ = {.mode = state};
       break;
@@ -221,12 +225,20 @@ void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, dou
     from = {running.position, running.velocity};
   }
   const bool push = key.mode == msg::MODE_AUTO_PUSH_OPEN || key.mode == msg::MODE_AUTO_PUSH_CLOSE;
-  const TrajectoryPlanner& planner = push ? push_planner_ : auto_planner_;
   const PlanRequest request{
       .from = from, .start_time = now, .goal_position = key.goal, .upper_bound = key.bound};
-  const PlanResult plan = IsClosing(key.mode) && key.goal <= latch_angle_
-                              ? planner.PlanLatchApproach(request, closing_speed_)
-                              : planner.Plan(request);
+  const bool to_latch = IsClosing(key.mode) && key.goal <= latch_angle_;
+  const auto plan_with = [&](const TrajectoryPlanner& planner) {
+    return to_latch ? planner.PlanLatchApproach(request, closing_speed_) : planner.Plan(request);
+  };
+  PlanResult plan = plan_with(push ? push_planner_ : auto_planner_);
+  if (!plan.bound_honoured) {
+    // phi_obs came closer than the comfortable braking distance: brake as hard as a stop may.
+    const TrajectoryPlanner braking({.max_velocity = push ? push_speed_ : max_velocity_,
+                                     .max_acceleration = std::max<double>(
+                                         stop_deceleration_, max_acceleration_)});
+    plan = plan_with(braking);
+  }
   trajectory_ = plan.trajectory;
   have_reference_ = true;
   plan_key_ = key;
@@ -235,7 +247,7 @@ void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, dou
   } else if (!bound_warned_) {
     bound_warned_ = true;
     logger().Warn(Format("phi_obs - margin = %.3f rad lies within the braking distance: the "
-                         "reference decelerates at the limit and passes it by %.3f rad",
+                         "reference brakes at stop_deceleration and passes it by %.3f rad",
                          key.bound, plan.bound_overshoot));
   }
 }

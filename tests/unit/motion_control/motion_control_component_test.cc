@@ -195,6 +195,24 @@ TEST(MotionControlComponent, PhiObsChangesReplanWithoutAJumpAndTheDoorStaysBelow
   EXPECT_NEAR(world.angle(), 0.9 - 0.005, 0.5 * kDeg) << "phi_obs - obstacle_margin";
 }
 
+TEST(MotionControlComponent, PhiObsInsideTheComfortableBrakingDistanceBrakesHarder) {
+  World world(0.35);
+  world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL);
+  while (world.angle() < 0.62) world.w.loop.RunFor(1ms);
+  ASSERT_GT(world.velocity(), 0.55);
+  // 0.1 rad ahead: at max_acceleration the door needs 0.18 rad, at stop_deceleration 0.06.
+  const double phi_obs = world.angle() + 0.1;
+  world.rig.SetPhiObs(phi_obs);
+  double max_angle = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    world.w.loop.RunFor(1ms);
+    max_angle = std::max(max_angle, world.angle());
+  }
+  EXPECT_LT(max_angle, phi_obs);
+  EXPECT_NEAR(world.angle(), phi_obs - 0.005, 0.5 * kDeg);
+  EXPECT_TRUE(world.control.faults().empty());
+}
+
 TEST(MotionControlComponent, RegularStopStopsWithinTheAccelerationLimitAndHolds) {
   World world(0.35);
   world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.2);
@@ -204,8 +222,8 @@ TEST(MotionControlComponent, RegularStopStopsWithinTheAccelerationLimitAndHolds)
   ASSERT_GT(v, 0.5);
   world.rig.SetMode(msg::MODE_REGULAR_STOP, msg::LAW_MOTION_CONTROL);
   world.w.loop.RunFor(2s);
-  const double braking = v * v / (2.0 * 1.0);
-  EXPECT_NEAR(world.angle() - at_stop, braking, 0.01 + 0.5 * kDeg);
+  const double braking = v * v / (2.0 * 3.0);  // stop_deceleration
+  EXPECT_NEAR(world.angle() - at_stop, braking, 0.5 * kDeg);
   EXPECT_NEAR(world.velocity(), 0.0, 1e-3) << "held at rest";
   ASSERT_FALSE(world.rig.commands.empty());
   EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_TORQUE) << "holds actively";

@@ -6,12 +6,15 @@
 //   AUTO_OPEN / AUTO_CLOSE        trajectory to door_mode.target_position[0] (empty: max_opening
 //                                 / the latch) at max_velocity, max_acceleration; the goal never
 //                                 beyond phi_obs - obstacle_margin; replanned from the running
-//                                 reference (continuous) when the goal or phi_obs changes.
+//                                 reference (continuous) when the goal or phi_obs changes; a
+//                                 phi_obs inside the braking distance brakes at
+//                                 stop_deceleration (and warns if even that is too late).
 //   AUTO_PUSH_OPEN / _CLOSE       the same toward max_opening / the latch at push_speed.
 //   closing to the latch          the approach arrives with closing_speed (the push modes speed
 //                                 up to it just before the latch); once the estimate is at or
 //                                 below latch_angle the lock has it: DISABLED (no torque).
-//   PUSH_STOP / REGULAR_STOP      stop trajectory from the estimated state, then hold there.
+//   PUSH_STOP / REGULAR_STOP      stop trajectory from the estimated state at stop_deceleration,
+//                                 then hold there.
 //   EMERGENCY_STOP                bang-bang: -sign(phidot) torque_limit, then BRAKE at rest.
 // The torque is tau = J (phiddot_r + Kp e + Kd e') - tau_G + friction (5.11, 5.12).
 //
@@ -81,6 +84,14 @@ class MotionControl final : public runtime::Component {
   runtime::Parameter<double> max_acceleration_{*this, {.name = "max_acceleration",
       .unit = "rad/s^2", .default_value = 1.0, .min = 0.05, .max = 5.0,
       .description = "acceleration limit of every planned motion and stop"}};
+  // 3 rad/s^2 = 43 N m of the 50 N m torque limit on the nominal door (the planner's
+  // "maximum acceleration of the actuator", 5.2.3.2), 7 N m left for detent and gravity. At
+  // 1 rad/s^2 a door at 0.6 rad/s would run on for 0.18 rad (20 cm at the handle) after a
+  // touch or a clamping warning.
+  runtime::Parameter<double> stop_deceleration_{*this, {.name = "stop_deceleration",
+      .unit = "rad/s^2", .default_value = 3.0, .min = 0.05, .max = 10.0,
+      .description = "deceleration of PUSH_STOP and REGULAR_STOP, and of the braking when "
+                     "phi_obs comes within the braking distance of max_acceleration"}};
   runtime::Parameter<double> push_speed_{*this, {.name = "push_speed", .unit = "rad/s",
       .default_value = 0.3, .min = 0.01, .max = 1.0,
       .description = "speed of the slow motion while APO/APC is held"}};
@@ -140,6 +151,7 @@ class MotionControl final : public runtime::Component {
   door_model::SwingDoorModel model_;
   TrajectoryPlanner auto_planner_;
   TrajectoryPlanner push_planner_;
+  TrajectoryPlanner stop_planner_;
   MotionController controller_{model_};
   EmergencyStop emergency_;
   TrackingErrorMonitor monitor_;

@@ -1,5 +1,8 @@
 #include "activedoor/state_machine/door_state_machine_component.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace activedoor::state_machine {
@@ -87,6 +90,22 @@ runtime::Status DoorStateMachineComponent::OnConfigure() {
     return runtime::Error{name() + ": parameter fault_sources = '" + fault_sources_.value() +
                           "' names no component; the hal and the estimator must be watched"};
   }
+  tolerated_.clear();
+  for (const std::string& entry : SplitNames(tolerated_faults_.value())) {
+    const auto colon = entry.find(':');
+    ToleratedFault t;
+    char* end = nullptr;
+    const std::string code = colon == std::string::npos ? "" : entry.substr(colon + 1);
+    const unsigned long value = std::strtoul(code.c_str(), &end, 10);
+    if (colon == 0 || code.empty() || end == nullptr || *end != '\0' ||
+        value > std::numeric_limits<std::uint32_t>::max()) {
+      return runtime::Error{name() + ": parameter tolerated_faults: entry '" + entry +
+                            "' is not <component>:<fault code>"};
+    }
+    t.component = entry.substr(0, colon);
+    t.code = static_cast<std::uint32_t>(value);
+    tolerated_.push_back(t);
+  }
   ModeParameters p;
   p.max_opening = max_opening_;
   p.standstill_speed = standstill_speed_;
@@ -134,7 +153,11 @@ void DoorStateMachineComponent::OnHealth(const msg::ComponentHealth& health) {
   if (!IsFaultSource(component, fault_source_names_)) return;
   bool faulty = health.lifecycle() == msg::LIFECYCLE_ERROR;
   for (const msg::Fault& f : health.faults()) {
-    if (f.severity() == msg::SEVERITY_ERROR || f.severity() == msg::SEVERITY_FATAL) faulty = true;
+    if (f.severity() != msg::SEVERITY_ERROR && f.severity() != msg::SEVERITY_FATAL) continue;
+    const bool tolerated = std::any_of(tolerated_.begin(), tolerated_.end(), [&](const auto& t) {
+      return t.code == f.code() && IsFaultSource(component, {t.component});
+    });
+    if (!tolerated) faulty = true;
   }
   bool& known = source_faulty_[component];
   if (known == faulty) return;

@@ -67,15 +67,16 @@ class Peer final : public runtime::Component {
  public:
   explicit Peer(runtime::ComponentContext c) : Component(std::move(c)) {}
   bool faulty = false;
+  std::uint32_t code = 7;
   std::optional<runtime::Time> reported_at;
 
  private:
   void Tick() {
     if (faulty && !reported_at) {
-      ReportFault(7, "drive ECU silent");
+      ReportFault(code, "drive ECU silent");
       reported_at = Now();
     } else if (!faulty && reported_at) {
-      ClearFault(7);
+      ClearFault(code);
       reported_at.reset();
     }
   }
@@ -195,6 +196,31 @@ TEST(DoorStateMachineComponent, AFaultOfAComponentNotWatchedIsIgnored) {
   world.radio.faulty = true;
   world.Run(200ms);
   EXPECT_EQ(world.Mode(), msg::MODE_READY);
+}
+
+TEST(DoorStateMachineComponent, AToleratedDegradationOfTheHalIsNoFault) {
+  World world;
+  EXPECT_EQ(world.machine.tolerated_faults(),
+            (std::vector<DoorStateMachineComponent::ToleratedFault>{
+                {"hal", 2}, {"hal", 9}, {"hal", 10}}));
+  ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));
+  world.hal.code = 10;  // the buttons' frame is lost: the hal releases held buttons itself
+  world.hal.faulty = true;
+  world.Run(200ms);
+  ASSERT_TRUE(world.hal.reported_at);
+  EXPECT_EQ(world.Mode(), msg::MODE_READY);
+}
+
+TEST(DoorStateMachineComponent, AMalformedToleratedFaultIsAConfigureErrorNamingTheEntry) {
+  for (const char* bad : {"hal", "hal:", ":3", "hal:x", "hal:3x"}) {
+    LockstepWorld w;
+    auto c = std::make_unique<DoorStateMachineComponent>(
+        w.executor.MakeContext("state_machine", "front_left", {}, 1));
+    const runtime::Status s = w.executor.Add(std::move(c), {{"tolerated_faults", bad}});
+    ASSERT_FALSE(s) << bad;
+    EXPECT_NE(s.message().find("tolerated_faults"), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find(bad), std::string::npos) << s.message();
+  }
 }
 
 TEST(DoorStateMachineComponent, ASilentEstimateIsSafeStateWithinTheDeadline) {

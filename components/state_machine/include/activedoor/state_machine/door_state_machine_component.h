@@ -12,7 +12,9 @@
 //   clamping_warning (control)     level
 //   collision_state  (control)     danger_level
 //   component_health (diagnostics) an ERROR/FATAL fault, or lifecycle ERROR, of a component in
-//                                  `fault_sources` is a FAULT while it lasts
+//                                  `fault_sources` is a FAULT while it lasts, except the
+//                                  degradations listed in `tolerated_faults` (the runtime marks
+//                                  every fault ERROR, so severity alone cannot tell them apart)
 // Output
 //   door_mode        (state)       on every change and every 100 ms; last_transition filled.
 //                                  target_position: 1 element in the automatic modes (while an
@@ -47,6 +49,14 @@ class DoorStateMachineComponent final : public runtime::Component {
   // last segment after '/' or '.' is (so "ecu/hal" and "front_left.hal" count as "hal").
   static bool IsFaultSource(const std::string& component_name,
                             const std::vector<std::string>& sources);
+
+  // One entry of `tolerated_faults`: a fault code of one component that does not stop the door.
+  struct ToleratedFault {
+    std::string component;
+    std::uint32_t code = 0;
+    bool operator==(const ToleratedFault&) const = default;
+  };
+  const std::vector<ToleratedFault>& tolerated_faults() const { return tolerated_; }
 
  private:
   runtime::Status OnConfigure() override;
@@ -100,6 +110,11 @@ class DoorStateMachineComponent final : public runtime::Component {
       .default_value = std::string("hal,estimator,state_estimation,motion_control"),
       .description = "comma-separated instance names whose ERROR/FATAL faults are a FAULT"}};
 
+  runtime::Parameter<std::string> tolerated_faults_{*this, {.name = "tolerated_faults",
+      .default_value = std::string("hal:2,hal:9,hal:10"),
+      .description = "comma-separated component:code faults that are degradations, not a FAULT "
+                     "(hal 2: inclination invalid, 9: latch state unknown, 10: buttons lost)"}};
+
   runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control",
       [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
   runtime::Input<msg::UserCommand> user_command_{*this, "user_command", "command",
@@ -114,6 +129,7 @@ class DoorStateMachineComponent final : public runtime::Component {
 
   std::unique_ptr<DoorModeLogic> logic_;
   std::vector<std::string> fault_source_names_;
+  std::vector<ToleratedFault> tolerated_;
   std::map<std::string, bool> source_faulty_;  // by component_name
   std::optional<UserEvent> pending_event_;
   bool estimate_silent_ = false;

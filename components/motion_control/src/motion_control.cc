@@ -122,7 +122,7 @@ void MotionControl::OnEstimate(const msg::DoorEstimate& estimate) {
   if (!estimate.valid() || estimate.position().empty() || estimate.velocity().empty()) {
     // No state to control with; plan from the door again once it is known.
     have_reference_ = false;
-    SetMode(mode->active_law() == msg::LAW_EMERGENCY_BRAKE ? msg::ACTUATOR_MODE_BRAKE
+    SetActuatorMode(mode->active_law() == msg::LAW_EMERGENCY_BRAKE ? msg::ACTUATOR_MODE_BRAKE
                                                             : msg::ACTUATOR_MODE_DISABLED);
   } else {
     const DoorFeedback door{
@@ -139,13 +139,13 @@ void MotionControl::Cycle(const msg::DoorMode& mode, const DoorFeedback& door, d
   const msg::DoorModeState state = mode.state();
   if (!in_session_ || state != session_mode_) EnterMode(state, door, now);
   if (tripped_) {
-    SetMode(msg::ACTUATOR_MODE_DISABLED);
+    SetActuatorMode(msg::ACTUATOR_MODE_DISABLED);
     return;
   }
   if (mode.active_law() == msg::LAW_EMERGENCY_BRAKE || state == msg::MODE_EMERGENCY_STOP) {
     const EmergencyCommand stop = emergency_.Update(door.velocity);
     if (stop.brake) {
-      SetMode(msg::ACTUATOR_MODE_BRAKE);
+      SetActuatorMode(msg::ACTUATOR_MODE_BRAKE);
     } else {
       SetTorque(stop.torque);
     }
@@ -167,7 +167,7 @@ void MotionControl::Cycle(const msg::DoorMode& mode, const DoorFeedback& door, d
     // The closing approach brought the door into the lock: leave it to the lock.
     latched_ = true;
     reference_ = trajectory_.Sample(now);
-    SetMode(msg::ACTUATOR_MODE_DISABLED);
+    SetActuatorMode(msg::ACTUATOR_MODE_DISABLED);
     return;
   }
   Track(door, now, /*monitored=*/!seal_reached_);
@@ -263,7 +263,7 @@ void MotionControl::Track(const DoorFeedback& door, double now, bool monitored) 
         Format(" (limit %.3f rad for %.0f ms): actuator disabled", tracking_threshold_,
                tracking_time_ms_);
     ReportFault(kFaultTrackingError, message);  // the runtime logs it
-    SetMode(msg::ACTUATOR_MODE_DISABLED);
+    SetActuatorMode(msg::ACTUATOR_MODE_DISABLED);
     return;
   }
   SetTorque(out.torque);
@@ -274,7 +274,7 @@ void MotionControl::SetTorque(double torque) {
   command_.torque({torque});
 }
 
-void MotionControl::SetMode(msg::ActuatorControlMode mode) {
+void MotionControl::SetActuatorMode(msg::ActuatorControlMode mode) {
   command_.mode(mode);
   command_.torque({0.0});
 }

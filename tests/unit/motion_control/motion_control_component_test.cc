@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "activedoor/motion_control/register.h"
@@ -46,6 +47,10 @@ class DoorRig final : public runtime::Component {
 
   testing::SimulatedDoor door;
   double wall = -1.0;  // [rad] a stiff obstacle the collision model did not see, if > 0
+  bool estimate_valid = true;
+  // Gaussian noise on the estimate [rad, rad/s], drawn from the component's seeded generator.
+  double position_noise = 0.0;
+  double velocity_noise = 0.0;
   std::vector<msg::ActuatorCommand> commands;
   std::vector<std::uint64_t> estimate_stamps;
 
@@ -66,10 +71,11 @@ class DoorRig final : public runtime::Component {
         wall > 0.0 && phi > wall ? -2e4 * (phi - wall) - 400.0 * door.plant.state().velocity : 0.0;
     door.Step(torque, wall_torque);
     msg::DoorEstimate e;
-    e.position({door.plant.state().angle});
-    e.velocity({door.plant.state().velocity});
+    std::normal_distribution<double> unit(0.0, 1.0);
+    e.position({door.plant.state().angle + position_noise * unit(random())});
+    e.velocity({door.plant.state().velocity + velocity_noise * unit(random())});
     e.acceleration({door.plant.acceleration()});
-    e.valid(true);
+    e.valid(estimate_valid);
     (void)estimate_out_.Publish(e);
     estimate_stamps.push_back(e.header().stamp_ns());
   }
@@ -210,6 +216,66 @@ TEST(MotionControlComponent, PhiObsInsideTheComfortableBrakingDistanceBrakesHard
   }
   EXPECT_LT(max_angle, phi_obs);
   EXPECT_NEAR(world.angle(), phi_obs - 0.005, 0.5 * kDeg);
+  EXPECT_TRUE(world.control.faults().empty());
+}
+
+TEST(MotionControlComponent, PhiObsInsideEvenTheHardBrakingDistanceIsReportedAndBrakedAtTheLimit) {
+  World world(0.35);
+  world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL);
+  while (world.angle() < 0.62) world.w.loop.RunFor(1ms);
+  const double at = world.angle();
+  const double v = world.velocity();
+  world.rig.SetPhiObs(at + 0.02);  // 0.06 rad needed at stop_deceleration
+  world.w.loop.RunFor(3ms);
+  EXPECT_FALSE(world.control.bound_honoured());
+  double max_angle = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    world.w.loop.RunFor(1ms);
+    max_angle = std::max(max_angle, world.angle());
+  }
+  // Braking at 3 rad/s^2 from (about) where phi_obs appeared, plus the door's lag.
+  EXPECT_LT(max_angle, at + v * v / (2.0 * 3.0) + 4e-3 * v + 0.5 * kDeg);
+  EXPECT_GT(max_angle, at + 0.02) << "it could not be honoured";
+  EXPECT_NEAR(world.angle(), at + 0.02 - 0.005, 0.5 * kDeg) << "and comes back to the bound";
+}
+
+TEST(MotionControlComponent, InvalidEstimateGivesNoTorqueButACommandPerEstimate) {
+  World world(0.5);
+  world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.0);
+  world.w.loop.RunFor(300ms);
+  world.rig.estimate_valid = false;
+  world.w.loop.RunFor(3ms);
+  world.rig.commands.clear();
+  world.w.loop.RunFor(50ms);
+  ASSERT_GE(world.rig.commands.size(), 49u);
+  for (const msg::ActuatorCommand& c : world.rig.commands) {
+    EXPECT_EQ(c.mode(), msg::ACTUATOR_MODE_DISABLED);
+    EXPECT_EQ(c.torque()[0], 0.0);
+  }
+  world.rig.SetMode(msg::MODE_EMERGENCY_STOP, msg::LAW_EMERGENCY_BRAKE);
+  world.w.loop.RunFor(5ms);
+  EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_BRAKE)
+      << "an emergency without a state brakes";
+  // Valid again: a new plan from where the door is, no jump toward the old reference.
+  world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.0);
+  world.rig.estimate_valid = true;
+  world.w.loop.RunFor(3ms);
+  EXPECT_NEAR(world.control.reference().position, world.angle(), 0.01);
+}
+
+TEST(MotionControlComponent, AutoOpenWithEstimatorNoiseStillStopsWithinHalfADegree) {
+  // Noise well above the EKF's (potentiometer sigma 0.17 mrad, the velocity a few mrad/s).
+  World world(0.35);
+  world.rig.position_noise = 5e-4;
+  world.rig.velocity_noise = 0.01;
+  world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.0);
+  double max_angle = 0.0;
+  for (int i = 0; i < 3500; ++i) {
+    world.w.loop.RunFor(1ms);
+    max_angle = std::max(max_angle, world.angle());
+  }
+  EXPECT_LT(max_angle, 1.0 + 0.5 * kDeg);
+  EXPECT_NEAR(world.angle(), 1.0, 0.5 * kDeg);
   EXPECT_TRUE(world.control.faults().empty());
 }
 

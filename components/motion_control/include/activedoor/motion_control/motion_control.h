@@ -52,6 +52,9 @@ class MotionControl final : public runtime::Component {
   // For tests: the reference of the last cycle and whether the monitor has tripped.
   const ReferenceState& reference() const { return reference_; }
   bool tracking_tripped() const { return tripped_; }
+  // False while the running plan passes phi_obs - margin (it came within even the braking
+  // distance of stop_deceleration); a warning is logged once per such plan.
+  bool bound_honoured() const { return !bound_warned_; }
 
  private:
   // What the current plan was made for; a change beyond replan_tolerance replans.
@@ -75,7 +78,7 @@ class MotionControl final : public runtime::Component {
   std::optional<PlanKey> MotionGoal(const msg::DoorMode& mode) const;
   void Track(const DoorFeedback& door, double now, bool monitored);
   void SetTorque(double torque);
-  void SetMode(msg::ActuatorControlMode mode);
+  void SetActuatorMode(msg::ActuatorControlMode mode);  // with zero torque
   double Bound() const;
 
   runtime::Parameter<double> max_velocity_{*this, {.name = "max_velocity", .unit = "rad/s",

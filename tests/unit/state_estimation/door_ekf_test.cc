@@ -102,6 +102,37 @@ TEST(DoorEkf, InclinationOfFiveDegreesDoesNotBiasTheEstimate) {
   EXPECT_GT(ignored.velocity_rms, inclined.velocity_rms);
 }
 
+// What the accelerometer reads beside the model: a mounting error of the inclination sensor
+// of 1 deg (g.t(phi) off by up to 0.17 m/s^2) or a zero-g offset of 0.1 m/s^2 (10 mg) of the
+// accelerometer. The offset state learns either from the encoder; without it the velocity
+// error grows with the offset.
+TEST(DoorEkf, AccelerometerOffsetStateTakesUpInclinationAndZeroGErrors) {
+  SwingSpec spec;
+  spec.roll = 5.0 * kDeg;
+  const auto clean = SimulateSwing(spec);
+  const Errors reference = RunFilter(clean, MatchingEkfParams());
+  DoorEkfParams without_offset = MatchingEkfParams();
+  without_offset.accelerometer_bias_drift = 0.0;
+  without_offset.initial_accelerometer_bias_stddev = 0.0;
+  for (const auto& [inclination_error, zero_g_offset] :
+       {std::pair{1.0 * kDeg, 0.0}, std::pair{0.0, 0.1}}) {
+    auto record = clean;
+    for (auto& s : record) {
+      s.measurement.inclination.roll -= inclination_error;
+      *s.measurement.accelerometer += zero_g_offset;
+    }
+    const Errors with = RunFilter(record, MatchingEkfParams());
+    const Errors without = RunFilter(record, without_offset);
+    std::printf(
+        "inclination error %.1f deg, zero-g offset %.2f m/s^2: velocity rms %.5f rad/s "
+        "with the offset state, %.5f without (%.5f without either error)\n",
+        inclination_error / kDeg, zero_g_offset, with.velocity_rms, without.velocity_rms,
+        reference.velocity_rms);
+    EXPECT_LT(with.velocity_rms, 1.2 * reference.velocity_rms);
+    EXPECT_GT(without.velocity_rms, 2.5 * with.velocity_rms);
+  }
+}
+
 TEST(DoorEkf, CovarianceShrinksFromInitialisationAndStaysPositiveDefinite) {
   const auto record = SimulateSwing({});
   DoorEkf ekf(MatchingEkfParams(), door_model::SwingDoorModel{});

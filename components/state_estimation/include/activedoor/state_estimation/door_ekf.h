@@ -22,11 +22,11 @@
 // With bandwidth 0 (an unfiltered sensor) a = 1 and s = h(x): the classic nonlinear
 // measurement y = r phi_ddot - g . t(phi).
 // The second internal state b (random walk, spectral density accelerometer_bias_drift) takes
-// up what the accelerometer reads beside the model: its offset and, above all, the error of
-// g . t(phi) from the inclination sensor (0.1 deg of inclination error is 0.017 m/s^2 of
-// tangential gravity). Without it such an offset is integrated into a velocity error that the
-// precise encoder corrects only slowly (0.013 rad/s seen behind the hal); with it, it is
-// estimated from the encoder within a fraction of a second.
+// up what the accelerometer reads beside the model: its zero-g offset and the error of
+// g . t(phi) from the inclination sensor (1 deg of inclination error is up to 0.17 m/s^2 of
+// tangential gravity). Without it such an offset is integrated into velocity error that the
+// encoder corrects only slowly (a 1 deg or 10 mg error quadruples the velocity error on a
+// recorded swing); with it, b is learnt from the encoder within a few hundred milliseconds.
 //
 // Life cycle: the first finite potentiometer reading initialises the filter (phi from it,
 // velocity and acceleration zero with wide variances); a gap between frames longer than

@@ -20,5 +20,11 @@ components:
     type: door.state_estimation
   - name: state_machine
     type: door.state_machine
+    parameters:
+      # Fully open stays short of the manual door stop (end stop 1.20 rad minus the impedance
+      # law's 0.03 rad stop margin), so the notch, not the stop, holds an opened door.
+      max_opening: 1.15
   - name: motion_control
     type: door.motion_control
+  - name: impedance_control
+    type: door.impedance_control

@@ -1,6 +1,6 @@
 schema: activedoor.scenario/1
 name: hand_swing_to_pillar
-description: "A user flings the door open at about 2 rad/s towards a lamppost; the variable door stop brakes it before phi_obs."
+description: "A user flings the door open at about 2 rad/s towards a post near the end of its swing; the variable door stop brakes it before phi_obs."
 source: "5.2.4.3"
 door:
   type: swing
@@ -9,10 +9,12 @@ door:
   initial: {angle: 0.02, latched: false}
 simulation: {duration: 4.0, step: 0.001, seed: 14}
 obstacles:
-  - {name: lamppost, type: cylinder, center: [1.55, -1.55, -0.35], radius: 0.08, height: 4.0}
+  # 0.9 m from the hinge, first contact near 1.1 rad: with the hal's 50 N m the door stops from
+  # 2 rad/s in about 0.6 rad, so the post stands that far beyond where the hand lets go.
+  - {name: post, type: cylinder, center: [0.99, -1.71, -0.35], radius: 0.08, height: 4.0}
 user:
-  - {at: 0.2, action: push, force: 90, release_angle: 0.3}
+  - {at: 0.2, action: push, force: 90, release_angle: 0.4}
 expect:
-  - {kind: reaches_speed, value: 1.8}
+  - {kind: reaches_speed, value: 1.9}
   - {kind: within_phi_obs}
   - {kind: no_collision}

@@ -2,6 +2,7 @@
 
 #include "activedoor/demo/register.h"
 #include "activedoor/hal/register.h"
+#include "activedoor/impedance_control/register.h"
 #include "activedoor/motion_control/register.h"
 #include "activedoor/sim/ecus/register.h"
 #include "activedoor/sim/runner/register.h"
@@ -18,6 +19,7 @@ void RegisterAllComponents(runtime::ComponentRegistry& registry) {
   state_estimation::RegisterComponents(registry);
   state_machine::RegisterComponents(registry);
   motion_control::RegisterComponents(registry);
+  impedance_control::RegisterComponents(registry);
 }
 
 }  // namespace activedoor::tools

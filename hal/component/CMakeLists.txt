@@ -1,6 +1,7 @@
 # activedoor_hal: the hal component "hal.door_hal" (CAN devices <-> topics, last safety gate)
 # and the registry of in-process buses that lock-step runs hand to it by name.
 add_library(activedoor_hal STATIC
+  src/button_events.cc
   src/can_bus_parameters.cc
   src/command_selector.cc
   src/door_hal.cc

@@ -1,8 +1,10 @@
-# activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node) on top
+# activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node, door lock, remote control buttons) on top
 # of activedoor_can, and the safety gate. Plain C++: no middleware.
 add_library(activedoor_devices STATIC
+  src/door_lock.cc
   src/drive.cc
   src/protected_receiver.cc
+  src/remote_control.cc
   src/safety_gate.cc
   src/sensor_node.cc
   src/signal_lookup.cc

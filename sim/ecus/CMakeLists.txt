@@ -4,6 +4,7 @@
 add_library(activedoor_sim_ecus STATIC
   src/door_ecu_simulator.cc
   src/door_ecus.cc
+  src/door_lock_model.cc
   src/register.cc
 )
 target_include_directories(activedoor_sim_ecus PUBLIC include)

@@ -27,9 +27,9 @@ CommandSelector::Selection CommandSelector::Select(msg::ControlLaw law, std::int
   const auto age = [now_ns](const Held& h) { return now_ns - h.received_ns; };
   const auto fresh = [&](const Held& h) { return age(h) >= 0 && age(h) <= timeout_ns; };
 
-  const Held* own = selected ? (held_[static_cast<std::size_t>(*selected)] ? &*held_[*selected]
-                                                                           : nullptr)
-                             : nullptr;
+  const Held* own =
+      selected ? (held_[static_cast<std::size_t>(*selected)] ? &*held_[*selected] : nullptr)
+               : nullptr;
   if (own != nullptr && fresh(*own)) return {&own->command, age(*own), false};
 
   const Held* other = nullptr;

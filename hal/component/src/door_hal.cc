@@ -9,6 +9,7 @@
 
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/can/in_process_bus.h"
+#include "activedoor/hal/button_events.h"
 #include "activedoor/hal/in_process_buses.h"
 
 namespace activedoor::hal {
@@ -18,6 +19,7 @@ constexpr int kMaxFramesPerCycle = 256;  // bounds one drain; the rest waits for
 // A sender must be VALID within this after activation, or within the time its E2E checker
 // needs to get there (min_ok_init frames, one timeout each), whichever is longer.
 constexpr std::int64_t kStartupGraceNs = 100'000'000;
+constexpr std::int64_t kMinEventGapNs = 5'000'000;  // event-triggered frames, at most every 5 ms
 constexpr double kRpmToRadPerS = 2.0 * std::numbers::pi / 60.0;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
@@ -78,6 +80,35 @@ std::string Describe(const can::Message& m) {
   return m.name + " (" + can::FormatId(m.id, m.extended) + ")";
 }
 
+msg::LatchState ToLatchState(devices::LatchPosition latch) {
+  switch (latch) {
+    case devices::LatchPosition::kOpen:
+      return msg::LATCH_OPEN;
+    case devices::LatchPosition::kPreLatch:
+    case devices::LatchPosition::kCinching:  // held in the first stage while being pulled in
+      return msg::LATCH_PRE_LATCH;
+    case devices::LatchPosition::kMainLatch:
+      return msg::LATCH_MAIN_LATCH;
+    case devices::LatchPosition::kReleasing:
+      return msg::LATCH_RELEASING;
+    case devices::LatchPosition::kFault:
+      return msg::LATCH_FAULT;
+  }
+  return msg::LATCH_FAULT;
+}
+
+devices::LockRequestCode ToLockRequest(msg::LockRequest request) {
+  switch (request) {
+    case msg::LOCK_REQUEST_RELEASE:
+      return devices::LockRequestCode::kRelease;
+    case msg::LOCK_REQUEST_CINCH:
+      return devices::LockRequestCode::kCinch;
+    case msg::LOCK_REQUEST_NONE:
+      return devices::LockRequestCode::kNone;
+  }
+  return devices::LockRequestCode::kNone;
+}
+
 msg::GateDecision ToDecision(devices::GateReason reason) {
   switch (reason) {
     case devices::GateReason::kPassed:
@@ -113,6 +144,11 @@ runtime::Status DoorHal::OnConfigure() {
   slow_rx_.reset();
   gate_.reset();
   bus_.reset();
+  lock_status_codec_.reset();
+  lock_command_codec_.reset();
+  lock_rx_.reset();
+  buttons_codec_.reset();
+  buttons_rx_.reset();
 
   auto modes = ParseModes(allowed_modes_.value());
   if (!modes) return modes.status();
@@ -155,6 +191,8 @@ runtime::Status DoorHal::OnConfigure() {
                             Watch{.code = j == 1 ? kFaultDrive1Feedback : kFaultDrive2Feedback}});
   }
 
+  if (auto p = ConfigurePeripherals(); !p) return p;
+
   devices::SafetyGateConfig gate_config;
   gate_config.joints = joints;
   gate_config.torque_limit = torque_limit_;
@@ -172,9 +210,31 @@ runtime::Status DoorHal::OnConfigure() {
   return {};
 }
 
+runtime::Status DoorHal::ConfigurePeripherals() {
+  auto lock_status = devices::DoorLockStatusCodec::Create(*database_);
+  if (!lock_status) return lock_status.status();
+  auto lock_command = devices::DoorLockCommandCodec::Create(*database_);
+  if (!lock_command) return lock_command.status();
+  auto lock_rx = devices::ProtectedReceiver::Create(lock_status->message());
+  if (!lock_rx) return lock_rx.status();
+  auto buttons = devices::RemoteButtonsCodec::Create(*database_);
+  if (!buttons) return buttons.status();
+  auto buttons_rx = devices::ProtectedReceiver::Create(buttons->message());
+  if (!buttons_rx) return buttons_rx.status();
+  lock_status_codec_.emplace(std::move(*lock_status));
+  lock_command_codec_.emplace(std::move(*lock_command));
+  lock_rx_.emplace(*lock_rx);
+  buttons_codec_.emplace(std::move(*buttons));
+  buttons_rx_.emplace(*buttons_rx);
+  lock_watch_.required = door_lock_;
+  return {};
+}
+
 runtime::Status DoorHal::OnActivate() {
   activated_ns_ = Now().count();
   commands_.Clear();  // nothing from before this activation may reach the drives
+  buttons_ = {};
+  lock_request_sent_.reset();
   return {};
 }
 
@@ -194,8 +254,13 @@ void DoorHal::Cycle() {
   (void)fast_rx_->Poll(now);
   (void)slow_rx_->Poll(now);
   for (auto& d : drives_) (void)d.receiver.Poll(now);
+  (void)lock_rx_->Poll(now);
+  (void)buttons_rx_->Poll(now);
   WatchReceiver(*fast_rx_, fast_watch_, now);
   WatchReceiver(*slow_rx_, slow_watch_, now);
+  WatchReceiver(*lock_rx_, lock_watch_, now);
+  WatchReceiver(*buttons_rx_, buttons_watch_, now);
+  if (!buttons_rx_->valid(now)) ReleaseHeldButtons();
   for (auto& d : drives_) WatchReceiver(d.receiver, d.watch, now);
 
   PublishSensorFrame(now);
@@ -253,6 +318,7 @@ void DoorHal::Cycle() {
     ClearFault(kFaultCommandStale);
   }
   SendCommands(out);
+  SendLockCommand(now);
 
   const std::size_t n = drives_.size();
   auto& st = status_sample_;
@@ -281,8 +347,7 @@ void DoorHal::Drain(std::int64_t now_ns) {
   for (int i = 0; i < kMaxFramesPerCycle; ++i) {
     auto received = bus_->Receive();
     if (!received) {
-      ReportFault(kFaultBus,
-                  "CAN receive on " + can_bus_.interface() + ": " + received.message());
+      ReportFault(kFaultBus, "CAN receive on " + can_bus_.interface() + ": " + received.message());
       return;
     }
     if (!*received) return;
@@ -332,7 +397,71 @@ void DoorHal::OnFrame(const can::Frame& frame, std::int64_t now_ns) {
     }
     return;
   }
-  // Frames of other devices (lock, ultrasonic, remote) are not this component's.
+  if (frame.id == lock_rx_->message().id && frame.extended == lock_rx_->message().extended) {
+    CheckFrame(*lock_rx_, lock_watch_, frame, now_ns, released);
+    if (!released) return;
+    if (auto s = lock_status_codec_->Decode(frame, lock_status_); !s) {
+      lock_status_.latch = devices::LatchPosition::kFault;
+      ReportFault(kFaultDoorLock, s.message());
+    }
+    return;
+  }
+  if (frame.id == buttons_rx_->message().id && frame.extended == buttons_rx_->message().extended) {
+    CheckFrame(*buttons_rx_, buttons_watch_, frame, now_ns, released);
+    if (!released) return;
+    devices::RemoteButtons buttons;
+    if (auto s = buttons_codec_->Decode(frame, buttons); !s) {
+      ReportFault(kFaultButtons, s.message());
+      return;
+    }
+    OnButtons(buttons);
+    return;
+  }
+  // Frames of other devices (ultrasonic) are not this component's.
+}
+
+void DoorHal::OnButtons(const devices::RemoteButtons& buttons) {
+  if (buttons == buttons_) return;
+  for (const ButtonEvent& e : ButtonEvents(buttons_, buttons)) {
+    user_sample_.request(e.request);
+    user_sample_.active(e.active);
+    user_sample_.input(e.input);
+    (void)user_command_.Publish(user_sample_);
+  }
+  buttons_ = buttons;
+}
+
+void DoorHal::ReleaseHeldButtons() {
+  // A remote control that went silent must not keep a push-open/close motion going.
+  devices::RemoteButtons released = buttons_;
+  released.auto_open = released.auto_close = released.push_open = released.push_close =
+      released.emergency = false;
+  OnButtons(released);
+}
+
+void DoorHal::SendLockCommand(std::int64_t now_ns) {
+  const msg::DoorMode* mode = door_mode_.latest();
+  const msg::LockRequest request = mode ? mode->lock_request() : msg::LOCK_REQUEST_NONE;
+  const auto& m = lock_command_codec_->message();
+  const std::int64_t period_ns = m.cycle_time_ms.value_or(20) * 1'000'000;
+  const std::int64_t since = now_ns - lock_command_sent_ns_;
+  if (lock_request_sent_ == request && since < period_ns) return;
+  // A change goes out at once, but not sooner than kMinEventGapNs after the last frame: the
+  // bus-load budget (doc/can-bus-load.md) counts event frames at that rate at most.
+  if (lock_request_sent_ && since < kMinEventGapNs) return;
+  auto frame = lock_command_codec_->Encode(ToLockRequest(request));
+  if (!frame) {
+    ReportFault(kFaultBus, frame.message());
+    return;
+  }
+  auto sent = bus_->Send(*frame);
+  if (!sent) {
+    ReportFault(kFaultBus, "CAN send of " + Describe(m) + " on " + can_bus_.interface() + ": " +
+                               sent.message());
+    return;
+  }
+  lock_request_sent_ = request;
+  lock_command_sent_ns_ = now_ns;
 }
 
 void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
@@ -350,7 +479,7 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
   const auto& config = rx.checker().config();
   const std::int64_t grace =
       std::max(kStartupGraceNs, config.timeout_ns * (config.min_ok_init + 1));
-  if (!watch.ever_valid && now_ns - activated_ns_ <= grace) return;
+  if (!watch.ever_valid && (!watch.required || now_ns - activated_ns_ <= grace)) return;
   watch.faulted = true;
   std::string why;
   if (!watch.ever_valid) {
@@ -363,8 +492,10 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
     why = std::string("E2E state ") + can::ToString(rx.state()) + " after " +
           can::ToString(watch.last_bad);
   }
-  const char* effect =
-      watch.code == kFaultSensorSlow ? "; inclination marked invalid" : "; drives in safe state";
+  const char* effect = watch.code == kFaultSensorSlow ? "; inclination marked invalid"
+                       : watch.code == kFaultDoorLock ? "; latch state unknown"
+                       : watch.code == kFaultButtons  ? "; held buttons released"
+                                                      : "; drives in safe state";
   ReportFault(watch.code, Describe(rx.message()) + ": " + why + effect);
 }
 
@@ -376,20 +507,23 @@ void DoorHal::PublishSensorFrame(std::int64_t now_ns) {
   if (fast_valid && fast_.accel_valid) mask |= bit(msg::SENSOR_ACCELEROMETER);
   if (fast_valid) mask |= bit(msg::SENSOR_TOUCH);
   if (slow_rx_->valid(now_ns) && slow_.inclination_valid) mask |= bit(msg::SENSOR_INCLINATION);
+  const bool lock_valid = lock_rx_->valid(now_ns);
+  if (lock_valid) mask |= bit(msg::SENSOR_LATCH) | bit(msg::SENSOR_HANDLE);
   bool drives_valid = !drives_.empty();
   for (const auto& d : drives_) drives_valid = drives_valid && d.receiver.valid(now_ns);
   if (drives_valid) {
-    mask |=
-        bit(msg::SENSOR_ENCODER) | bit(msg::SENSOR_MOTOR_CURRENT) | bit(msg::SENSOR_MOTOR_SPEED);
+    mask |= bit(msg::SENSOR_ENCODER) | bit(msg::SENSOR_MOTOR_CURRENT) |
+            bit(msg::SENSOR_MOTOR_SPEED) | bit(msg::SENSOR_ACTUATOR_FORCE);
   }
 
   const std::size_t n = drives_.size();
   std::vector<std::int32_t> counts(n);
-  std::vector<double> current(n), speed(n);
+  std::vector<double> current(n), speed(n), force(n);
   for (std::size_t i = 0; i < n; ++i) {
     counts[i] = drives_[i].feedback.encoder_count;
     current[i] = drives_[i].feedback.motor_current;
     speed[i] = drives_[i].feedback.motor_speed * kRpmToRadPerS;
+    force[i] = drives_[i].feedback.actuator_force;
   }
   frame_.joint_angle({fast_.hinge_angle});
   frame_.encoder_count(counts);
@@ -397,8 +531,10 @@ void DoorHal::PublishSensorFrame(std::int64_t now_ns) {
   frame_.inclination({slow_.pitch * kDegToRad, slow_.roll * kDegToRad});
   frame_.motor_current(current);
   frame_.motor_speed(speed);
+  frame_.actuator_force(force);
   frame_.touch(fast_.touch);
-  frame_.handle_pulled(false);
+  frame_.handle_pulled(lock_valid && (lock_status_.outer_handle || lock_status_.inner_handle));
+  frame_.latch_state(lock_valid ? ToLatchState(lock_status_.latch) : msg::LATCH_UNKNOWN);
   frame_.valid_mask(mask);
   (void)sensor_frame_.Publish(frame_);
 }

@@ -41,6 +41,9 @@ runtime::Status DoorEcus::OnConfigure() {
   config.door = std::move(*door);
   config.inclination = {.pitch = pitch_.value(), .roll = roll_.value()};
   config.initial_angle = initial_angle_;
+  config.initially_latched = initially_latched_;
+  config.lock.min_latch_speed = min_latch_speed_;
+  config.lock.max_latch_speed = max_latch_speed_;
   config.seed = static_cast<std::uint64_t>(seed_.value());
   auto simulator = DoorEcuSimulator::Create(std::move(*db), config);
   if (!simulator) return runtime::Error{simulator.message()};

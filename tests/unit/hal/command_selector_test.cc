@@ -18,7 +18,8 @@ msg::ActuatorCommand Command(msg::CommandSource source, double torque) {
 }
 
 TEST(CommandSelector, EachLawSelectsItsController) {
-  EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_MOTION_CONTROL), msg::COMMAND_SOURCE_MOTION_CONTROL);
+  EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_MOTION_CONTROL),
+            msg::COMMAND_SOURCE_MOTION_CONTROL);
   EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_EMERGENCY_BRAKE),
             msg::COMMAND_SOURCE_MOTION_CONTROL);
   EXPECT_EQ(CommandSelector::SourceFor(msg::LAW_IMPEDANCE_CONTROL),

@@ -9,7 +9,9 @@
 
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/can/in_process_bus.h"
+#include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/drive.h"
+#include "activedoor/devices/remote_control.h"
 #include "activedoor/devices/sensor_node.h"
 #include "activedoor/hal/in_process_buses.h"
 #include "activedoor/hal/register.h"
@@ -32,7 +34,10 @@ class FakeEcu {
         db_(std::move(*can::LoadDbc(ACTIVEDOOR_DEFAULT_DBC))),
         fast_(std::move(*devices::SensorNodeFastCodec::Create(db_))),
         feedback_(std::move(*devices::DriveFeedbackEncoder::Create(db_, 1))),
-        command_(std::move(*devices::DriveCommandDecoder::Create(db_, 1))) {}
+        command_(std::move(*devices::DriveCommandDecoder::Create(db_, 1))),
+        lock_status_(std::move(*devices::DoorLockStatusCodec::Create(db_))),
+        lock_command_(std::move(*devices::DoorLockCommandCodec::Create(db_))),
+        buttons_codec_(std::move(*devices::RemoteButtonsCodec::Create(db_))) {}
 
   // Sends this millisecond's frames and reads what the hal sent.
   void Step(runtime::Time now) {
@@ -48,10 +53,30 @@ class FakeEcu {
     if (send_feedback) {
       ASSERT_TRUE(endpoint_->Send(*fb));
     }
+    // The lock and the remote control every 20 ms (and the remote at once on a change).
+    const bool slot = now.count() % 20'000'000 == 0;
+    if (send_lock && slot) {
+      auto f = lock_status_.Encode(lock);
+      ASSERT_TRUE(f) << f.message();
+      ASSERT_TRUE(endpoint_->Send(*f));
+    }
+    if (send_buttons && (slot || buttons != buttons_sent_)) {
+      auto f = buttons_codec_.Encode(buttons);
+      ASSERT_TRUE(f) << f.message();
+      if (corrupt_buttons_crc) f->data[0] ^= 0x0F;
+      ASSERT_TRUE(endpoint_->Send(*f));
+      buttons_sent_ = buttons;
+    }
     while (true) {
       auto r = endpoint_->Receive();
       ASSERT_TRUE(r) << r.message();
       if (!*r) break;
+      if ((*r)->frame.id == lock_command_.message().id) {
+        devices::LockRequestCode request;
+        ASSERT_TRUE(lock_command_.Decode((*r)->frame, request));
+        lock_requests.push_back(request);
+        continue;
+      }
       if ((*r)->frame.id != command_.message().id) continue;
       devices::DriveCommand c;
       ASSERT_TRUE(command_.Decode((*r)->frame, c));
@@ -68,9 +93,15 @@ class FakeEcu {
                                .encoder_count = 1234,
                                .motor_current = 1.5,
                                .temperature = 30.0};
+  devices::DoorLockStatus lock{.latch = devices::LatchPosition::kMainLatch};
+  devices::RemoteButtons buttons;
   bool corrupt_sensor_crc = false;
+  bool corrupt_buttons_crc = false;
   bool send_sensor = true;
   bool send_feedback = true;
+  bool send_lock = true;
+  bool send_buttons = false;
+  std::vector<devices::LockRequestCode> lock_requests;  // DoorLock_Command frames of the hal
   std::optional<devices::DriveCommand> last_command;
   int commands_received = 0;
 
@@ -81,6 +112,10 @@ class FakeEcu {
   devices::SensorNodeFastCodec fast_;
   devices::DriveFeedbackEncoder feedback_;
   devices::DriveCommandDecoder command_;
+  devices::DoorLockStatusCodec lock_status_;
+  devices::DoorLockCommandCodec lock_command_;
+  devices::RemoteButtonsCodec buttons_codec_;
+  devices::RemoteButtons buttons_sent_;
 };
 
 // Stands in for a controller and the state machine: publishes the set command (while
@@ -95,6 +130,7 @@ class FakeController final : public runtime::Component {
   msg::CommandSource source = msg::COMMAND_SOURCE_MOTION_CONTROL;
   msg::DoorModeState mode = msg::MODE_AUTO_OPEN;
   msg::ControlLaw law = msg::LAW_MOTION_CONTROL;
+  msg::LockRequest lock_request = msg::LOCK_REQUEST_NONE;
 
  private:
   void Tick() {
@@ -102,6 +138,7 @@ class FakeController final : public runtime::Component {
       msg::DoorMode m;
       m.state(mode);
       m.active_law(law);
+      m.lock_request(lock_request);
       (void)mode_.Publish(m);
     }
     if (!sending) return;
@@ -122,12 +159,16 @@ class Probe final : public runtime::Component {
   std::optional<msg::SensorFrame> frame;
   std::optional<msg::ActuatorStatus> status;
   std::vector<msg::ComponentHealth> health;
+  std::vector<msg::UserCommand> user_commands;
 
  private:
   runtime::Input<msg::SensorFrame> frames_{*this, "sensor_frame", "control",
                                            [this](const msg::SensorFrame& f) { frame = f; }};
   runtime::Input<msg::ActuatorStatus> status_{*this, "actuator_status", "control",
                                               [this](const msg::ActuatorStatus& s) { status = s; }};
+  runtime::Input<msg::UserCommand> user_{
+      *this, "user_command", "command",
+      [this](const msg::UserCommand& c) { user_commands.push_back(c); }};
   runtime::Input<msg::ComponentHealth> health_{*this, "component_health", "diagnostics",
                                                [this](const msg::ComponentHealth& h) {
                                                  if (h.component_name() == "hal")
@@ -182,7 +223,7 @@ TEST(DoorHal, DeclaresItsPortsAndIsRegistered) {
   std::vector<std::string> topics;
   for (const auto* p : h.hal.ports()) topics.push_back(p->declared_topic());
   EXPECT_EQ(topics, (std::vector<std::string>{"actuator_command", "door_mode", "sensor_frame",
-                                              "actuator_status"}));
+                                              "actuator_status", "user_command"}));
 }
 
 TEST(DoorHal, UnknownInProcessBusIsAConfigureErrorNamingIt) {
@@ -481,6 +522,196 @@ TEST(DoorHal, BrakeRequestOfTheSelectedSourceEngagesTheBrake) {
   EXPECT_EQ(h.ecu.last_command->torque, 0.0);
   EXPECT_FALSE(h.ecu.last_command->brake_release);
   EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_PASSED);  // asked for, not a rejection
+}
+
+// --- the door lock: DoorLock_Status -> latch_state, lock_request -> DoorLock_Command.
+
+constexpr std::uint32_t Bit(msg::SensorSignal s) { return 1u << static_cast<unsigned>(s); }
+
+TEST(DoorHal, LockStatusAppearsAsLatchStateWithItsValidBit) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);  // E2E VALID after the 4th 20 ms frame
+  ASSERT_TRUE(h.probe.frame);
+  EXPECT_EQ(h.probe.frame->latch_state(), msg::LATCH_MAIN_LATCH);
+  EXPECT_TRUE(h.probe.frame->valid_mask() & Bit(msg::SENSOR_LATCH));
+  EXPECT_TRUE(h.probe.frame->valid_mask() & Bit(msg::SENSOR_HANDLE));
+  EXPECT_FALSE(h.probe.frame->handle_pulled());
+  EXPECT_FALSE(HasFault(h.probe.health.back(), "DoorLock_Status"));
+}
+
+TEST(DoorHal, EveryLatchPositionMapsToItsLatchState) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);
+  const std::pair<devices::LatchPosition, msg::LatchState> cases[] = {
+      {devices::LatchPosition::kOpen, msg::LATCH_OPEN},
+      {devices::LatchPosition::kPreLatch, msg::LATCH_PRE_LATCH},
+      {devices::LatchPosition::kCinching, msg::LATCH_PRE_LATCH},
+      {devices::LatchPosition::kReleasing, msg::LATCH_RELEASING},
+      {devices::LatchPosition::kFault, msg::LATCH_FAULT},
+      {devices::LatchPosition::kMainLatch, msg::LATCH_MAIN_LATCH},
+  };
+  for (const auto& [position, state] : cases) {
+    h.ecu.lock.latch = position;
+    h.Run(21ms);
+    EXPECT_EQ(h.probe.frame->latch_state(), state) << devices::ToString(position);
+  }
+}
+
+TEST(DoorHal, PulledHandleIsReported) {
+  HalWorld h;
+  h.ecu.lock.outer_handle = true;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);
+  EXPECT_TRUE(h.probe.frame->handle_pulled());
+}
+
+TEST(DoorHal, LockStatusThatStopsGivesUnknownLatchAndAFault) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);
+  ASSERT_EQ(h.probe.frame->latch_state(), msg::LATCH_MAIN_LATCH);
+  h.ecu.send_lock = false;
+  h.Run(70ms);  // 3 cycle times of 20 ms
+  EXPECT_EQ(h.probe.frame->latch_state(), msg::LATCH_UNKNOWN);
+  EXPECT_EQ(h.probe.frame->valid_mask() & Bit(msg::SENSOR_LATCH), 0u);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorLock_Status (0x141): no fresh frame"));
+}
+
+TEST(DoorHal, MissingDoorLockIsAFaultUnlessTheDoorHasNone) {
+  HalWorld with_lock;
+  with_lock.ecu.send_lock = false;
+  ASSERT_TRUE(with_lock.w.executor.ActivateAll());
+  with_lock.Run(400ms);  // start-up grace: 5 timeouts of 60 ms
+  EXPECT_TRUE(HasFault(with_lock.probe.health.back(), "DoorLock_Status (0x141): no valid frame"));
+
+  HalWorld without(runtime::ParameterMap{{"door_lock", "false"}});
+  without.ecu.send_lock = false;
+  ASSERT_TRUE(without.w.executor.ActivateAll());
+  without.Run(400ms);
+  EXPECT_FALSE(HasFault(without.probe.health.back(), "DoorLock_Status"));
+  EXPECT_EQ(without.probe.frame->latch_state(), msg::LATCH_UNKNOWN);
+}
+
+TEST(DoorHal, LockRequestGoesOutEvery20MsAndSoonOnAChange) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);
+  const std::size_t cyclic = h.ecu.lock_requests.size();
+  EXPECT_GE(cyclic, 4u);
+  EXPECT_LE(cyclic, 6u);
+  EXPECT_EQ(h.ecu.lock_requests.back(), devices::LockRequestCode::kNone);
+  h.controller.lock_request = msg::LOCK_REQUEST_RELEASE;
+  h.Run(7ms);  // door_mode sample, hal cycle, at most 5 ms since the last frame, frame
+  EXPECT_EQ(h.ecu.lock_requests.back(), devices::LockRequestCode::kRelease);
+  h.controller.lock_request = msg::LOCK_REQUEST_CINCH;
+  h.Run(7ms);
+  EXPECT_EQ(h.ecu.lock_requests.back(), devices::LockRequestCode::kCinch);
+}
+
+TEST(DoorHal, LockRequestChangingEveryMsGoesOutAtMostEvery5Ms) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);
+  const std::size_t before = h.ecu.lock_requests.size();
+  for (int i = 0; i < 40; ++i) {
+    h.controller.lock_request = i % 2 ? msg::LOCK_REQUEST_RELEASE : msg::LOCK_REQUEST_CINCH;
+    h.Run(1ms);
+  }
+  EXPECT_LE(h.ecu.lock_requests.size() - before, 9u) << "40 ms / 5 ms + 1";
+  EXPECT_GE(h.ecu.lock_requests.size() - before, 6u) << "changes still go out";
+}
+
+TEST(DoorHal, ActuatorForceSensorAppearsOnSensorFrame) {
+  HalWorld h;
+  h.ecu.drive.actuator_force = 250.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_EQ(h.probe.frame->actuator_force().size(), 1u);
+  EXPECT_NEAR(h.probe.frame->actuator_force()[0], 250.0, 0.05);
+  EXPECT_TRUE(h.probe.frame->valid_mask() & Bit(msg::SENSOR_ACTUATOR_FORCE));
+}
+
+// --- the remote control: RemoteControl_Buttons -> user_command on every edge.
+
+struct ButtonWorld {
+  HalWorld h;
+  ButtonWorld() {
+    h.ecu.send_buttons = true;
+    h.ecu.buttons.source = devices::ButtonSource::kRemoteKey;
+    EXPECT_TRUE(h.w.executor.ActivateAll());
+    h.Run(100ms);  // E2E VALID
+  }
+  std::vector<msg::UserCommand>& commands() { return h.probe.user_commands; }
+};
+
+TEST(DoorHal, AutoOpenPressIsOneUserCommandFromTheRemoteKey) {
+  ButtonWorld b;
+  EXPECT_TRUE(b.commands().empty()) << "nothing pressed: no events";
+  b.h.ecu.buttons.auto_open = true;
+  b.h.Run(100ms);  // held: still one event
+  ASSERT_EQ(b.commands().size(), 1u);
+  EXPECT_EQ(b.commands()[0].request(), msg::REQUEST_AUTO_OPEN);
+  EXPECT_TRUE(b.commands()[0].active());
+  EXPECT_EQ(b.commands()[0].input(), msg::INPUT_REMOTE_KEY);
+  EXPECT_TRUE(b.commands()[0].target_position().empty()) << "fully open";
+  b.h.ecu.buttons.auto_open = false;
+  b.h.Run(40ms);
+  EXPECT_EQ(b.commands().size(), 1u) << "releasing AO is no event";
+}
+
+TEST(DoorHal, PushOpenIsActiveWhileHeldAndInactiveWhenReleased) {
+  ButtonWorld b;
+  b.h.ecu.buttons.push_open = true;
+  b.h.ecu.buttons.source = devices::ButtonSource::kInteriorButton;
+  b.h.Run(60ms);
+  b.h.ecu.buttons.push_open = false;
+  b.h.Run(40ms);
+  ASSERT_EQ(b.commands().size(), 2u);
+  EXPECT_EQ(b.commands()[0].request(), msg::REQUEST_PUSH_OPEN);
+  EXPECT_TRUE(b.commands()[0].active());
+  EXPECT_EQ(b.commands()[0].input(), msg::INPUT_INTERIOR_BUTTON);
+  EXPECT_EQ(b.commands()[1].request(), msg::REQUEST_PUSH_OPEN);
+  EXPECT_FALSE(b.commands()[1].active());
+}
+
+TEST(DoorHal, EmergencyButtonIsAnEmergencyStopRequestWithinAFewMs) {
+  ButtonWorld b;
+  b.h.ecu.buttons.emergency = true;
+  b.h.Run(3ms);  // the remote sends a change at once; the hal publishes in its next cycle
+  ASSERT_EQ(b.commands().size(), 1u);
+  EXPECT_EQ(b.commands()[0].request(), msg::REQUEST_EMERGENCY_STOP);
+}
+
+TEST(DoorHal, ButtonsWithABadCrcAreNoRequestAndAFault) {
+  ButtonWorld b;
+  b.h.ecu.corrupt_buttons_crc = true;
+  b.h.ecu.buttons.auto_close = true;
+  b.h.Run(100ms);
+  EXPECT_TRUE(b.commands().empty());
+  EXPECT_TRUE(HasFault(b.h.probe.health.back(), "RemoteControl_Buttons (0x010)"));
+}
+
+TEST(DoorHal, RemoteThatFallsSilentWhilePushCloseIsHeldReleasesIt) {
+  ButtonWorld b;
+  b.h.ecu.buttons.push_close = true;
+  b.h.Run(40ms);
+  ASSERT_EQ(b.commands().size(), 1u);
+  b.h.ecu.send_buttons = false;
+  b.h.Run(80ms);  // 3 cycle times of 20 ms
+  ASSERT_EQ(b.commands().size(), 2u);
+  EXPECT_EQ(b.commands()[1].request(), msg::REQUEST_PUSH_CLOSE);
+  EXPECT_FALSE(b.commands()[1].active());
+  EXPECT_TRUE(HasFault(b.h.probe.health.back(), "RemoteControl_Buttons (0x010): no fresh frame"));
+}
+
+TEST(DoorHal, DoorWithoutARemoteControlHasNoButtonFault) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(400ms);
+  EXPECT_FALSE(HasFault(h.probe.health.back(), "RemoteControl_Buttons"));
+  EXPECT_TRUE(h.probe.user_commands.empty());
 }
 
 }  // namespace

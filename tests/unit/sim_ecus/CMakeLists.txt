@@ -3,6 +3,8 @@
 add_executable(sim_ecus_unit_tests
   door_ecu_simulator_test.cc
   door_ecus_test.cc
+  door_lock_model_test.cc
+  door_lock_sim_test.cc
   sensor_fault_test.cc
 )
 target_include_directories(sim_ecus_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -143,7 +143,7 @@ TEST(DoorEcuSimulator, FramesPassTheE2eCheckAndDecode) {
           ASSERT_TRUE(fb->Decode(frame, d));
           ++n_fb;
         }
-      } else {
+      } else if (frame.id != 321u) {  // DoorLock_Status: door_lock_sim_test
         ADD_FAILURE() << "unexpected frame id " << frame.id;
       }
     }

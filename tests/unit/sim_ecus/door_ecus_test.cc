@@ -27,12 +27,14 @@ class Controller final : public runtime::Component {
   explicit Controller(runtime::ComponentContext c) : Component(std::move(c)) {}
   double torque = 0.0;
   msg::DoorModeState mode = msg::MODE_AUTO_OPEN;
+  msg::LockRequest lock_request = msg::LOCK_REQUEST_NONE;
 
  private:
   void Tick() {
     msg::DoorMode m;
     m.state(mode);
     m.active_law(mode == msg::MODE_SAFE_STATE ? msg::LAW_NONE : msg::LAW_MOTION_CONTROL);
+    m.lock_request(lock_request);
     (void)mode_.Publish(m);
     msg::ActuatorCommand c;
     c.mode(msg::ACTUATOR_MODE_TORQUE);
@@ -67,14 +69,19 @@ struct World {
   Controller& controller;
   Probe& probe;
 
-  World()
-      : ecus(w.Add<DoorEcus>(
-            "ecus",
-            {{"can_interface", "inproc:sim_ecus_test"}, {"initial_angle", "0.35"}, {"seed", "3"}})),
+  explicit World(runtime::ParameterMap ecu_params = {})
+      : ecus(w.Add<DoorEcus>("ecus", WithDefaults(std::move(ecu_params)))),
         hal(w.Add<hal::DoorHal>(
             "hal", {{"can_interface", "inproc:sim_ecus_test"}, {"torque_limit", "30"}})),
         controller(w.Add<Controller>("controller")),
         probe(w.Add<Probe>("probe")) {}
+
+  static runtime::ParameterMap WithDefaults(runtime::ParameterMap p) {
+    p.emplace("can_interface", "inproc:sim_ecus_test");
+    p.emplace("initial_angle", "0.35");
+    p.emplace("seed", "3");
+    return p;
+  }
 
   double Angle() const {
     EXPECT_TRUE(probe.frame);
@@ -125,6 +132,39 @@ TEST(DoorEcus, SafeStateKeepsTheDoorWhereItIs) {
   EXPECT_NEAR(world.Angle(), start, 0.5 * 3.14159 / 180.0);
   EXPECT_FALSE(world.ecus.simulator()->drive().enabled);
   EXPECT_EQ(world.ecus.simulator()->drive().torque, 0.0);
+}
+
+TEST(DoorEcus, LatchedDoorIsMainLatchOnSensorFrameAndReleaseOpensIt) {
+  World world(runtime::ParameterMap{{"initially_latched", "true"}});
+  world.controller.torque = 0.0;
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(200ms);
+  ASSERT_TRUE(world.probe.frame);
+  EXPECT_EQ(world.probe.frame->latch_state(), msg::LATCH_MAIN_LATCH);
+  EXPECT_TRUE(world.ecus.simulator()->plant().state().latched);
+  world.controller.lock_request = msg::LOCK_REQUEST_RELEASE;
+  world.w.loop.RunFor(20ms);
+  EXPECT_EQ(world.probe.frame->latch_state(), msg::LATCH_RELEASING);
+  world.w.loop.RunFor(100ms);  // 80 ms release time
+  EXPECT_EQ(world.probe.frame->latch_state(), msg::LATCH_OPEN);
+  EXPECT_FALSE(world.ecus.simulator()->plant().state().latched);
+  EXPECT_GT(world.Angle(), 0.002) << "the seal pushed the door off the latch";
+}
+
+TEST(DoorEcus, DoorDrivenShutIsCaughtAndTheHalReportsTheLatch) {
+  World world(runtime::ParameterMap{{"initial_angle", "0.2"}});
+  world.controller.torque = -12.0;  // closing
+  world.controller.mode = msg::MODE_AUTO_CLOSE;
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  for (int i = 0; i < 300 && !world.ecus.simulator()->plant().state().latched; ++i) {
+    world.w.loop.RunFor(10ms);
+  }
+  ASSERT_TRUE(world.ecus.simulator()->plant().state().latched);
+  ASSERT_TRUE(world.ecus.simulator()->last_latch_speed());
+  const double v = *world.ecus.simulator()->last_latch_speed();
+  world.w.loop.RunFor(5ms);  // the status goes out at once on the change
+  const msg::LatchState expected = v < 0.1 ? msg::LATCH_PRE_LATCH : msg::LATCH_MAIN_LATCH;
+  EXPECT_EQ(world.probe.frame->latch_state(), expected) << "caught at " << v << " rad/s";
 }
 
 }  // namespace

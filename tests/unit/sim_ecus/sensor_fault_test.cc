@@ -53,10 +53,10 @@ class Probe final : public runtime::Component {
  private:
   runtime::Input<msg::ActuatorStatus> status_{*this, "actuator_status", "control",
                                               [this](const msg::ActuatorStatus& s) { status = s; }};
-  runtime::Input<msg::ComponentHealth> health_{
-      *this, "component_health", "diagnostics", [this](const msg::ComponentHealth& h) {
-        if (h.component_name() == "hal") hal_health = h;
-      }};
+  runtime::Input<msg::ComponentHealth> health_{*this, "component_health", "diagnostics",
+                                               [this](const msg::ComponentHealth& h) {
+                                                 if (h.component_name() == "hal") hal_health = h;
+                                               }};
 };
 
 bool HasSensorFastFault(const std::optional<msg::ComponentHealth>& h) {
@@ -78,8 +78,8 @@ struct World {
 
   World()
       : ecus(w.Add<DoorEcus>("ecus", {{"can_interface", "inproc:sensor_fault_test"}})),
-        hal(w.Add<hal::DoorHal>("hal", {{"can_interface", "inproc:sensor_fault_test"},
-                                        {"rate_limit", "100000"}})),
+        hal(w.Add<hal::DoorHal>(
+            "hal", {{"can_interface", "inproc:sensor_fault_test"}, {"rate_limit", "100000"}})),
         controller(w.Add<Controller>("controller")),
         probe(w.Add<Probe>("probe")) {}
 
@@ -145,7 +145,8 @@ TEST(SensorNodeFault, BadCrcGivesSafeStateAndAnE2eFaultWithinTwoCycles) {
   EXPECT_LE(*cycles, kMaxCycles);
   bool names_e2e = false;
   for (const auto& f : world.probe.hal_health->faults()) {
-    names_e2e = names_e2e || f.message().to_string().find("INVALID after ERROR") != std::string::npos;
+    names_e2e =
+        names_e2e || f.message().to_string().find("INVALID after ERROR") != std::string::npos;
   }
   EXPECT_TRUE(names_e2e) << "the fault names the E2E state and the CRC error class";
 }

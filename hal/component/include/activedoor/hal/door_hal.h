@@ -16,11 +16,19 @@
 // brake and the fault in the 2nd control cycle after the last good frame (sensor_timeout 1.5
 // ms; the E2E window turns VALID into INVALID on the 2nd bad frame).
 //
+// The door lock: DoorLock_Status -> sensor_frame.latch_state (SENSOR_LATCH while the status is
+// E2E VALID and fresh, else LATCH_UNKNOWN; Cinching reads PRE_LATCH: the door is held in the
+// first stage while the cinch pulls it in) and handle_pulled (SENSOR_HANDLE); door_mode's
+// lock_request -> DoorLock_Command every 20 ms and at once on a change. The remote control:
+// RemoteControl_Buttons, E2E-checked -> user_command, one sample per button edge (see
+// button_events.h); held push buttons are released when the frame stops being valid.
+// DriveN_Feedback's force sensor -> sensor_frame.actuator_force (SENSOR_ACTUATOR_FORCE).
+//
 // Faults: 1 DoorSensor_Fast, 2 DoorSensor_Slow, 3/4 Drive1/2_Feedback invalid, 5/6 drive
-// 1/2 reports a fault, 7 CAN send/receive error, 8 command stale.
+// 1/2 reports a fault, 7 CAN send/receive error, 8 command stale, 9 DoorLock_Status invalid
+// (from start-up if door_lock is set, else once it was valid), 10 RemoteControl_Buttons
+// invalid after it was valid once (the remote control is optional).
 #pragma once
-
-#include "activedoor/hal/can_bus_parameters.h"
 
 #include <array>
 #include <memory>
@@ -30,14 +38,18 @@
 
 #include "activedoor/can/can_bus.h"
 #include "activedoor/can/database.h"
+#include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/drive.h"
 #include "activedoor/devices/protected_receiver.h"
+#include "activedoor/devices/remote_control.h"
 #include "activedoor/devices/safety_gate.h"
 #include "activedoor/devices/sensor_node.h"
+#include "activedoor/hal/can_bus_parameters.h"
 #include "activedoor/hal/command_selector.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/sensor_frame.h"
+#include "activedoor/msg/user_command.h"
 #include "activedoor/runtime/ports.h"
 
 namespace activedoor::hal {
@@ -60,6 +72,8 @@ class DoorHal final : public runtime::Component {
     kFaultDrive2 = 6,
     kFaultBus = 7,
     kFaultCommandStale = 8,
+    kFaultDoorLock = 9,
+    kFaultButtons = 10,
   };
 
  private:
@@ -68,6 +82,7 @@ class DoorHal final : public runtime::Component {
   // cleared when it is valid again.
   struct Watch {
     std::uint32_t code = 0;
+    bool required = true;  // false: no fault while it never was valid (optional device)
     bool faulted = false;
     bool ever_valid = false;
     can::E2eStatus last_bad = can::E2eStatus::kOk;
@@ -84,6 +99,10 @@ class DoorHal final : public runtime::Component {
                   std::int64_t now_ns, bool& released);
   void PublishSensorFrame(std::int64_t now_ns);
   void SendCommands(const devices::GateOutput& out);
+  void SendLockCommand(std::int64_t now_ns);
+  void OnButtons(const devices::RemoteButtons& buttons);
+  void ReleaseHeldButtons();
+  runtime::Status ConfigurePeripherals();
 
   CanBusParameters can_bus_{*this};
   runtime::Parameter<std::int64_t> joints_{*this,
@@ -135,6 +154,11 @@ class DoorHal final : public runtime::Component {
        .max = 1000.0,
        .description = "DoorSensor_Fast and DriveN_Feedback older than this are stale: zero "
                       "torque, brake, fault; at least their cycle time"}};
+  runtime::Parameter<bool> door_lock_{
+      *this,
+      {.name = "door_lock",
+       .default_value = true,
+       .description = "a door lock is on the bus: no DoorLock_Status after start-up is a fault"}};
   runtime::Parameter<std::string> allowed_modes_{
       *this,
       {.name = "allowed_modes",
@@ -151,6 +175,7 @@ class DoorHal final : public runtime::Component {
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state"};
   runtime::Output<msg::SensorFrame> sensor_frame_{*this, "sensor_frame", "control"};
   runtime::Output<msg::ActuatorStatus> status_{*this, "actuator_status", "control"};
+  runtime::Output<msg::UserCommand> user_command_{*this, "user_command", "command"};
   runtime::Timer cycle_{*this, "cycle", std::chrono::milliseconds(1), [this] { Cycle(); }};
 
   struct Drive {
@@ -169,6 +194,18 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::ProtectedReceiver> slow_rx_;
   std::optional<devices::SafetyGate> gate_;
   CommandSelector commands_;
+  std::optional<devices::DoorLockStatusCodec> lock_status_codec_;
+  std::optional<devices::DoorLockCommandCodec> lock_command_codec_;
+  std::optional<devices::ProtectedReceiver> lock_rx_;
+  std::optional<devices::RemoteButtonsCodec> buttons_codec_;
+  std::optional<devices::ProtectedReceiver> buttons_rx_;
+  Watch lock_watch_{.code = kFaultDoorLock};
+  Watch buttons_watch_{.code = kFaultButtons, .required = false};
+  devices::DoorLockStatus lock_status_;
+  devices::RemoteButtons buttons_;  // as last published (all released before the first frame)
+  std::optional<msg::LockRequest> lock_request_sent_;
+  std::int64_t lock_command_sent_ns_ = 0;
+  msg::UserCommand user_sample_;
   Watch fast_watch_{.code = kFaultSensorFast};
   Watch slow_watch_{.code = kFaultSensorSlow};
   std::int64_t activated_ns_ = 0;

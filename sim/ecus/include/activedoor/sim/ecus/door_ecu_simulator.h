@@ -1,9 +1,11 @@
-// The simulated drive ECU (Drive1) and sensor node of a 1-DOF swing door, as plain C++ on
-// simulated time: what a real door puts on its CAN bus, computed from the SwingDoorPlant.
+// The simulated drive ECU (Drive1), sensor node, door lock and remote control of a 1-DOF swing
+// door, as plain C++ on simulated time: what a real door puts on its CAN bus, computed from
+// the SwingDoorPlant.
 //
 // Every Step(now, received) (one per step_ns, 1 ms):
-//   1. Drive1_Command frames among `received` are E2E-checked (ProtectedReceiver) and decoded;
-//      the last released one holds. Once the last released command is command_timeout_ns old
+//   1. Drive1_Command and DoorLock_Command frames among `received` are E2E-checked
+//      (ProtectedReceiver) and decoded; the last released one holds (a lock request for three
+//      of its 20 ms cycles). Once the last released command is command_timeout_ns old
 //      (5 ms, the DBC's "safe torque off after 5 ms"; here at once, no ramp) the drive applies
 //      zero torque, output stage off and holding brake engaged; a command with enable = 0
 //      gives zero torque too, brake as commanded.
@@ -11,12 +13,19 @@
 //        tau_A = enabled ? clamp(torque setpoint, +-max_torque) : 0
 //      and, while the brake is engaged, a dry friction of brake_holding_torque that joins the
 //      hinge's stick/slip (a door at rest stays at rest below it).
-//   3. The sensors are sampled and DoorSensor_Fast + Drive1_Feedback are returned (every step),
-//      DoorSensor_Slow every slow_period_ns; all E2E-protected (alive counter, CRC). A sensor
-//      node fault (SetSensorNodeFault) drops or corrupts the two sensor-node frames.
+//   3. The door lock (DoorLockModel: latch from the plant, speed window, release, cinch) acts
+//      on the request in force; a finished release unlatches the plant.
+//   4. The sensors are sampled and DoorSensor_Fast + Drive1_Feedback are returned (every step),
+//      DoorSensor_Slow every slow_period_ns, DoorLock_Status every lock_status_period_ns and on
+//      a change, RemoteControl_Buttons every buttons_period_ns and on a change once SetButtons
+//      was called (a change goes out at once, at most every 5 ms) (the receiver is then powered);
+//      all E2E-protected (alive counter, CRC). A sensor node fault (SetSensorNodeFault) drops or
+//      corrupts the two sensor-node frames.
 // The drive is an ideal rotary torque source behind a gear of `gear_ratio`:
 //   motor angle = gear_ratio phi, encoder = floor(motor angle / (2 pi / 480)),
-//   motor speed = gear_ratio phi_dot, motor current = tau_A / torque_per_amp.
+//   motor speed = gear_ratio phi_dot, motor current = tau_A / torque_per_amp,
+//   actuator force = tau_A J(phi), J of the spindle geometry (5.7) (the force sensor of the
+//   spindle actuator the DBC describes; sim/params/spindle_actuator.yaml's la, lc, lm).
 #pragma once
 
 #include <cstdint>
@@ -28,11 +37,15 @@
 
 #include "activedoor/can/database.h"
 #include "activedoor/can/frame.h"
+#include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/drive.h"
 #include "activedoor/devices/protected_receiver.h"
+#include "activedoor/devices/remote_control.h"
 #include "activedoor/devices/sensor_node.h"
 #include "activedoor/runtime/result.h"
+#include "activedoor/sim/ecus/door_lock_model.h"
 #include "activedoor/sim/sensors/swing_door_sensors.h"
+#include "activedoor/sim/spindle_kinematics.h"
 #include "activedoor/sim/swing_door_params.h"
 #include "activedoor/sim/swing_door_plant.h"
 #include "activedoor/sim/vehicle_inclination.h"
@@ -42,17 +55,24 @@ namespace activedoor::sim::ecus {
 struct DoorEcuConfig {
   SwingDoorParams door;
   SwingDoorSensorParams sensors;
-  VehicleInclination inclination;               // [rad]
-  double initial_angle = 0.35;                  // [rad] door at rest there at start
-  std::uint64_t seed = 1;                       // sensor noise
-  std::int64_t step_ns = 1'000'000;             // plant step per Step()
-  std::int64_t slow_period_ns = 100'000'000;    // DoorSensor_Slow period
-  std::int64_t command_timeout_ns = 5'000'000;  // safe torque off without a valid command
-  double max_torque = 150.0;                    // [N m] setpoint limit of the drive
-  double brake_holding_torque = 40.0;           // [N m] dry friction of the engaged brake
-  double gear_ratio = 100.0;                    // motor turns per hinge turn
-  double torque_per_amp = 5.0;                  // [N m/A] at the hinge
-  double temperature = 30.0;                    // [degC] reported by drive and sensor node
+  VehicleInclination inclination;                   // [rad]
+  double initial_angle = 0.35;                      // [rad] door at rest there at start
+  bool initially_latched = false;                   // start closed in the main latch (angle 0)
+  std::uint64_t seed = 1;                           // sensor noise
+  std::int64_t step_ns = 1'000'000;                 // plant step per Step()
+  std::int64_t slow_period_ns = 100'000'000;        // DoorSensor_Slow period
+  std::int64_t command_timeout_ns = 5'000'000;      // safe torque off without a valid command
+  double max_torque = 150.0;                        // [N m] setpoint limit of the drive
+  double brake_holding_torque = 40.0;               // [N m] dry friction of the engaged brake
+  double gear_ratio = 100.0;                        // motor turns per hinge turn
+  double torque_per_amp = 5.0;                      // [N m/A] at the hinge
+  double temperature = 30.0;                        // [degC] reported by drive and sensor node
+  DoorLockParams lock;                              // speed window, release and cinch times
+  std::int64_t lock_status_period_ns = 20'000'000;  // DoorLock_Status (DBC: 20 ms)
+  std::int64_t buttons_period_ns = 20'000'000;      // RemoteControl_Buttons (DBC: 20 ms)
+  double spindle_la = 0.400;  // [m] hinge to the spindle's door joint (force sensor reading)
+  double spindle_lc = 0.076;  // [m] hinge to the spindle's body joint
+  double spindle_lm = 0.360;  // [m] spindle length with the door closed
 };
 
 // What the simulated user does to the door, held until changed.
@@ -94,6 +114,20 @@ class DoorEcuSimulator {
   // alive counter ran on meanwhile, so the receiver sees a counter jump, as after a restart).
   void SetSensorNodeFault(SensorNodeFault fault) { sensor_fault_ = fault; }
   SensorNodeFault sensor_node_fault() const { return sensor_fault_; }
+  // The buttons held from the next Step on; the first call powers the remote control receiver
+  // (RemoteControl_Buttons on the bus from then on).
+  void SetButtons(const devices::RemoteButtons& buttons);
+
+  // The door lock: its latch position, the last catch of the door (closing speed and whether
+  // it was inside the lock's speed window) and the slams counted.
+  const DoorLockModel& lock() const { return lock_; }
+  // [rad/s] closing speed at which the lock last caught the door; nullopt: never.
+  std::optional<double> last_latch_speed() const {
+    return lock_.last_latch() ? std::optional<double>(lock_.last_latch()->speed) : std::nullopt;
+  }
+  // The newest released lock request and the number of DoorLock_Command frames not released.
+  devices::LockRequestCode lock_request() const { return lock_request_; }
+  std::uint64_t rejected_lock_commands() const { return rejected_lock_commands_; }
 
   const SwingDoorPlant& plant() const { return plant_; }
   const DriveOutput& drive() const { return drive_; }
@@ -105,13 +139,23 @@ class DoorEcuSimulator {
 
  private:
   class Drive;
+  // The codecs of the lock and the remote control.
+  struct Peripherals {
+    devices::DoorLockStatusCodec lock_status;
+    devices::DoorLockCommandCodec lock_command;
+    devices::ProtectedReceiver lock_rx;
+    devices::RemoteButtonsCodec buttons;
+  };
   DoorEcuSimulator(std::unique_ptr<can::Database> database, const DoorEcuConfig& config,
                    SwingDoorPlant plant, Drive* drive, devices::DriveCommandDecoder decoder,
                    devices::ProtectedReceiver receiver, devices::DriveFeedbackEncoder feedback,
-                   devices::SensorNodeFastCodec fast, devices::SensorNodeSlowCodec slow);
+                   devices::SensorNodeFastCodec fast, devices::SensorNodeSlowCodec slow,
+                   Peripherals peripherals, SpindleKinematics spindle);
   void Receive(std::int64_t now_ns, std::span<const can::Frame> received);
+  void ReceiveLockCommand(std::int64_t now_ns, const can::Frame& frame);
   runtime::Status Send(std::int64_t now_ns, const SwingDoorReadings& r,
                        std::vector<can::Frame>& out);
+  runtime::Status SendPeripherals(std::int64_t now_ns, std::vector<can::Frame>& out);
 
   std::unique_ptr<can::Database> database_;  // the codecs point into it
   DoorEcuConfig config_;
@@ -123,6 +167,17 @@ class DoorEcuSimulator {
   devices::DriveFeedbackEncoder feedback_;
   devices::SensorNodeFastCodec fast_;
   devices::SensorNodeSlowCodec slow_;
+  Peripherals peripherals_;
+  SpindleKinematics spindle_;
+  DoorLockModel lock_;
+  devices::LockRequestCode lock_request_ = devices::LockRequestCode::kNone;
+  std::optional<std::int64_t> lock_request_ns_;
+  std::optional<std::int64_t> last_lock_status_ns_;
+  std::optional<devices::DoorLockStatus> last_lock_status_;
+  std::uint64_t rejected_lock_commands_ = 0;
+  std::optional<devices::RemoteButtons> buttons_;  // nullopt: receiver not powered
+  std::optional<devices::RemoteButtons> last_buttons_sent_;
+  std::optional<std::int64_t> last_buttons_ns_;
   std::optional<devices::DriveCommand> command_;
   std::optional<std::int64_t> command_ns_;
   std::optional<std::int64_t> last_slow_ns_;

@@ -1,12 +1,10 @@
-// sim.door_ecus: the simulated drive ECU (Drive1) and sensor node of a 1-DOF swing door on a
-// CAN bus, the counterpart of hal.door_hal. A thin binding of DoorEcuSimulator (see there for
-// the model): every millisecond it drains the bus, steps the simulator and sends its frames.
-// No topics: the door talks CAN only.
+// sim.door_ecus: the simulated drive ECU (Drive1), sensor node and door lock of a 1-DOF
+// swing door on a CAN bus, the counterpart of hal.door_hal. A thin binding of DoorEcuSimulator (see
+// there for the model): every millisecond it drains the bus, steps the simulator and sends its
+// frames. No topics: the door talks CAN only.
 //
 // Faults: 1 CAN send/receive error, 2 a frame could not be encoded.
 #pragma once
-
-#include "activedoor/hal/can_bus_parameters.h"
 
 #include <memory>
 #include <optional>
@@ -15,6 +13,7 @@
 
 #include "activedoor/can/can_bus.h"
 #include "activedoor/can/in_process_bus.h"
+#include "activedoor/hal/can_bus_parameters.h"
 #include "activedoor/runtime/ports.h"
 #include "activedoor/sim/ecus/door_ecu_simulator.h"
 
@@ -75,6 +74,27 @@ class DoorEcus final : public runtime::Component {
                                           .min = 0.0,
                                           .description = "seed of the sensor noise"}};
 
+  runtime::Parameter<bool> initially_latched_{
+      *this,
+      {.name = "initially_latched",
+       .default_value = false,
+       .description = "start with the door closed in the main latch (initial_angle ignored)"}};
+  runtime::Parameter<double> min_latch_speed_{
+      *this,
+      {.name = "min_latch_speed",
+       .unit = "rad/s",
+       .default_value = 0.1,
+       .min = 0.0,
+       .max = 5.0,
+       .description = "closing speed below which the lock engages only its pre-latch"}};
+  runtime::Parameter<double> max_latch_speed_{
+      *this,
+      {.name = "max_latch_speed",
+       .unit = "rad/s",
+       .default_value = 0.6,
+       .min = 0.0,
+       .max = 5.0,
+       .description = "closing speed above which the lock counts a slam"}};
   runtime::Parameter<std::string> sensor_node_fault_{
       *this,
       {.name = "sensor_node_fault",

@@ -62,10 +62,12 @@ struct Loop {
   double obstacle = 10.0;  // [rad] phi_obs
   double previous_acceleration = 0.0;
   double previous_user = 0.0;
-  double sent = 0.0;           // [N m] after limit and rate limit
-  double torque_limit = 50.0;  // [N m] hal default
-  double rate_limit = 2000.0;  // [N m/s] hal default
-  bool control = true;         // false: the actuator is off (passive door)
+  double sent = 0.0;               // [N m] after limit and rate limit
+  double torque_limit = 50.0;      // [N m] hal default
+  double rate_limit = 2000.0;      // [N m/s] hal default
+  bool control = true;             // false: the actuator is off (passive door)
+  double actuator_friction = 0.0;  // [N m] Coulomb friction of a real drive, against the motion
+  double delivered = 0.0;          // [N m] what the drive puts on the door (its force sensor)
   ControllerOutput last;
   double time = 0.0;
 
@@ -93,13 +95,15 @@ struct Loop {
     ControllerInput in;
     in.state = {angle(), velocity(), previous_acceleration, inclination};
     in.obstacle_position = obstacle;
-    in.external_torque = previous_user;  // an ideal observer, one cycle late
-    in.measured_actuator_torque = sent;  // what the ideal drive delivers
+    in.external_torque = previous_user;       // an ideal observer, one cycle late
+    in.measured_actuator_torque = delivered;  // the force sensor at the drive's output
     in.dt = kDt;
     last = controller->Step(in);
     const double wanted = control ? std::clamp(last.torque, -torque_limit, torque_limit) : 0.0;
     sent = std::clamp(wanted, sent - rate_limit * kDt, sent + rate_limit * kDt);
-    plant->Step(kDt, {.user_torque = user_torque, .actuator_command = sent});
+    const double v = velocity();
+    delivered = sent - (v > 0 ? actuator_friction : v < 0 ? -actuator_friction : 0.0);
+    plant->Step(kDt, {.user_torque = user_torque, .actuator_command = delivered});
     previous_acceleration = plant->acceleration();
     previous_user = user_torque;
     time += kDt;

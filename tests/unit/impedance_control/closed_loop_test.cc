@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "activedoor/sim/user/virtual_hand.h"
 
@@ -324,6 +325,65 @@ TEST(ClosedLoopSchemes, EachSchemeGivesABoundedStableStepResponse) {
     EXPECT_LT(std::abs(loop.velocity()), 0.01) << ToString(scheme) << " at rest at the end";
     EXPECT_LE(reversals, 2) << ToString(scheme) << " no sustained oscillation";
   }
+}
+
+// The inertia terms need phi_ddot, which an estimator delivers late and noisy. With a 5 Hz
+// first-order lag and 0.3 rad/s^2 of white noise on it, every rendered mass (including the
+// light 0.6, i.e. 40 % positive acceleration feedback) stays stable: the speed after a push
+// stays within 10 % of the one with the ideal estimate and the door comes to rest.
+TEST(ClosedLoopProfiles, RenderedMassStaysStableWithALateNoisyAccelerationEstimate) {
+  for (const char* name : {"light", "default", "heavy"}) {
+    double max_speed[2] = {0.0, 0.0};
+    for (int lagged = 0; lagged < 2; ++lagged) {
+      Loop loop({}, Profile(name), 0.4);
+      std::mt19937 rng(7);
+      std::normal_distribution<double> noise(0.0, 0.3);
+      double estimate = 0.0;
+      for (int i = 0; i < 6000; ++i) {
+        const double user = loop.time > 0.5 && loop.time < 1.0 ? 40.0 : 0.0;
+        if (lagged) {
+          estimate +=
+              kDt * 2.0 * 3.14159 * 5.0 * (loop.plant->acceleration() + noise(rng) - estimate);
+          loop.previous_acceleration = estimate;
+        }
+        loop.Step(user);
+        max_speed[lagged] = std::max(max_speed[lagged], std::abs(loop.velocity()));
+      }
+      EXPECT_LT(std::abs(loop.velocity()), 0.01) << name << " at rest at the end";
+    }
+    EXPECT_NEAR(max_speed[1], max_speed[0], 0.1 * max_speed[0]) << name;
+  }
+}
+
+// Force feedback (5.21) against a drive with 3 Nm of Coulomb friction (the spindle's ~2.2 Nm
+// plus margin): the error between desired and delivered torque falls from the friction f in
+// open loop to f / (1 + K_p) with the PD loop (steady state of e = tau_r - (tau_c - f)).
+double MeanRenderingError(Scheme scheme) {
+  ImpedanceControllerParams p;
+  p.scheme = scheme;
+  Loop loop(p, Profile("no_notch"), 0.3);
+  loop.actuator_friction = 3.0;
+  auto hand = sim::VirtualHand::Create({.max_speed = 0.3});
+  EXPECT_TRUE(hand);
+  hand->MoveTo(0.9);
+  double sum = 0.0;
+  int n = 0;
+  for (int i = 0; i < 4000; ++i) {
+    loop.Step(hand->Update(kDt, loop.angle(), loop.velocity()).torque);
+    if (loop.angle() > 0.4 && loop.angle() < 0.8 && loop.velocity() > 0.1) {
+      sum += std::abs(loop.last.desired_torque - loop.delivered);
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 500);
+  return sum / n;
+}
+
+TEST(ClosedLoopSchemes, ForceFeedbackPdRejectsTheDrivesFriction) {
+  const double open = MeanRenderingError(Scheme::kOpenLoopForce);
+  const double closed = MeanRenderingError(Scheme::kForceFeedbackPd);
+  EXPECT_NEAR(open, 3.0, 0.3);
+  EXPECT_NEAR(closed, 3.0 / (1.0 + ForceFeedbackParams{}.kp), 0.3);
 }
 
 }  // namespace

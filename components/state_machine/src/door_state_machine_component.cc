@@ -124,11 +124,16 @@ runtime::Status DoorStateMachineComponent::OnConfigure() {
         " s is shorter than standstill_dwell = " + std::to_string(p.standstill_dwell) +
         " s; a motion would be given up before its goal could count as reached"};
   }
-  logic_ = std::make_unique<DoorModeLogic>(p);
+  parameters_ = p;
   return {};
 }
 
 runtime::Status DoorStateMachineComponent::OnActivate() {
+  // Every activation starts in SAFE_STATE: nothing is known of the door until inputs come.
+  logic_ = std::make_unique<DoorModeLogic>(parameters_);
+  source_faulty_.clear();
+  pending_event_.reset();
+  estimate_silent_ = false;
   published_ = false;
   return {};
 }

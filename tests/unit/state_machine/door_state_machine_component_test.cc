@@ -173,6 +173,17 @@ TEST(DoorStateMachineComponent, LeavesSafeStateOnceEstimatesComeThenAutoOpenSele
   EXPECT_EQ(m.header().door(), "front_left");
 }
 
+TEST(DoorStateMachineComponent, EveryActivationStartsInSafeState) {
+  World world;
+  ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));
+  world.machine.Deactivate();
+  world.Run(10ms);
+  ASSERT_TRUE(world.machine.Activate());
+  world.Run(1ms);
+  EXPECT_EQ(world.Mode(), msg::MODE_SAFE_STATE);
+  EXPECT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));
+}
+
 TEST(DoorStateMachineComponent, AHalFaultIsSafeStateWithinOneEstimateCycle) {
   World world;
   ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));

@@ -127,6 +127,7 @@ class DoorStateMachineComponent final : public runtime::Component {
   runtime::Output<msg::DoorMode> door_mode_{*this, "door_mode", "state"};
   runtime::Timer heartbeat_{*this, "heartbeat", std::chrono::milliseconds(100), [this] { Evaluate(true); }};
 
+  ModeParameters parameters_;
   std::unique_ptr<DoorModeLogic> logic_;
   std::vector<std::string> fault_source_names_;
   std::vector<ToleratedFault> tolerated_;

@@ -37,7 +37,7 @@ struct GuardContext {
   bool latched = false;        // latch in PRE_LATCH or MAIN_LATCH
   bool fault_present = false;  // a component fault, or the estimate invalid or silent
   EmergencyCause emergency_cause = EmergencyCause::kNone;  // of this cycle's EMERGENCY
-  bool reverse_armed = false;  // the Regular Stop was started by clamping while closing
+  bool reverse_armed = false;  // the current stop was started by clamping while closing
 };
 
 enum class Guard : std::uint8_t {

@@ -79,8 +79,10 @@ int main(int argc, char** argv) {
           sink = sink + out.torque;
           if (t > traj.end_time() + 0.2) {
             opening = !opening;
-            traj = planner.Plan({.from = traj.end_state(), .start_time = t,
-                                 .goal_position = opening ? 1.0 : 0.35})
+            traj = planner
+                       .Plan({.from = traj.end_state(),
+                              .start_time = t,
+                              .goal_position = opening ? 1.0 : 0.35})
                        .trajectory;
           }
         }));
@@ -91,7 +93,8 @@ int main(int argc, char** argv) {
           const double t = i * kDt;
           const ReferenceState running = traj.Sample(t);
           const PlanResult plan = planner.Plan({.from = {running.position, running.velocity},
-                                                .start_time = t, .goal_position = goal(rng),
+                                                .start_time = t,
+                                                .goal_position = goal(rng),
                                                 .upper_bound = 1.0 + jitter(rng)});
           traj = plan.trajectory;
           const ReferenceState ref = traj.Sample(t);

@@ -9,8 +9,7 @@ std::string ValidateParams(const EmergencyStopParams& p) {
     return "torque_limit = " + std::to_string(p.torque_limit) + " N m: must be positive";
   }
   if (!(p.standstill_speed > 0.0) || !std::isfinite(p.standstill_speed)) {
-    return "standstill_speed = " + std::to_string(p.standstill_speed) +
-           " rad/s: must be positive";
+    return "standstill_speed = " + std::to_string(p.standstill_speed) + " rad/s: must be positive";
   }
   return {};
 }

@@ -18,8 +18,8 @@ bool SelectsMotionControl(msg::ControlLaw law) {
 
 // The modes in which the door moves automatically: the monitored ones.
 bool IsAutomaticMotion(msg::DoorModeState s) {
-  return s == msg::MODE_AUTO_OPEN || s == msg::MODE_AUTO_CLOSE ||
-         s == msg::MODE_AUTO_PUSH_OPEN || s == msg::MODE_AUTO_PUSH_CLOSE;
+  return s == msg::MODE_AUTO_OPEN || s == msg::MODE_AUTO_CLOSE || s == msg::MODE_AUTO_PUSH_OPEN ||
+         s == msg::MODE_AUTO_PUSH_CLOSE;
 }
 
 bool IsClosing(msg::DoorModeState s) {
@@ -39,19 +39,20 @@ std::string Format(const char* format, double a, double b) {
 
 }  // namespace
 
-MotionControl::MotionControl(runtime::ComponentContext context)
-    : Component(std::move(context)) {}
+MotionControl::MotionControl(runtime::ComponentContext context) : Component(std::move(context)) {}
 
 runtime::Status MotionControl::OnConfigure() {
   if (closing_speed_ > max_velocity_) {
-    return runtime::Error{Format("parameter closing_speed: %.3f rad/s exceeds max_velocity = "
-                                 "%.3f rad/s, the approach could never reach it",
-                                 closing_speed_, max_velocity_)};
+    return runtime::Error{
+        Format("parameter closing_speed: %.3f rad/s exceeds max_velocity = "
+               "%.3f rad/s, the approach could never reach it",
+               closing_speed_, max_velocity_)};
   }
   if (max_opening_ <= latch_angle_) {
-    return runtime::Error{Format("parameter max_opening: %.3f rad must lie above latch_angle = "
-                                 "%.3f rad",
-                                 max_opening_, latch_angle_)};
+    return runtime::Error{
+        Format("parameter max_opening: %.3f rad must lie above latch_angle = "
+               "%.3f rad",
+               max_opening_, latch_angle_)};
   }
   const TrajectoryLimits auto_limits{.max_velocity = max_velocity_,
                                      .max_acceleration = max_acceleration_};
@@ -69,8 +70,7 @@ runtime::Status MotionControl::OnConfigure() {
                                            .duration = tracking_time_ms_ * 1e-3};
   for (const std::string& error :
        {ValidateLimits(auto_limits), ValidateLimits(push_limits), ValidateLimits(stop_limits),
-        ValidateParams(control),
-        ValidateParams(emergency), ValidateParams(monitor)}) {
+        ValidateParams(control), ValidateParams(emergency), ValidateParams(monitor)}) {
     if (!error.empty()) return runtime::Error{"parameter " + error};
   }
   auto_planner_ = TrajectoryPlanner(auto_limits);
@@ -123,7 +123,7 @@ void MotionControl::OnEstimate(const msg::DoorEstimate& estimate) {
     // No state to control with; plan from the door again once it is known.
     have_reference_ = false;
     SetActuatorMode(mode->active_law() == msg::LAW_EMERGENCY_BRAKE ? msg::ACTUATOR_MODE_BRAKE
-                                                            : msg::ACTUATOR_MODE_DISABLED);
+                                                                   : msg::ACTUATOR_MODE_DISABLED);
   } else {
     const DoorFeedback door{
         .position = estimate.position()[0],
@@ -203,7 +203,8 @@ void MotionControl::EnterMode(msg::DoorModeState state, const DoorFeedback& door
 std::optional<MotionControl::PlanKey> MotionControl::MotionGoal(const msg::DoorMode& mode) const {
   const msg::DoorModeState state = mode.state();
   if (!IsAutomaticMotion(state)) return std::nullopt;
-  const bool has_target = !mode.target_position().empty() && std::isfinite(mode.target_position()[0]);
+  const bool has_target =
+      !mode.target_position().empty() && std::isfinite(mode.target_position()[0]);
   double goal = IsClosing(state) ? latch_angle_.value() : max_opening_.value();
   if (has_target && (state == msg::MODE_AUTO_OPEN || state == msg::MODE_AUTO_CLOSE)) {
     goal = std::clamp(mode.target_position()[0], latch_angle_.value(), max_opening_.value());
@@ -234,9 +235,9 @@ void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, dou
   PlanResult plan = plan_with(push ? push_planner_ : auto_planner_);
   if (!plan.bound_honoured) {
     // phi_obs came closer than the comfortable braking distance: brake as hard as a stop may.
-    const TrajectoryPlanner braking({.max_velocity = push ? push_speed_ : max_velocity_,
-                                     .max_acceleration = std::max<double>(
-                                         stop_deceleration_, max_acceleration_)});
+    const TrajectoryPlanner braking(
+        {.max_velocity = push ? push_speed_ : max_velocity_,
+         .max_acceleration = std::max<double>(stop_deceleration_, max_acceleration_)});
     plan = plan_with(braking);
   }
   trajectory_ = plan.trajectory;
@@ -246,9 +247,10 @@ void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, dou
     bound_warned_ = false;
   } else if (!bound_warned_) {
     bound_warned_ = true;
-    logger().Warn(Format("phi_obs - margin = %.3f rad lies within the braking distance: the "
-                         "reference brakes at stop_deceleration and passes it by %.3f rad",
-                         key.bound, plan.bound_overshoot));
+    logger().Warn(
+        Format("phi_obs - margin = %.3f rad lies within the braking distance: the "
+               "reference brakes at stop_deceleration and passes it by %.3f rad",
+               key.bound, plan.bound_overshoot));
   }
 }
 
@@ -257,11 +259,10 @@ void MotionControl::Track(const DoorFeedback& door, double now, bool monitored) 
   const ControlTorque out = controller_.Compute(reference_, door);
   if (monitored && monitor_.Update(out.position_error, now)) {
     tripped_ = true;
-    const std::string message =
-        Format("tracking error %.3f rad for %.0f ms", monitor_.peak_error(),
-               monitor_.excursion_duration() * 1e3) +
-        Format(" (limit %.3f rad for %.0f ms): actuator disabled", tracking_threshold_,
-               tracking_time_ms_);
+    const std::string message = Format("tracking error %.3f rad for %.0f ms", monitor_.peak_error(),
+                                       monitor_.excursion_duration() * 1e3) +
+                                Format(" (limit %.3f rad for %.0f ms): actuator disabled",
+                                       tracking_threshold_, tracking_time_ms_);
     ReportFault(kFaultTrackingError, message);  // the runtime logs it
     SetActuatorMode(msg::ACTUATOR_MODE_DISABLED);
     return;

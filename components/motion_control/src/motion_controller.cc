@@ -29,18 +29,17 @@ MotionController::MotionController(const door_model::SwingDoorModel& model,
                                    const MotionControllerParams& params)
     : model_(model), params_(params), kd_(2.0 * std::sqrt(params.kp)) {}
 
-ControlTorque MotionController::Compute(const ReferenceState& ref,
-                                        const DoorFeedback& door) const {
+ControlTorque MotionController::Compute(const ReferenceState& ref, const DoorFeedback& door) const {
   ControlTorque out;
   out.position_error = ref.position - door.position;
-  out.commanded_acceleration = ref.acceleration + params_.kp * out.position_error +
-                               kd_ * (ref.velocity - door.velocity);
+  out.commanded_acceleration =
+      ref.acceleration + params_.kp * out.position_error + kd_ * (ref.velocity - door.velocity);
   const double friction_direction =
       std::clamp(ref.velocity / params_.friction_speed_band, -1.0, 1.0);
-  out.unsaturated = model_.inertia() * out.commanded_acceleration -
-                    model_.GravityTorque(door.position, door.inclination) +
-                    params_.friction_compensation * model_.params().hinge_friction *
-                        friction_direction;
+  out.unsaturated =
+      model_.inertia() * out.commanded_acceleration -
+      model_.GravityTorque(door.position, door.inclination) +
+      params_.friction_compensation * model_.params().hinge_friction * friction_direction;
   out.torque = std::clamp(out.unsaturated, -params_.torque_limit, params_.torque_limit);
   out.saturated = out.torque != out.unsaturated;
   return out;

@@ -45,8 +45,7 @@ bool Trajectory::Append(double duration, double acceleration) {
 ReferenceState Trajectory::Sample(double t) const {
   if (t < start_) return {start_state_.position, start_state_.velocity, 0.0};
   if (t >= end_time_) {
-    return {end_state_.position + end_state_.velocity * (t - end_time_), end_state_.velocity,
-            0.0};
+    return {end_state_.position + end_state_.velocity * (t - end_time_), end_state_.velocity, 0.0};
   }
   // At most five pieces: a linear scan beats a search.
   std::size_t i = 0;

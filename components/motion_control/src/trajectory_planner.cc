@@ -63,14 +63,12 @@ void TrajectoryPlanner::AppendTransition(Trajectory& traj, double goal,
   traj.Append((v_max - ue) / a, -sigma * a);
 }
 
-PlanResult TrajectoryPlanner::Finish(Trajectory traj, bool goal_limited,
-                                     double upper_bound) const {
+PlanResult TrajectoryPlanner::Finish(Trajectory traj, bool goal_limited, double upper_bound) const {
   PlanResult result{.trajectory = traj, .goal_limited = goal_limited};
-  const double overshoot = traj.max_position() - upper_bound;
-  if (overshoot > kBoundTolerance) {
-    result.bound_honoured = false;
-    result.bound_overshoot = overshoot;
-  }
+  result.bound_overshoot = std::max(0.0, traj.max_position() - upper_bound);
+  // A start already beyond the bound is no fault of the plan, as long as it goes no further.
+  const double allowed = std::max(upper_bound, traj.start_state().position);
+  result.bound_honoured = traj.max_position() <= allowed + kBoundTolerance;
   return result;
 }
 

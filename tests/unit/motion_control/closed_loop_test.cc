@@ -65,7 +65,8 @@ TEST(ClosedLoop, AutoOpenFrom035To1RadStopsWithLessThanHalfADegreeOvershoot) {
   EXPECT_NEAR(door.plant.state().velocity, 0.0, 1e-3);
   EXPECT_GE(r.min_angle, 0.35 - 0.5 * kDeg);
   EXPECT_FALSE(r.tripped) << "the clean run never trips the monitor";
-  EXPECT_LT(r.max_abs_error, 0.01) << "detent 14 N m / (J Kp) = 4.3 mrad, plus the acceleration steps";
+  EXPECT_LT(r.max_abs_error, 0.01)
+      << "detent 14 N m / (J Kp) = 4.3 mrad, plus the acceleration steps";
 }
 
 TEST(ClosedLoop, AutoCloseFrom1To035StopsWithLessThanHalfADegreeOvershoot) {
@@ -83,8 +84,8 @@ TEST(ClosedLoop, ObstacleAt08StopsTheDoorBelowIt) {
   const TrajectoryPlanner planner;
   const double phi_obs = 0.8;
   const double margin = 0.01;
-  const PlanResult plan = planner.Plan(
-      {.from = {0.35, 0.0}, .goal_position = 1.2, .upper_bound = phi_obs - margin});
+  const PlanResult plan =
+      planner.Plan({.from = {0.35, 0.0}, .goal_position = 1.2, .upper_bound = phi_obs - margin});
   EXPECT_TRUE(plan.goal_limited);
   const RunResult r = Track(door, plan.trajectory, plan.trajectory.end_time() + 2.0);
   EXPECT_LT(r.max_angle, phi_obs);
@@ -109,7 +110,8 @@ TEST(ClosedLoop, ReplanningMidMotionKeepsTheReferenceContinuousAndTheDoorFollows
       first = true;
       const ReferenceState now = traj.Sample(door.time);
       const PlanResult p = planner.Plan({.from = {now.position, now.velocity},
-                                         .start_time = door.time, .goal_position = 1.1,
+                                         .start_time = door.time,
+                                         .goal_position = 1.1,
                                          .upper_bound = 0.90});
       EXPECT_TRUE(p.bound_honoured);
       traj = p.trajectory;
@@ -118,7 +120,8 @@ TEST(ClosedLoop, ReplanningMidMotionKeepsTheReferenceContinuousAndTheDoorFollows
       second = true;
       const ReferenceState now = traj.Sample(door.time);
       const PlanResult p = planner.Plan({.from = {now.position, now.velocity},
-                                         .start_time = door.time, .goal_position = 1.1,
+                                         .start_time = door.time,
+                                         .goal_position = 1.1,
                                          .upper_bound = 0.82});
       EXPECT_TRUE(p.bound_honoured) << "braking distance " << planner.BrakingDistance(now.velocity)
                                     << " from " << now.position;
@@ -189,8 +192,8 @@ TEST(ClosedLoop, LatchApproachBringsTheDoorIntoTheLockAtTheClosingSpeed) {
   const MotionController controller;
   double latch_speed = 0.0;
   while (door.time < plan.trajectory.end_time() + 1.0 && !door.plant.state().latched) {
-    const ControlTorque out = controller.Compute(plan.trajectory.Sample(door.time),
-                                                 door.Feedback());
+    const ControlTorque out =
+        controller.Compute(plan.trajectory.Sample(door.time), door.Feedback());
     latch_speed = door.plant.state().velocity;
     door.Step(out.torque);
   }

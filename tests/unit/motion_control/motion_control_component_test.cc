@@ -3,8 +3,6 @@
 // plant's true state, 1 kHz), door_mode and collision_state, and applies the newest
 // actuator_command to the plant. Proves the component publishes only for its own laws, one
 // command per estimate, and that each mode moves the simulated door as the model predicts.
-#include "activedoor/motion_control/motion_control.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "activedoor/motion_control/motion_control.h"
 #include "activedoor/motion_control/register.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/collision_state.h"

@@ -33,9 +33,8 @@ TEST(MotionController, DoorHeldOnItsReferenceGetsExactlyTheGravityCompensation) 
 TEST(MotionController, OnTrackItFeedsForwardInertiaAndFrictionAlongTheReference) {
   const door_model::SwingDoorModel model;
   const MotionController c(model, {.friction_speed_band = 0.02});
-  const ControlTorque opening =
-      c.Compute({.position = 0.5, .velocity = 0.4, .acceleration = 0.8},
-                {.position = 0.5, .velocity = 0.4});
+  const ControlTorque opening = c.Compute({.position = 0.5, .velocity = 0.4, .acceleration = 0.8},
+                                          {.position = 0.5, .velocity = 0.4});
   EXPECT_NEAR(opening.torque,
               14.38 * 0.8 - model.GravityTorque(0.5, {}) + model.params().hinge_friction, 1e-9);
   const ControlTorque slow_closing =
@@ -68,8 +67,7 @@ TEST(MotionController, ErrorDecaysCriticallyDampedOnTheNominalDoor) {
   // error obeys e'' + 2 w e' + w^2 e = 0: from e0 at rest it decays as e0 (1 + w t) e^{-w t}
   // and never changes sign.
   const door_model::SwingDoorModel model;
-  const MotionController c(model, {.kp = 225.0, .torque_limit = 1e3,
-                                   .friction_compensation = 0.0});
+  const MotionController c(model, {.kp = 225.0, .torque_limit = 1e3, .friction_compensation = 0.0});
   double phi = 0.49;
   double v = 0.0;
   const double dt = 1e-4;

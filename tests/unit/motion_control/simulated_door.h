@@ -22,7 +22,8 @@ class HingeTorqueSource final : public sim::DoorActuator {
   void SetCommand(double torque) override { torque_ = torque; }
   void set_brake(bool engaged) { brake_ = engaged; }
   sim::ActuatorEffect Effect(const sim::DoorMotion& /*motion*/) const override {
-    return {.torque = brake_ ? 0.0 : torque_, .dry_friction = brake_ ? kBrakeTorque : 0.0,
+    return {.torque = brake_ ? 0.0 : torque_,
+            .dry_friction = brake_ ? kBrakeTorque : 0.0,
             .damping = 0.0};
   }
   void Advance(double /*dt*/, const sim::DoorMotion& /*motion*/) override {}
@@ -56,8 +57,7 @@ struct SimulatedDoor {
 
   HingeTorqueSource& drive() { return *static_cast<HingeTorqueSource*>(plant.actuator()); }
   DoorFeedback Feedback() const {
-    return {.position = plant.state().angle, .velocity = plant.state().velocity,
-            .inclination = {}};
+    return {.position = plant.state().angle, .velocity = plant.state().velocity, .inclination = {}};
   }
   // One control period with `torque` held.
   void Step(double torque, double user_torque = 0.0) {

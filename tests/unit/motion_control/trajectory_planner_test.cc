@@ -29,7 +29,8 @@ void ExpectWithinLimitsAndContinuous(const Trajectory& t, double v_max = kVmax,
     }
     EXPECT_NEAR(s.position - prev.position, 0.5 * (s.velocity + prev.velocity) * dt, 1e-6)
         << "position jumps at t " << time;
-    EXPECT_NEAR(s.velocity - prev.velocity, 0.0, a_max * dt + kTol) << "velocity jumps at t " << time;
+    EXPECT_NEAR(s.velocity - prev.velocity, 0.0, a_max * dt + kTol)
+        << "velocity jumps at t " << time;
     prev = s;
   }
 }
@@ -56,8 +57,7 @@ TEST(TrajectoryPlanner, ShortMoveIsATriangleBelowTheSpeedLimit) {
   const TrajectoryPlanner planner;
   const PlanResult r = planner.Plan({.from = {0.5, 0.0}, .goal_position = 0.4});
   EXPECT_NEAR(r.trajectory.duration(), 2.0 * std::sqrt(0.1 / kAmax), 1e-9);
-  EXPECT_NEAR(r.trajectory.Sample(std::sqrt(0.1 / kAmax)).velocity, -std::sqrt(0.1 * kAmax),
-              1e-9);
+  EXPECT_NEAR(r.trajectory.Sample(std::sqrt(0.1 / kAmax)).velocity, -std::sqrt(0.1 * kAmax), 1e-9);
   EXPECT_NEAR(r.trajectory.end_state().position, 0.4, 1e-12);
   ExpectWithinLimitsAndContinuous(r.trajectory);
 }
@@ -85,8 +85,8 @@ TEST(TrajectoryPlanner, GoalBeyondTheObstacleBoundStopsOnTheBound) {
 TEST(TrajectoryPlanner, BoundCloserThanTheBrakingDistanceDeceleratesAtTheLimitAndSaysSo) {
   const TrajectoryPlanner planner;
   // At 0.6 rad/s the door needs 0.18 rad to stop; the bound is 0.05 rad ahead.
-  const PlanResult r = planner.Plan({.from = {0.70, 0.6}, .goal_position = 1.0,
-                                     .upper_bound = 0.75});
+  const PlanResult r =
+      planner.Plan({.from = {0.70, 0.6}, .goal_position = 1.0, .upper_bound = 0.75});
   EXPECT_FALSE(r.bound_honoured);
   EXPECT_NEAR(r.bound_overshoot, 0.70 + 0.18 - 0.75, 1e-9);
   EXPECT_NEAR(r.trajectory.max_position(), 0.88, 1e-9);
@@ -95,6 +95,20 @@ TEST(TrajectoryPlanner, BoundCloserThanTheBrakingDistanceDeceleratesAtTheLimitAn
   }
   EXPECT_NEAR(r.trajectory.end_state().position, 0.75, 1e-12) << "and comes back to the bound";
   ExpectWithinLimitsAndContinuous(r.trajectory);
+}
+
+TEST(TrajectoryPlanner, StartBeyondTheBoundIsHonouredWhenThePlanGoesNoFurther) {
+  const TrajectoryPlanner planner;
+  // An obstacle appeared below the door: closing away from it is fine, opening on is not.
+  const PlanResult closing =
+      planner.Plan({.from = {0.8, 0.0}, .goal_position = 0.3, .upper_bound = 0.7});
+  EXPECT_TRUE(closing.bound_honoured);
+  EXPECT_NEAR(closing.bound_overshoot, 0.1, 1e-12);
+  const PlanResult opening =
+      planner.Plan({.from = {0.8, 0.2}, .goal_position = 1.0, .upper_bound = 0.7});
+  EXPECT_FALSE(opening.bound_honoured);
+  EXPECT_NEAR(opening.bound_overshoot, 0.1 + 0.02, 1e-9) << "0.2^2 / 2 further on";
+  EXPECT_NEAR(opening.trajectory.end_state().position, 0.7, 1e-12) << "back to the bound";
 }
 
 TEST(TrajectoryPlanner, ReplanningMidMotionKeepsPositionAndVelocityContinuous) {
@@ -137,8 +151,8 @@ TEST(TrajectoryPlanner, LatchApproachReachesTheLatchWithTheClosingSpeedThenRests
   double t = 0.0;
   while (r.trajectory.Sample(t).position > 0.0) t += 1e-5;
   EXPECT_NEAR(r.trajectory.Sample(t).velocity, -closing_speed, 1e-4);
-  EXPECT_NEAR(r.trajectory.end_state().position,
-              -closing_speed * closing_speed / (2.0 * kAmax), 1e-12);
+  EXPECT_NEAR(r.trajectory.end_state().position, -closing_speed * closing_speed / (2.0 * kAmax),
+              1e-12);
   EXPECT_EQ(r.trajectory.end_state().velocity, 0.0);
   ExpectWithinLimitsAndContinuous(r.trajectory);
 }
@@ -170,8 +184,10 @@ TEST(TrajectoryPlanner, RandomStatesReachTheirGoalsWithinTheLimits) {
   std::uniform_real_distribution<double> vel(-0.9, 0.9);
   std::uniform_real_distribution<double> end_vel(-0.6, 0.6);
   for (int i = 0; i < 300; ++i) {
-    const PlanRequest req{.from = {pos(rng), vel(rng)}, .start_time = 0.5,
-                          .goal_position = pos(rng), .goal_velocity = i % 2 ? end_vel(rng) : 0.0};
+    const PlanRequest req{.from = {pos(rng), vel(rng)},
+                          .start_time = 0.5,
+                          .goal_position = pos(rng),
+                          .goal_velocity = i % 2 ? end_vel(rng) : 0.0};
     const PlanResult r = planner.Plan(req);
     const Trajectory& t = r.trajectory;
     EXPECT_NEAR(t.end_state().position, req.goal_position, 1e-9) << "case " << i;
@@ -191,8 +207,7 @@ TEST(TrajectoryPlanner, RandomStatesReachTheirGoalsWithinTheLimits) {
 TEST(TrajectoryPlanner, BadLimitsAreNamed) {
   EXPECT_EQ(ValidateLimits({}), "");
   EXPECT_NE(ValidateLimits({.max_velocity = 0.0}).find("max_velocity"), std::string::npos);
-  EXPECT_NE(ValidateLimits({.max_acceleration = -1.0}).find("max_acceleration"),
-            std::string::npos);
+  EXPECT_NE(ValidateLimits({.max_acceleration = -1.0}).find("max_acceleration"), std::string::npos);
 }
 
 }  // namespace

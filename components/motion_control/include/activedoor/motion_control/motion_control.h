@@ -81,73 +81,157 @@ class MotionControl final : public runtime::Component {
   void SetActuatorMode(msg::ActuatorControlMode mode);  // with zero torque
   double Bound() const;
 
-  runtime::Parameter<double> max_velocity_{*this, {.name = "max_velocity", .unit = "rad/s",
-      .default_value = 0.6, .min = 0.01, .max = 2.0,
-      .description = "speed limit of the automatic opening and closing"}};
-  runtime::Parameter<double> max_acceleration_{*this, {.name = "max_acceleration",
-      .unit = "rad/s^2", .default_value = 1.0, .min = 0.05, .max = 5.0,
-      .description = "acceleration limit of every planned motion and stop"}};
+  runtime::Parameter<double> max_velocity_{
+      *this,
+      {.name = "max_velocity",
+       .unit = "rad/s",
+       .default_value = 0.6,
+       .min = 0.01,
+       .max = 2.0,
+       .description = "speed limit of the automatic opening and closing"}};
+  runtime::Parameter<double> max_acceleration_{
+      *this,
+      {.name = "max_acceleration",
+       .unit = "rad/s^2",
+       .default_value = 1.0,
+       .min = 0.05,
+       .max = 5.0,
+       .description = "acceleration limit of every planned motion and stop"}};
   // 3 rad/s^2 = 43 N m of the 50 N m torque limit on the nominal door (the planner's
   // "maximum acceleration of the actuator", 5.2.3.2), 7 N m left for detent and gravity. At
   // 1 rad/s^2 a door at 0.6 rad/s would run on for 0.18 rad (20 cm at the handle) after a
   // touch or a clamping warning.
-  runtime::Parameter<double> stop_deceleration_{*this, {.name = "stop_deceleration",
-      .unit = "rad/s^2", .default_value = 3.0, .min = 0.05, .max = 10.0,
-      .description = "deceleration of PUSH_STOP and REGULAR_STOP, and of the braking when "
-                     "phi_obs comes within the braking distance of max_acceleration"}};
-  runtime::Parameter<double> push_speed_{*this, {.name = "push_speed", .unit = "rad/s",
-      .default_value = 0.3, .min = 0.01, .max = 1.0,
-      .description = "speed of the slow motion while APO/APC is held"}};
+  runtime::Parameter<double> stop_deceleration_{
+      *this,
+      {.name = "stop_deceleration",
+       .unit = "rad/s^2",
+       .default_value = 3.0,
+       .min = 0.05,
+       .max = 10.0,
+       .description = "deceleration of PUSH_STOP and REGULAR_STOP, and of the braking when "
+                      "phi_obs comes within the braking distance of max_acceleration"}};
+  runtime::Parameter<double> push_speed_{
+      *this,
+      {.name = "push_speed",
+       .unit = "rad/s",
+       .default_value = 0.3,
+       .min = 0.01,
+       .max = 1.0,
+       .description = "speed of the slow motion while APO/APC is held"}};
   // 0.5 rad/s: the door has to compress the seal (1.5 J in sim/params/swing_door_bmw3_like)
   // with at most torque_limit; it then reaches the lock at ~0.24 rad/s, inside the lock's
   // window of 0.1-0.6 rad/s. Below ~0.45 rad/s it bounces off the seal.
-  runtime::Parameter<double> closing_speed_{*this, {.name = "closing_speed", .unit = "rad/s",
-      .default_value = 0.5, .min = 0.01, .max = 1.0,
-      .description = "reference speed at the latch angle at the end of a closing approach"}};
-  runtime::Parameter<double> seal_zone_{*this, {.name = "seal_zone", .unit = "rad",
-      .default_value = 0.03, .min = 0.0, .max = 0.2,
-      .description = "above the latch: once a closing door is this close, the seal and the "
-                     "lock take over and the tracking monitor stops"}};
-  runtime::Parameter<double> latch_angle_{*this, {.name = "latch_angle", .unit = "rad",
-      .default_value = 0.0, .min = -0.1, .max = 0.3,
-      .description = "door angle at which the lock catches the closing door"}};
-  runtime::Parameter<double> max_opening_{*this, {.name = "max_opening", .unit = "rad",
-      .default_value = 1.2, .min = 0.1, .max = 2.0,
-      .description = "fully open: goal of AUTO_OPEN without a target and of AUTO_PUSH_OPEN"}};
+  runtime::Parameter<double> closing_speed_{
+      *this,
+      {.name = "closing_speed",
+       .unit = "rad/s",
+       .default_value = 0.5,
+       .min = 0.01,
+       .max = 1.0,
+       .description = "reference speed at the latch angle at the end of a closing approach"}};
+  runtime::Parameter<double> seal_zone_{
+      *this,
+      {.name = "seal_zone",
+       .unit = "rad",
+       .default_value = 0.03,
+       .min = 0.0,
+       .max = 0.2,
+       .description = "above the latch: once a closing door is this close, the seal and the "
+                      "lock take over and the tracking monitor stops"}};
+  runtime::Parameter<double> latch_angle_{
+      *this,
+      {.name = "latch_angle",
+       .unit = "rad",
+       .default_value = 0.0,
+       .min = -0.1,
+       .max = 0.3,
+       .description = "door angle at which the lock catches the closing door"}};
+  runtime::Parameter<double> max_opening_{
+      *this,
+      {.name = "max_opening",
+       .unit = "rad",
+       .default_value = 1.2,
+       .min = 0.1,
+       .max = 2.0,
+       .description = "fully open: goal of AUTO_OPEN without a target and of AUTO_PUSH_OPEN"}};
   // 5 mrad (5.5 mm at the outer handle): twice the largest overshoot of the door past its
   // reference in the tests against the simulated door (2.7 mrad).
-  runtime::Parameter<double> obstacle_margin_{*this, {.name = "obstacle_margin", .unit = "rad",
-      .default_value = 0.005, .min = 0.0, .max = 0.3,
-      .description = "the goal stays this far below phi_obs"}};
-  runtime::Parameter<double> replan_tolerance_{*this, {.name = "replan_tolerance",
-      .unit = "rad", .default_value = 0.002, .min = 0.0, .max = 0.1,
-      .description = "changes of goal or phi_obs up to this do not replan"}};
-  runtime::Parameter<double> kp_{*this, {.name = "kp", .unit = "1/s^2", .default_value = 225.0,
-      .min = 1.0, .max = 10000.0,
-      .description = "position gain of (5.11); Kd = 2 sqrt(Kp) (critical damping)"}};
-  runtime::Parameter<double> torque_limit_{*this, {.name = "torque_limit", .unit = "Nm",
-      .default_value = 50.0, .min = 1.0, .max = 150.0,
-      .description = "saturation of the commanded torque, also the emergency stop's torque"}};
-  runtime::Parameter<double> friction_compensation_{*this, {.name = "friction_compensation",
-      .default_value = 1.0, .min = 0.0, .max = 2.0,
-      .description = "share of the model's hinge friction compensated along the reference"}};
-  runtime::Parameter<double> friction_speed_band_{*this, {.name = "friction_speed_band",
-      .unit = "rad/s", .default_value = 0.02, .min = 1e-4, .max = 1.0,
-      .description = "reference speed at which the friction compensation is complete"}};
-  runtime::Parameter<double> tracking_threshold_{*this, {.name = "tracking_error_threshold",
-      .unit = "rad", .default_value = 0.05, .min = 0.001, .max = 1.0,
-      .description = "tracking error that, held for tracking_error_time, disables the drive"}};
-  runtime::Parameter<double> tracking_time_ms_{*this, {.name = "tracking_error_time",
-      .unit = "ms", .default_value = 100.0, .min = 0.0, .max = 10000.0,
-      .description = "how long the tracking error may stay above its threshold"}};
-  runtime::Parameter<double> standstill_speed_{*this, {.name = "standstill_speed",
-      .unit = "rad/s", .default_value = 0.02, .min = 0.001, .max = 0.5,
-      .description = "below this speed the emergency stop engages the brake"}};
+  runtime::Parameter<double> obstacle_margin_{
+      *this,
+      {.name = "obstacle_margin",
+       .unit = "rad",
+       .default_value = 0.005,
+       .min = 0.0,
+       .max = 0.3,
+       .description = "the goal stays this far below phi_obs"}};
+  runtime::Parameter<double> replan_tolerance_{
+      *this,
+      {.name = "replan_tolerance",
+       .unit = "rad",
+       .default_value = 0.002,
+       .min = 0.0,
+       .max = 0.1,
+       .description = "changes of goal or phi_obs up to this do not replan"}};
+  runtime::Parameter<double> kp_{
+      *this,
+      {.name = "kp",
+       .unit = "1/s^2",
+       .default_value = 225.0,
+       .min = 1.0,
+       .max = 10000.0,
+       .description = "position gain of (5.11); Kd = 2 sqrt(Kp) (critical damping)"}};
+  runtime::Parameter<double> torque_limit_{
+      *this,
+      {.name = "torque_limit",
+       .unit = "Nm",
+       .default_value = 50.0,
+       .min = 1.0,
+       .max = 150.0,
+       .description = "saturation of the commanded torque, also the emergency stop's torque"}};
+  runtime::Parameter<double> friction_compensation_{
+      *this,
+      {.name = "friction_compensation",
+       .default_value = 1.0,
+       .min = 0.0,
+       .max = 2.0,
+       .description = "share of the model's hinge friction compensated along the reference"}};
+  runtime::Parameter<double> friction_speed_band_{
+      *this,
+      {.name = "friction_speed_band",
+       .unit = "rad/s",
+       .default_value = 0.02,
+       .min = 1e-4,
+       .max = 1.0,
+       .description = "reference speed at which the friction compensation is complete"}};
+  runtime::Parameter<double> tracking_threshold_{
+      *this,
+      {.name = "tracking_error_threshold",
+       .unit = "rad",
+       .default_value = 0.05,
+       .min = 0.001,
+       .max = 1.0,
+       .description = "tracking error that, held for tracking_error_time, disables the drive"}};
+  runtime::Parameter<double> tracking_time_ms_{
+      *this,
+      {.name = "tracking_error_time",
+       .unit = "ms",
+       .default_value = 100.0,
+       .min = 0.0,
+       .max = 10000.0,
+       .description = "how long the tracking error may stay above its threshold"}};
+  runtime::Parameter<double> standstill_speed_{
+      *this,
+      {.name = "standstill_speed",
+       .unit = "rad/s",
+       .default_value = 0.02,
+       .min = 0.001,
+       .max = 0.5,
+       .description = "below this speed the emergency stop engages the brake"}};
 
-  runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control",
-      [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
+  runtime::Input<msg::DoorEstimate> estimate_{
+      *this, "door_estimate", "control", [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state",
-      [this](const msg::DoorMode& m) { OnMode(m); }};
+                                           [this](const msg::DoorMode& m) { OnMode(m); }};
   runtime::Input<msg::CollisionState> collision_{*this, "collision_state", "control"};
   runtime::Output<msg::ActuatorCommand> command_out_{*this, "actuator_command", "control"};
 

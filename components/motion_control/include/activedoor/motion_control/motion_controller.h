@@ -24,9 +24,9 @@ struct MotionControllerParams {
   // 0.5 deg allowed at the end of an automatic motion, and the door's first structural modes
   // (tens of Hz) stay far above the loop.
   double kp = 225.0;
-  double torque_limit = 50.0;           // [N m] saturation of the commanded torque
-  double friction_compensation = 1.0;   // [1] share of the model's hinge friction compensated
-  double friction_speed_band = 0.02;    // [rad/s] reference speed of full compensation
+  double torque_limit = 50.0;          // [N m] saturation of the commanded torque
+  double friction_compensation = 1.0;  // [1] share of the model's hinge friction compensated
+  double friction_speed_band = 0.02;   // [rad/s] reference speed of full compensation
 };
 
 // Empty when usable, else which parameter is wrong and why.
@@ -40,18 +40,17 @@ struct DoorFeedback {
 };
 
 struct ControlTorque {
-  double torque = 0.0;            // [N m] after saturation
-  double unsaturated = 0.0;       // [N m] before it
+  double torque = 0.0;                  // [N m] after saturation
+  double unsaturated = 0.0;             // [N m] before it
   double commanded_acceleration = 0.0;  // [rad/s^2] phiddot_c of (5.11)
-  double position_error = 0.0;    // [rad] phi_r - phi
+  double position_error = 0.0;          // [rad] phi_r - phi
   bool saturated = false;
 };
 
 class MotionController {
  public:
-  explicit MotionController(
-      const door_model::SwingDoorModel& model = door_model::SwingDoorModel(),
-      const MotionControllerParams& params = {});
+  explicit MotionController(const door_model::SwingDoorModel& model = door_model::SwingDoorModel(),
+                            const MotionControllerParams& params = {});
 
   double kp() const { return params_.kp; }
   double kd() const { return kd_; }  // [1/s] 2 sqrt(Kp)

@@ -30,8 +30,8 @@ struct TrajectoryLimits {
 std::string ValidateLimits(const TrajectoryLimits& limits);
 
 struct PlanRequest {
-  MotionState from;           // where the reference starts (the running reference on a replan)
-  double start_time = 0.0;    // [s]
+  MotionState from;            // where the reference starts (the running reference on a replan)
+  double start_time = 0.0;     // [s]
   double goal_position = 0.0;  // [rad] phi_e
   double goal_velocity = 0.0;  // [rad/s] phidot_e, clipped to the speed limit
   // [rad] phi_obs - margin: the reference must not exceed it. +inf: no obstacle.
@@ -40,9 +40,10 @@ struct PlanRequest {
 
 struct PlanResult {
   Trajectory trajectory;
-  bool goal_limited = false;    // the goal lay beyond the bound and was moved onto it
+  bool goal_limited = false;  // the goal lay beyond the bound and was moved onto it
   // False when the start state cannot stop before the bound even at the acceleration limit:
-  // the plan then decelerates at the limit, overshoots by `bound_overshoot` and comes back.
+  // the plan then decelerates at the limit, passes the bound and comes back. A start already
+  // beyond the bound counts as honoured as long as the plan goes no further.
   bool bound_honoured = true;
   double bound_overshoot = 0.0;  // [rad] >= 0, how far the reference passes the bound
 };

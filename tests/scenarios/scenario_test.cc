@@ -51,12 +51,13 @@ TEST_P(Scenario, EveryExpectationHolds) {
 INSTANTIATE_TEST_SUITE_P(OneDofDoor, Scenario, ::testing::ValuesIn(ScenarioNames()),
                          [](const auto& info) { return info.param; });
 
-// Mean |tau_user(t) - tau_user'(t)| over the run, the two runs sampled at the same times.
-double MeanTorqueDifference(const LockstepRun& a, const LockstepRun& b) {
+// Mean |x(t) - x'(t)| over the run, the two runs sampled at the same times.
+double MeanDifference(const LockstepRun& a, const LockstepRun& b,
+                      double sim::TraceSample::*field) {
   const std::size_t n = std::min(a.trace.samples.size(), b.trace.samples.size());
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    sum += std::abs(a.trace.samples[i].user_torque - b.trace.samples[i].user_torque);
+    sum += std::abs(a.trace.samples[i].*field - b.trace.samples[i].*field);
   }
   return n > 0 ? sum / static_cast<double>(n) : 0.0;
 }
@@ -79,7 +80,10 @@ TEST(GravityFeedForward, UserTorqueIsTheSameOnALevelAndAnInclinedCar) {
   ASSERT_TRUE(level) << level.message();
   ASSERT_TRUE(inclined) << inclined.message();
   ASSERT_GT(MeanAbsTorque(*level), 1.0) << "the hand must actually work the door";
-  EXPECT_LT(MeanTorqueDifference(*level, *inclined), kTolerance);
+  // The roll did change the gravity torque on the door (measured ~11 N m mean) ...
+  EXPECT_GT(MeanDifference(*level, *inclined, &sim::TraceSample::gravity_torque), 3 * kTolerance);
+  // ... and the hand does not feel it (measured ~1.1 N m).
+  EXPECT_LT(MeanDifference(*level, *inclined, &sim::TraceSample::user_torque), kTolerance);
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 // (bilinear transform with pre-warping, designed below); its cut-off is swept and the one with
 // the smallest RMS error is the baseline.
 // Prints RMS velocity error of both, their ratio, the lag of each (the time shift of the truth
-// that minimises the RMS error), and the EKF's cost per update (median/p99/max).
+// that minimises the RMS error), and the EKF's cost per update (median/p99/max). Since the EKF
+// also has the encoder (8x finer than the potentiometer), it prints the like-for-like pairs
+// too: the Butterworth on the encoder's difference, and the EKF without the encoder.
 //
 //   state_estimation_bench [--repeats N] [--sweep]   (--sweep: also the process-noise sweep)
 #include <algorithm>
@@ -20,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "activedoor/state_estimation/door_ekf.h"
@@ -135,18 +138,41 @@ std::vector<double> EkfVelocity(const std::vector<SwingSample>& rec, const DoorE
   return v;
 }
 
-std::vector<double> ButterworthVelocity(const std::vector<SwingSample>& rec, double cutoff) {
+// Finite difference of the potentiometer (or, for comparison, the encoder) through the
+// Butterworth; the door starts at rest, so the filter starts from zero.
+std::vector<double> ButterworthVelocity(const std::vector<SwingSample>& rec, double cutoff,
+                                        bool encoder = false) {
   Butterworth3 filter(cutoff, 1.0 / kDt);
   std::vector<double> v;
   v.reserve(rec.size());
-  double previous = *rec.front().measurement.potentiometer;
-  // Start the filter at rest on the first difference so it does not ring from zero.
+  const auto angle = [encoder](const SwingSample& s) {
+    return encoder ? *s.measurement.encoder : *s.measurement.potentiometer;
+  };
+  double previous = angle(rec.front());
   for (const SwingSample& s : rec) {
-    const double pot = *s.measurement.potentiometer;
-    v.push_back(filter.Step((pot - previous) / kDt));
-    previous = pot;
+    v.push_back(filter.Step((angle(s) - previous) / kDt));
+    previous = angle(s);
   }
   return v;
+}
+
+// The cut-off of the list with the smallest RMS error, and its figures.
+std::pair<double, Accuracy> BestButterworth(const std::vector<SwingSample>& rec, bool encoder,
+                                            bool print) {
+  double best_cutoff = 0.0;
+  Accuracy best{1e9, 0, 0};
+  for (double fc : {5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0, 40.0, 60.0, 80.0}) {
+    const Accuracy a = Assess(ButterworthVelocity(rec, fc, encoder), rec);
+    if (print) {
+      std::printf("  cut-off %5.1f Hz: rms %.4f rad/s, lag %4.1f ms (rms %.4f rad/s at that lag)\n",
+                  fc, a.rms, a.lag * 1e3, a.rms_at_lag);
+    }
+    if (a.rms < best.rms) {
+      best = a;
+      best_cutoff = fc;
+    }
+  }
+  return {best_cutoff, best};
 }
 
 struct Cost {
@@ -197,17 +223,7 @@ int main(int argc, char** argv) {
       rec.size(), peak);
 
   std::printf("baseline: potentiometer finite difference + 3rd-order Butterworth\n");
-  double best_cutoff = 0.0;
-  Accuracy best{1e9, 0, 0};
-  for (double fc : {5.0, 7.5, 10.0, 12.5, 15.0, 20.0, 25.0, 30.0, 40.0}) {
-    const Accuracy a = Assess(ButterworthVelocity(rec, fc), rec);
-    std::printf("  cut-off %5.1f Hz: rms %.4f rad/s, lag %4.1f ms (rms %.4f rad/s at that lag)\n",
-                fc, a.rms, a.lag * 1e3, a.rms_at_lag);
-    if (a.rms < best.rms) {
-      best = a;
-      best_cutoff = fc;
-    }
-  }
+  const auto [best_cutoff, best] = BestButterworth(rec, false, true);
   if (sweep) {
     // A harsher record for the trade-off: a 40 N m push slams the door into its end stop.
     SwingSpec slam = spec;
@@ -240,6 +256,22 @@ int main(int argc, char** argv) {
       ekf_true.rms, ekf_true.lag * 1e3);
   std::printf("  ratio EKF / Butterworth: %.3f (target <= 0.333), EKF lag target < 5 ms\n",
               ekf.rms / best.rms);
+  // The comparison above gives the EKF the encoder, 8x finer than the potentiometer. For a
+  // fair view: the baseline on the encoder, and the EKF without it.
+  const auto [encoder_cutoff, encoder_baseline] = BestButterworth(rec, true, false);
+  std::vector<SwingSample> without_encoder = rec;
+  for (SwingSample& s : without_encoder) s.measurement.encoder.reset();
+  const Accuracy ekf_no_encoder = Assess(EkfVelocity(without_encoder, params), rec);
+  std::printf("  same sensors on both sides:\n");
+  std::printf(
+      "    encoder difference + Butterworth %4.1f Hz: rms %.5f rad/s, lag %4.1f ms; "
+      "ratio EKF / it %.3f\n",
+      encoder_cutoff, encoder_baseline.rms, encoder_baseline.lag * 1e3,
+      ekf.rms / encoder_baseline.rms);
+  std::printf(
+      "    EKF on potentiometer + accelerometer only: rms %.5f rad/s, lag %4.1f ms; "
+      "ratio to the potentiometer baseline %.3f\n",
+      ekf_no_encoder.rms, ekf_no_encoder.lag * 1e3, ekf_no_encoder.rms / best.rms);
 
   const Cost c = TimeEkf(rec, repeats);
   std::printf(

@@ -144,11 +144,10 @@ void StateEstimator::Publish(bool valid) {
   out_.velocity({f.velocity()});
   out_.acceleration({f.acceleration()});
   const Eigen::Matrix3d p = f.covariance();
-  std::vector<double> covariance(9);
+  std::vector<double>& covariance = out_.covariance();  // sized 3 x 3 on configure
   for (Eigen::Index r = 0; r < 3; ++r) {
     for (Eigen::Index c = 0; c < 3; ++c) covariance[static_cast<std::size_t>(3 * r + c)] = p(r, c);
   }
-  out_.covariance(std::move(covariance));
   out_.external_torque({observer_->estimate().torque});
   out_.external_torque_variance({observer_->estimate().variance});
   out_.inclination({inclination_->value().pitch, inclination_->value().roll});
@@ -161,8 +160,9 @@ void StateEstimator::Publish(bool valid) {
 void StateEstimator::OnSensorSilent(const char* why) {
   // The deadline fires once per period while the frames stay away: report once, but keep
   // publishing the invalid estimate so that its readers see it is not stale.
-  if (!silent_)
+  if (!silent_) {
     ReportFault(kFaultSensorSilent, std::string(why) + "; filter reset, estimate invalid");
+  }
   silent_ = true;
   ekf_->Reset();
   observer_->Reset();

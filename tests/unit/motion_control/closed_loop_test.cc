@@ -163,6 +163,35 @@ TEST(ClosedLoop, EmergencyStopOfADoorClosingAt06RadPerSecondWithinTheBrakingDist
   EXPECT_LE(travelled, analytic + v0 * 1e-3 + 1e-3);
 }
 
+TEST(ClosedLoop, EmergencyStopAnywhereWithinTheWorstCaseBrakingDistance) {
+  // Elsewhere the detent (closing branch down to -10 N m) and gravity (the tilted hinge, up
+  // to ~4.5 N m closing on a level car) push a closing door on; only the torque limit minus
+  // those is sure to decelerate it.
+  const sim::SwingDoorParams params = testing::LoadDoorParams();
+  const double detent_push =
+      -*std::min_element(params.detent.torque_closing.begin(), params.detent.torque_closing.end());
+  const door_model::SwingDoorModel model;
+  double gravity_push = 0.0;
+  for (double phi = 0.0; phi <= 1.2; phi += 0.01) {
+    gravity_push = std::max(gravity_push, -model.GravityTorque(phi, {}));
+  }
+  const double v0 = 0.6;
+  const double tau_max = 50.0;
+  const double a_worst = (tau_max - detent_push - gravity_push) / kInertia;
+  for (const double start : {0.3, 0.45, 0.6, 0.85, 1.1}) {
+    SimulatedDoor door(start, -v0);
+    EmergencyStop stop({.torque_limit = tau_max, .standstill_speed = 0.02});
+    while (door.time < 1.0) {
+      const EmergencyCommand cmd = stop.Update(door.Feedback().velocity);
+      door.drive().set_brake(cmd.brake);
+      door.Step(cmd.torque);
+    }
+    const double travelled = start - door.plant.state().angle;
+    EXPECT_LE(travelled, v0 * v0 / (2.0 * a_worst) + v0 * 1e-3 + 1e-3) << "from " << start;
+    EXPECT_EQ(door.plant.state().velocity, 0.0) << "from " << start;
+  }
+}
+
 TEST(ClosedLoop, BlockedDoorTripsTheTrackingMonitorAfterTheConfiguredTime) {
   SimulatedDoor door(0.35);
   const TrajectoryPlanner planner;

@@ -76,33 +76,47 @@ ExpectationResult ModeSequence(const RunTrace& trace, const Expectation& x) {
   return r;
 }
 
+// The safe state after a fault: the hal's gate blocks (zero torque, brake) within `value`,
+// the drive — one command frame later — is off and braked by then plus one step, both stay so,
+// and the door mode reaches SAFE_STATE.
 ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   ExpectationResult r;
-  r.expectation =
-      Format("drive off and braked within %.4f s of the first fault, then SAFE_STATE", x.value);
-  if (trace.fault_times.empty()) {
+  r.expectation = Format(
+      "gate blocks within %.4f s of the first fault, drive off one frame "
+      "later, then SAFE_STATE",
+      x.value);
+  if (trace.fault_times.empty() || trace.samples.size() < 2) {
     r.measured = "no fault was injected";
     return r;
   }
   const double fault = trace.fault_times.front();
+  const double step = trace.samples[1].t - trace.samples[0].t;
+  double gate = -1.0;
   double off = -1.0;
   double safe_mode = -1.0;
-  bool stayed_off = true;
+  bool stayed = true;
   for (const TraceSample& s : trace.samples) {
     if (s.t < fault) continue;
-    const bool safe = !s.drive_enabled && !s.brake_released && s.drive_torque == 0.0;
-    if (safe && off < 0.0) off = s.t;
-    if (!safe && off >= 0.0) stayed_off = false;
+    const bool drive_safe = !s.drive_enabled && !s.brake_released && s.drive_torque == 0.0;
+    if (s.gate_blocked && gate < 0.0) gate = s.t;
+    if (drive_safe && off < 0.0) off = s.t;
+    if ((gate >= 0.0 && !s.gate_blocked) || (off >= 0.0 && !drive_safe)) stayed = false;
     if (s.mode == ModeFromName("SAFE_STATE") && safe_mode < 0.0) safe_mode = s.t;
   }
-  const double delay = off - fault;
-  r.passed = off >= 0.0 && delay <= x.value + 1e-9 && stayed_off && safe_mode >= 0.0;
-  r.measured = off < 0.0
-                   ? std::string("drive never went off")
-                   : Format("drive off %.4f s after the fault%s; SAFE_STATE %s", delay,
-                            stayed_off ? "" : " (but re-energised later)",
-                            safe_mode < 0 ? "never entered"
-                                          : Format("after %.4f s", safe_mode - fault).c_str());
+  // Samples are stamped at the end of their step, so a reaction in the fault's own step
+  // shows `step` after it.
+  const double gate_delay = gate - fault - step;
+  const double off_delay = off - fault - step;
+  r.passed = gate >= 0.0 && off >= 0.0 && gate_delay <= x.value + 1e-9 &&
+             off_delay <= x.value + step + 1e-9 && stayed && safe_mode >= 0.0;
+  if (gate < 0.0 || off < 0.0) {
+    r.measured = gate < 0.0 ? "the gate never blocked" : "the drive never went off";
+  } else {
+    r.measured =
+        Format("gate blocked after %.4f s, drive off after %.4f s%s; SAFE_STATE %s", gate_delay,
+               off_delay, stayed ? "" : " (but re-energised later)",
+               safe_mode < 0 ? "never entered" : Format("after %.4f s", safe_mode - fault).c_str());
+  }
   return r;
 }
 

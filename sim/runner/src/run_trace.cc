@@ -26,7 +26,7 @@ int ModeFromName(const std::string& name) {
 void RunTrace::WriteCsv(std::ostream& out) const {
   out << "t_s,angle_rad,velocity_rad_s,acceleration_rad_s2,latched,user_torque_Nm,"
          "contact_force_N,obstacle_torque_Nm,clamping_force_N,drive_torque_Nm,drive_enabled,"
-         "brake_released,gravity_torque_Nm,estimate_angle_rad,estimate_velocity_rad_s,"
+         "brake_released,gate_blocked,gravity_torque_Nm,estimate_angle_rad,estimate_velocity_rad_s,"
          "external_torque_Nm,mode,target_rad,phi_obs_rad,clearance_m\n";
   for (const TraceSample& s : samples) {
     out << s.t << ',' << s.angle << ',' << s.velocity << ',' << s.acceleration << ',' << s.latched

@@ -14,24 +14,9 @@ constexpr int kMaxFramesPerCycle = 256;         // bounds one drain; the rest wa
 constexpr std::int64_t kCollisionPeriodMs = 5;  // collision_state and clamping_warning rate
 constexpr double kMovingObstacleRefresh = 0.1;  // [s] phi_obs recomputed for moving obstacles
 constexpr double kClosing = -0.01;              // [rad/s] below this the door is closing
+constexpr double kPressTime = 0.1;              // [s] a brief press of a remote-key button
 
 double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
-
-msg::UserRequest RequestOf(DoorSignal signal) {
-  switch (signal) {
-    case DoorSignal::kAutoOpen:
-      return msg::REQUEST_AUTO_OPEN;
-    case DoorSignal::kAutoClose:
-      return msg::REQUEST_AUTO_CLOSE;
-    case DoorSignal::kAutoPushOpen:
-      return msg::REQUEST_PUSH_OPEN;
-    case DoorSignal::kAutoPushClose:
-      return msg::REQUEST_PUSH_CLOSE;
-    case DoorSignal::kEmergency:
-      return msg::REQUEST_EMERGENCY_STOP;
-  }
-  return msg::REQUEST_NONE;
-}
 
 }  // namespace
 
@@ -90,6 +75,7 @@ runtime::Status ScenarioWorld::OnConfigure() {
   config.door = *door_;
   config.inclination = scenario_->vehicle;
   config.initial_angle = scenario_->door.initial_angle;
+  config.initially_latched = scenario_->door.initially_latched;
   config.seed = scenario_->seed;
   config.step_ns = static_cast<std::int64_t>(std::llround(scenario_->step * 1e9));
   auto simulator = ecus::DoorEcuSimulator::Create(std::move(*db), config);
@@ -103,32 +89,47 @@ runtime::Status ScenarioWorld::OnConfigure() {
   return {};
 }
 
-msg::UserCommand ScenarioWorld::Command(msg::UserRequest request, bool active) const {
-  msg::UserCommand c;
-  c.request(request);
-  c.input(msg::INPUT_SIMULATED_USER);
-  c.active(active);
-  c.profile().name(scenario_->profile);
-  return c;
-}
-
-void ScenarioWorld::PublishButtons(double t) {
-  if (next_command_ == 0 && t == 0.0 && !scenario_->profile.empty()) {
-    msg::UserCommand c = Command(msg::REQUEST_NONE, false);
+void ScenarioWorld::PressButtons(double t) {
+  if (t == 0.0 && !scenario_->profile.empty()) {
+    // The profile of manual operation goes out as a user_command; the buttons go over CAN.
+    msg::UserCommand c;
+    c.request(msg::REQUEST_NONE);
+    c.input(msg::INPUT_SIMULATED_USER);
+    c.profile().name(scenario_->profile);
     (void)user_command_.Publish(c);
-  }
-  if (held_ && t >= held_->until) {
-    msg::UserCommand c = Command(held_->request, false);
-    (void)user_command_.Publish(c);
-    held_.reset();
   }
   const auto& commands = scenario_->commands;
   for (; next_command_ < commands.size() && commands[next_command_].at <= t; ++next_command_) {
     const sim::Command& c = commands[next_command_];
-    const msg::UserRequest request = RequestOf(c.signal);
-    msg::UserCommand sample = Command(request, true);
-    (void)user_command_.Publish(sample);
-    if (c.duration > 0) held_ = HeldButton{request, c.at + c.duration};
+    // AO, AC and EMERGENCY are pressed briefly; APO and APC are held for their duration.
+    presses_.push_back({c.signal, c.at + (c.duration > 0 ? c.duration : kPressTime)});
+  }
+  devices::RemoteButtons buttons{.source = devices::ButtonSource::kRemoteKey};
+  for (const Press& p : presses_) {
+    if (t >= p.until) continue;
+    switch (p.signal) {
+      case DoorSignal::kAutoOpen:
+        buttons.auto_open = true;
+        break;
+      case DoorSignal::kAutoClose:
+        buttons.auto_close = true;
+        break;
+      case DoorSignal::kAutoPushOpen:
+        buttons.push_open = true;
+        break;
+      case DoorSignal::kAutoPushClose:
+        buttons.push_close = true;
+        break;
+      case DoorSignal::kEmergency:
+        buttons.emergency = true;
+        break;
+    }
+  }
+  std::erase_if(presses_, [t](const Press& p) { return t >= p.until; });
+  if (!buttons_sent_ || !(buttons == buttons_)) {
+    simulator_->SetButtons(buttons);
+    buttons_ = buttons;
+    buttons_sent_ = true;
   }
 }
 
@@ -165,8 +166,8 @@ void ScenarioWorld::ApplyScript(double t) {
 }
 
 void ScenarioWorld::InjectFault(FaultKind kind) {
-  // Pending: the simulated sensor node's fault switch (sim/ecus).
-  ReportFault(3, std::string("fault injection not available yet: ") + ToString(kind));
+  simulator_->SetSensorNodeFault(kind == FaultKind::kSensorSilent ? ecus::SensorNodeFault::kSilent
+                                                                  : ecus::SensorNodeFault::kBadCrc);
 }
 
 void ScenarioWorld::PublishObstacles(double t, double angle, double velocity) {
@@ -244,11 +245,12 @@ void ScenarioWorld::Cycle() {
   const double dt = scenario_->step;
   const SwingDoorState& door = simulator_->plant().state();
   if (t < 0.0) {  // before the scenario starts: the door ECUs run, nobody touches the door
+    if (!buttons_sent_) PressButtons(-1.0);  // the remote control's receiver is on from the start
     ExchangeFrames(now);
     return;
   }
 
-  PublishButtons(t);
+  PressButtons(t);
   ApplyScript(t);
   if (clearance_) clearance_->MoveObstacles(t);
 
@@ -297,6 +299,11 @@ void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
   s.drive_enabled = drive.enabled;
   s.brake_released = drive.brake_released;
   s.gravity_torque = plant.torques().gravity;
+  if (const msg::ActuatorStatus* a = actuator_status_.latest()) {
+    const msg::GateDecision d = a->gate_decision();
+    s.gate_blocked = d == msg::GATE_BLOCKED_MODE || d == msg::GATE_BLOCKED_STALE_INPUT ||
+                     d == msg::GATE_BLOCKED_E2E || d == msg::GATE_BLOCKED_FAULT;
+  }
   if (const msg::DoorEstimate* e = estimate_.latest(); e != nullptr && !e->position().empty()) {
     s.estimate_angle = e->position()[0];
     s.estimate_velocity = e->velocity().empty() ? 0.0 : e->velocity()[0];

@@ -27,6 +27,7 @@ struct TraceSample {
   double drive_torque = 0.0;     // [N m] the drive applies (after its own timeout)
   bool drive_enabled = false;
   bool brake_released = false;
+  bool gate_blocked = false;       // the hal's safety gate blocks (actuator_status)
   double gravity_torque = 0.0;     // [N m]
   double estimate_angle = 0.0;     // [rad] door_estimate
   double estimate_velocity = 0.0;  // [rad/s]

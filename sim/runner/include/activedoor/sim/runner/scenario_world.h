@@ -1,12 +1,14 @@
 // sim.scenario: the world a scenario describes, around the door's control stack. It owns the
 // simulated door ECUs (DoorEcuSimulator on a CAN bus, as sim.door_ecus) and, around them,
-// what the scenario scripts: the user's hand and touches, the buttons (user_command), the
+// what the scenario scripts: the user's hand and touches, the remote control's buttons, the
 // obstacles — as ground truth, standing in for the perception and collision components until
 // they exist: collision_state with phi_obs, clamping_warning for body parts in the closing
-// gap — and injected faults. It records the run (RunTrace) and, on deactivation, checks the
+// gap — and injected faults. The scenario's commands are presses of the remote control's
+// buttons (RemoteControl_Buttons on the CAN bus, decoded by the hal); a scenario's user
+// profile goes out on user_command. It records the run (RunTrace) and, on deactivation, checks the
 // scenario's expectations and writes the run folder when `run_dir` is set.
 //
-// Faults: 1 CAN send/receive error, 2 frame encode error, 3 bad scenario step.
+// Faults: 1 CAN send/receive error, 2 frame encode error.
 #pragma once
 
 #include <memory>
@@ -16,7 +18,9 @@
 
 #include "activedoor/can/can_bus.h"
 #include "activedoor/can/in_process_bus.h"
+#include "activedoor/devices/remote_control.h"
 #include "activedoor/hal/can_bus_parameters.h"
+#include "activedoor/msg/actuator.h"
 #include "activedoor/msg/clamping_warning.h"
 #include "activedoor/msg/collision_state.h"
 #include "activedoor/msg/door_estimate.h"
@@ -62,11 +66,10 @@ class ScenarioWorld final : public runtime::Component {
   void OnMode(const msg::DoorMode& mode);
   void ApplyScript(double t);
   void InjectFault(FaultKind kind);
-  void PublishButtons(double t);
+  void PressButtons(double t);
   void PublishObstacles(double t, double angle, double velocity);
   void ExchangeFrames(std::int64_t now);
   void Record(double t, const ecus::DriveOutput& drive);
-  msg::UserCommand Command(msg::UserRequest request, bool active) const;
 
   hal::CanBusParameters can_bus_{*this};
   runtime::Parameter<std::string> scenario_path_{*this,
@@ -132,6 +135,7 @@ class ScenarioWorld final : public runtime::Component {
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state",
                                            [this](const msg::DoorMode& m) { OnMode(m); }};
   runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control"};
+  runtime::Input<msg::ActuatorStatus> actuator_status_{*this, "actuator_status", "control"};
   runtime::Timer cycle_{*this, "cycle", std::chrono::milliseconds(1), [this] { Cycle(); }};
 
   std::optional<Scenario> scenario_;
@@ -148,11 +152,13 @@ class ScenarioWorld final : public runtime::Component {
   std::size_t next_action_ = 0;
   std::size_t next_command_ = 0;
   std::size_t next_fault_ = 0;
-  struct HeldButton {
-    msg::UserRequest request;
-    double until;
+  struct Press {
+    DoorSignal signal;
+    double until;  // [s]
   };
-  std::optional<HeldButton> held_;
+  std::vector<Press> presses_;
+  devices::RemoteButtons buttons_;
+  bool buttons_sent_ = false;
   double touch_until_ = -1.0;
   double phi_obs_ = 0.0;
   double last_obstacles_t_ = -1.0;

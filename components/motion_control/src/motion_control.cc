@@ -120,10 +120,10 @@ void MotionControl::OnEstimate(const msg::DoorEstimate& estimate) {
   command_.input_stamp_ns(estimate.header().stamp_ns());
   const double now = static_cast<double>(estimate.header().stamp_ns()) * 1e-9;
   if (!estimate.valid() || estimate.position().empty() || estimate.velocity().empty()) {
-    // No state to control with; plan from the door again once it is known.
+    // No state to control with: hold the door as the safe state would, and plan from the
+    // door again once it is known.
     have_reference_ = false;
-    SetActuatorMode(mode->active_law() == msg::LAW_EMERGENCY_BRAKE ? msg::ACTUATOR_MODE_BRAKE
-                                                                   : msg::ACTUATOR_MODE_DISABLED);
+    SetActuatorMode(msg::ACTUATOR_MODE_BRAKE);
   } else {
     const DoorFeedback door{
         .position = estimate.position()[0],

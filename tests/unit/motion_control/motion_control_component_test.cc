@@ -238,7 +238,7 @@ TEST(MotionControlComponent, PhiObsInsideEvenTheHardBrakingDistanceIsReportedAnd
   EXPECT_NEAR(world.angle(), at + 0.02 - 0.005, 0.5 * kDeg) << "and comes back to the bound";
 }
 
-TEST(MotionControlComponent, InvalidEstimateGivesNoTorqueButACommandPerEstimate) {
+TEST(MotionControlComponent, InvalidEstimateBrakesTheDoorWithACommandPerEstimate) {
   World world(0.5);
   world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.0);
   world.w.loop.RunFor(300ms);
@@ -248,18 +248,16 @@ TEST(MotionControlComponent, InvalidEstimateGivesNoTorqueButACommandPerEstimate)
   world.w.loop.RunFor(50ms);
   ASSERT_GE(world.rig.commands.size(), 49u);
   for (const msg::ActuatorCommand& c : world.rig.commands) {
-    EXPECT_EQ(c.mode(), msg::ACTUATOR_MODE_DISABLED);
+    EXPECT_EQ(c.mode(), msg::ACTUATOR_MODE_BRAKE);
     EXPECT_EQ(c.torque()[0], 0.0);
   }
-  world.rig.SetMode(msg::MODE_EMERGENCY_STOP, msg::LAW_EMERGENCY_BRAKE);
-  world.w.loop.RunFor(5ms);
-  EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_BRAKE)
-      << "an emergency without a state brakes";
+  world.w.loop.RunFor(500ms);
+  EXPECT_EQ(world.velocity(), 0.0) << "held by the brake";
   // Valid again: a new plan from where the door is, no jump toward the old reference.
-  world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.0);
   world.rig.estimate_valid = true;
   world.w.loop.RunFor(3ms);
-  EXPECT_NEAR(world.control.reference().position, world.angle(), 0.01);
+  EXPECT_NEAR(world.control.reference().position, world.angle(), 1e-3);
+  EXPECT_EQ(world.rig.commands.back().mode(), msg::ACTUATOR_MODE_TORQUE);
 }
 
 TEST(MotionControlComponent, AutoOpenWithEstimatorNoiseStillStopsWithinHalfADegree) {

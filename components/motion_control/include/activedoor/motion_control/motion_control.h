@@ -17,6 +17,7 @@
 //                                 then hold there.
 //   EMERGENCY_STOP                bang-bang: -sign(phidot) torque_limit, then BRAKE at rest.
 // The torque is tau = J (phiddot_r + Kp e + Kd e') - tau_G + friction (5.11, 5.12).
+// An invalid estimate (or one without position/velocity) gets BRAKE, as in the safe state.
 //
 // Fault 1 (tracking error): |phi_r - phi| above tracking_error_threshold for longer than
 // tracking_error_time during AUTO_OPEN/CLOSE/PUSH_OPEN/PUSH_CLOSE (not once a closing door has

@@ -276,7 +276,7 @@ TEST(MotionControlComponent, AutoOpenWithEstimatorNoiseStillStopsWithinHalfADegr
   EXPECT_TRUE(world.control.faults().empty());
 }
 
-TEST(MotionControlComponent, RegularStopStopsWithinTheAccelerationLimitAndHolds) {
+TEST(MotionControlComponent, RegularStopStopsAtTheStopDecelerationAndHolds) {
   World world(0.35);
   world.rig.SetMode(msg::MODE_AUTO_OPEN, msg::LAW_MOTION_CONTROL, 1.2);
   world.w.loop.RunFor(800ms);

@@ -99,6 +99,7 @@ void ImpedanceController::Reset() {
   error_rate_ = 0.0;
   have_reference_ = false;
   last_command_ = 0.0;
+  last_stop_ = 0.0;
 }
 
 void ImpedanceController::SetScheme(Scheme scheme) {
@@ -168,14 +169,15 @@ ControllerOutput ImpedanceController::Step(const ControllerInput& in) {
       command = ForceFeedback(out.desired_torque, in);
       break;
     case Scheme::kPositionBasedForceFeedback: {
-      // tau_a = tau_c holds for the ideal torque drive when no force sensor is fitted.
-      const double measured = in.measured_actuator_torque.value_or(last_command_);
-      command = PositionBased(out.desired_torque - measured, in, true);
+      // tau_a = tau_c holds for the ideal torque drive when no force sensor is fitted. The
+      // stop's own share of the command is taken out of tau_a: it is added directly below.
+      const double measured = in.measured_actuator_torque.value_or(last_command_) - last_stop_;
+      command = PositionBased(out.desired_torque - measured, in, true) + out.impedance.stop;
       break;
     }
     case Scheme::kPositionBasedForceObserver: {
       const double imp = out.impedance.Total() - out.impedance.mass;
-      command = PositionBased(imp + in.external_torque, in, false);
+      command = PositionBased(imp + in.external_torque, in, false) + out.impedance.stop;
       break;
     }
   }
@@ -184,6 +186,7 @@ ControllerOutput ImpedanceController::Step(const ControllerInput& in) {
   out.torque = std::clamp(command, -limit, limit);
   out.saturated = out.torque != command;
   last_command_ = out.torque;
+  last_stop_ = out.impedance.stop;
   out.expected_current = actuator_.Current(out.torque, in.state.position, in.state.velocity);
   return out;
 }

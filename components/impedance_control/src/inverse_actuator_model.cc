@@ -44,7 +44,9 @@ double InverseActuatorModel::CurrentForRodForce(double force, double speed) cons
   const double s = force >= 0 ? speed : -speed;
   const double w = std::clamp(-s / p_.efficiency_blend_speed, 0.0, 1.0);  // 1: generating
   const double eta = (1.0 - w) * p_.efficiency_motoring + w / p_.efficiency_generating;
-  const double sign = speed > 0 ? 1.0 : (speed < 0 ? -1.0 : 0.0);
+  // The Coulomb part with the same finite slope over |x_dot| < v_b: a noisy speed estimate
+  // around zero must not make the current jump by F_c / (c_m eta r) (Fig. 5.16).
+  const double sign = std::clamp(speed / p_.efficiency_blend_speed, -1.0, 1.0);
   const double friction = p_.coulomb_friction * sign + p_.viscous_friction * speed;
   const double no_load = friction / (p_.torque_constant * p_.efficiency_motoring * p_.ratio);
   return force / (p_.torque_constant * eta * p_.ratio) + no_load;

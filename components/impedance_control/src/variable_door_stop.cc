@@ -9,6 +9,17 @@ double VariableDoorStop::CurveSpeed(double phi, double phi_stop, double max_dece
   return phi < phi_stop ? std::sqrt(2.0 * max_deceleration * (phi_stop - phi)) : 0.0;
 }
 
+double VariableDoorStop::Deceleration(const DoorState& s, double phi_stop, double v_c) const {
+  if (s.velocity <= 0.0 || s.position >= phi_stop) return 0.0;
+  const double fade =
+      std::clamp((s.velocity - v_c + params_.fade_in_speed) / params_.fade_in_speed, 0.0, 1.0);
+  if (fade == 0.0) return 0.0;
+  const double distance = std::max(phi_stop - s.position, 1e-6);
+  const double needed =
+      std::min(s.velocity * s.velocity / (2.0 * distance), params_.max_feed_forward_deceleration);
+  return -fade * door_inertia_ * needed;
+}
+
 void VariableDoorStop::Reset() {
   phase_ = Phase::kArmed;
   seen_ = false;
@@ -61,7 +72,7 @@ double VariableDoorStop::Step(const DoorState& s, double phi_limit, const DoorSt
   if (phase_ == Phase::kReleased) return -set.stop_damping * std::max(0.0, s.velocity);
   const double brake = -set.stop_damping * std::max(0.0, velocity_error);
   const double wall = -p.wall_stiffness * std::max(0.0, s.position - phi_stop);
-  return brake + wall;
+  return brake + wall + Deceleration(s, phi_stop, v_c);
 }
 
 }  // namespace activedoor::impedance_control

@@ -6,7 +6,7 @@ namespace activedoor::impedance_control {
 
 VirtualDoorImpedance::VirtualDoorImpedance(const VirtualDoorImpedanceParams& params,
                                            double door_inertia, double inertia_compensation)
-    : stop_(params.stop),
+    : stop_(params.stop, door_inertia),
       damping_(params.damping),
       notch_(params.notch),
       lock_(params.lock, door_inertia),

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 
 #include "activedoor/sim/user/virtual_hand.h"
@@ -151,7 +150,10 @@ TEST(ClosedLoopNotch, ReleasesWithAPushAboveBreakawayAndHoldsBelow) {
     double previous = loop.sent;
     for (int i = 0; i < 1000; ++i) {
       loop.Step(push);
-      max_torque_rate = std::max(max_torque_rate, std::abs(loop.sent - previous) / kDt);
+      // Only while the notch lets go (breakaway 0.01 rad + fade 0.02 rad + a margin).
+      if (loop.angle() < 0.72 + 0.04) {
+        max_torque_rate = std::max(max_torque_rate, std::abs(loop.sent - previous) / kDt);
+      }
       previous = loop.sent;
     }
     if (push < breakaway) {

@@ -71,18 +71,21 @@ TEST(VariableDoorStop, CurveFollowsTheConstantDecelerationTrajectory) {
 }
 
 TEST(VariableDoorStop, FreeBelowTheCurveBrakesBeyondItAndNeverPushes) {
-  VariableDoorStop stop{VariableDoorStopParams{}};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
   const DoorStopSettings set{};
   const double limit = 1.0;
   const double phi_stop = limit - stop.params().margin;
   const double v_c = VariableDoorStop::CurveSpeed(0.5, phi_stop, set.max_deceleration);
-  EXPECT_DOUBLE_EQ(stop.Step(At(0.5, 0.9 * v_c), limit, set, kDt), 0.0);
-  EXPECT_NEAR(stop.Step(At(0.5, v_c + 0.2), limit, set, kDt), -set.stop_damping * 0.2, 1e-9);
+  EXPECT_DOUBLE_EQ(stop.Step(At(0.5, v_c - 0.15), limit, set, kDt), 0.0);
+  // Beyond: K_d on the velocity error plus the deceleration to rest at phi_stop.
+  const double v = v_c + 0.2;
+  EXPECT_NEAR(stop.Step(At(0.5, v), limit, set, kDt),
+              -set.stop_damping * 0.2 - 14.38 * v * v / (2.0 * (phi_stop - 0.5)), 1e-9);
   EXPECT_DOUBLE_EQ(stop.Step(At(0.5, -1.0), limit, set, kDt), 0.0);
 }
 
 TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
-  VariableDoorStop stop{VariableDoorStopParams{}};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
   const DoorStopSettings set{.max_deceleration = 1.75, .stop_damping = 150, .release_time = 0.5};
   const double limit = 1.0;
   const double phi_stop = limit - stop.params().margin;
@@ -101,7 +104,7 @@ TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
 }
 
 TEST(VariableDoorStop, RetractsWhenTheUserReversesDuringTheHold) {
-  VariableDoorStop stop{VariableDoorStopParams{}};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
   const DoorStopSettings set{};
   const double phi_stop = 1.0 - stop.params().margin;
   (void)stop.Step(At(phi_stop - 0.01, 0.0), 1.0, set, kDt);
@@ -111,7 +114,7 @@ TEST(VariableDoorStop, RetractsWhenTheUserReversesDuringTheHold) {
 }
 
 TEST(VariableDoorStop, DoorAlreadyBeyondANewObstacleIsDampedNotPushedShut) {
-  VariableDoorStop stop{VariableDoorStopParams{}};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
   EXPECT_DOUBLE_EQ(stop.Step(At(0.9, 0.0), 0.6, {}, kDt), 0.0);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
   EXPECT_LT(stop.Step(At(0.9, 0.1), 0.6, {}, kDt), 0.0);

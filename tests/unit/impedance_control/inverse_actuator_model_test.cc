@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "activedoor/sim/spindle_drive.h"
@@ -48,8 +50,11 @@ TEST(InverseActuatorModel, CurrentMatchesTheSimulatedDriveForEveryDirectionOfPow
       for (double speed : {-1.0, -0.01, 0.0, 0.01, 1.0}) {
         const double rate = kin->StrokeRate(phi);
         const double expected = drive.Current(torque / rate, rate * speed);
-        EXPECT_NEAR(model.Current(torque, phi, speed), expected, 1e-9)
-            << phi << " " << torque << " " << speed;
+        // Within the finite-slope band the model is continuous where the drive's sign() jumps.
+        if (std::abs(rate * speed) >= s.efficiency_blend_speed || speed == 0.0) {
+          EXPECT_NEAR(model.Current(torque, phi, speed), expected, 1e-9)
+              << phi << " " << torque << " " << speed;
+        }
         // And the drive, given that current, produces the torque (5.10 read forwards).
         if (std::abs(rate * speed) > s.efficiency_blend_speed) {
           EXPECT_NEAR(drive.RodForce(expected, rate * speed) * rate, torque, 1e-6);
@@ -57,6 +62,28 @@ TEST(InverseActuatorModel, CurrentMatchesTheSimulatedDriveForEveryDirectionOfPow
       }
     }
   }
+}
+
+TEST(InverseActuatorModel, CurrentIsContinuousThroughZeroMotorSpeed) {
+  const InverseActuatorModel model({});
+  const InverseActuatorModelParams& p = model.params();
+  // Steepest slope in the rod speed x_dot: the Coulomb ramp F_c / v_b and b through
+  // 1 / (c_m eta_mot r), plus the efficiency blend: d(1/eta)/dx_dot is at most
+  // (1/eta_gen - eta_mot) / (eta_mot^2 v_b), times F / (c_m r). Sampled on a fine grid.
+  const double rate = model.StrokeRate(0.5);
+  const double h = 1e-6;  // [rad/s] door speed step
+  double worst = 0.0;
+  for (double v = -0.1; v < 0.1; v += h) {
+    worst =
+        std::max(worst, std::abs(model.Current(10.0, 0.5, v + h) - model.Current(10.0, 0.5, v)));
+  }
+  const double f = 10.0 / rate;
+  const double em = p.efficiency_motoring;
+  const double slope =
+      ((p.coulomb_friction / p.efficiency_blend_speed + p.viscous_friction) / em +
+       f * (1.0 / p.efficiency_generating - em) / (em * em * p.efficiency_blend_speed)) /
+      (p.torque_constant * p.ratio);
+  EXPECT_LE(worst, slope * rate * h * 1.01) << "no jump";
 }
 
 TEST(InverseActuatorModel, BackDrivenMotorNeedsLessCurrentThanMotoring) {

@@ -17,6 +17,9 @@
 //                              gravity linearisation, no acceleration feed-forward. The
 //                              admittance renders the mass, so tau_mass and the inertia
 //                              feed-forward are left out of tau_imp here.
+// In both position-based schemes the variable door stop's torque drives the admittance (the
+// reference decelerates) and also goes to the drive directly, as in the torque schemes:
+// collision avoidance must not depend on how well the motion controller tracks the reference.
 // Motion controller gains follow (5.11)-(5.12): K_p = omega^2, K_d = 2 omega (= 2 sqrt(K_p)),
 // scaled by the door inertia J. tau_c is limited to +-torque_limit; the expected motor
 // current of the spindle for tau_c follows from the inverse actuator model (5.10).
@@ -127,6 +130,7 @@ class ImpedanceController {
   double reference_position_ = 0.0;
   double reference_velocity_ = 0.0;
   double last_command_ = 0.0;
+  double last_stop_ = 0.0;  // the door stop's share of last_command_
 };
 
 }  // namespace activedoor::impedance_control

@@ -1,8 +1,11 @@
 // Inverse model of the spindle actuator (thesis 5.2.2.3, Eq. (5.10)): the motor current for a
 // desired actuator effort at the current motion,
-//   I = F_a / (c_m eta r) + I_0(x_dot),  I_0 = (F_c sign(x_dot) + b x_dot) / (c_m eta_mot r)
+//   I = F_a / (c_m eta r) + I_0(x_dot),  I_0 = (F_c s(x_dot) + b x_dot) / (c_m eta_mot r)
 //   eta = eta_mot while the motor drives the door (F_a x_dot >= 0), 1 / eta_gen while the
 //         door back-drives it, blended linearly over |x_dot| < v_b (finite slope, Fig. 5.16)
+//   s(x_dot) = clamp(x_dot / v_b, -1, 1): the Coulomb term gets the same finite slope, so
+//         the current is continuous in the speed (the simulator's drive uses sign(x_dot);
+//         the two agree for |x_dot| >= v_b)
 // with the spindle kinematics of (5.5)-(5.7): F_a = tau_a / (dx/dphi), x_dot = (dx/dphi)
 // phi_dot, x = sqrt(l_a^2 + l_c^2 - 2 l_a l_c cos(phi + phi_0)) - l_m. Defaults are the
 // values of sim/params/spindle_actuator.yaml. The current is not limited here.

@@ -5,6 +5,10 @@
 // beyond it (phi_dot > v_c) the stop brakes the door onto the curve with the stop damping,
 //   tau_brake = -K_d (phi_dot - v_c(phi))          while phi_dot > v_c(phi)         (5.17)
 // (a PD on the reference state (phi, v_c(phi)) whose position error is zero by construction),
+// plus the feed-forward of the deceleration that brings the door from its state to rest at
+// phi_stop, tau_dec = -J phi_dot^2 / (2 (phi_stop - phi)) (= -J a_max on the curve; faded in
+// over fade_in_speed below the curve so the torque does not jump): without it a door on the
+// curve would get no braking torque and ride K_d / (J a_max) above it into the wall.
 // and a stiff wall tau_wall = -K_w (phi - phi_stop) counteracts a violation of phi_stop.
 // phi_stop = min(phi_obs, max_opening) - margin, with phi_obs from the collision check.
 // Sequence: kArmed -> (door comes to rest at the stop) kHolding for release_time -> kReleased:
@@ -32,6 +36,8 @@ struct VariableDoorStopParams {
   double hold_zone = 0.05;         // [rad] ... within this distance before phi_stop
   double retract_speed = 0.1;      // [rad/s] Delta phi_dot: closing faster than this retracts
   double rearm_distance = 0.05;    // [rad] a released stop re-arms below phi_stop - this
+  double fade_in_speed = 0.1;      // [rad/s] the deceleration feed-forward fades in below v_c
+  double max_feed_forward_deceleration = 20.0;  // [rad/s^2] cap of that feed-forward
 };
 
 struct DoorStopSettings {          // from the user profile
@@ -44,7 +50,9 @@ class VariableDoorStop {
  public:
   enum class Phase { kArmed, kHolding, kReleased };
 
-  explicit VariableDoorStop(const VariableDoorStopParams& params) : params_(params) {}
+  // door_inertia J [kg m^2] for the deceleration feed-forward.
+  VariableDoorStop(const VariableDoorStopParams& params, double door_inertia)
+      : params_(params), door_inertia_(door_inertia) {}
 
   // One control cycle of dt [s]; phi_limit = min(phi_obs, max_opening) [rad]. Returns tau_stp.
   double Step(const DoorState& state, double phi_limit, const DoorStopSettings& settings,
@@ -59,7 +67,10 @@ class VariableDoorStop {
   const VariableDoorStopParams& params() const { return params_; }
 
  private:
+  double Deceleration(const DoorState& state, double phi_stop, double v_c) const;
+
   VariableDoorStopParams params_;
+  double door_inertia_;
   Phase phase_ = Phase::kArmed;
   bool seen_ = false;  // the first Step after a reset decides whether the door is beyond
   double held_for_ = 0.0;

@@ -8,18 +8,18 @@
 // plus the feed-forward of the deceleration that brings the door from its state to rest at
 // phi_stop, tau_dec = -J phi_dot^2 / (2 (phi_stop - phi)) (= -J a_max on the curve; faded in
 // over fade_in_speed below the curve so the torque does not jump): without it a door on the
-// curve would get no braking torque and ride K_d / (J a_max) above it into the wall.
-// and a stiff wall tau_wall = -K_w (phi - phi_stop) counteracts a violation of phi_stop.
+// curve would get no braking torque and ride J a_max / K_d above it into the wall. A stiff
+// wall tau_wall = -K_w (phi - phi_stop) counteracts a violation of phi_stop.
 // phi_stop = min(phi_obs, max_opening) - margin, with phi_obs from the collision check.
 // Sequence: kArmed -> (door comes to rest at the stop) kHolding for release_time -> kReleased:
 // wall and curve off, a pure damping -K_d phi_dot against opening lets the user push the door
 // on into the "unsafe" area (an erroneous collision estimate must not trap the door).
 // Retraction (the criterion of Fig. 5.20's dashed branch): the stop never pushes the door
-// open. Its brake acts only on the velocity error phi_dot - v_c(phi) > 0, so the moment the
-// user brakes the door below the curve the braking torque is gone (it retracts continuously,
-// no PD pulls the door back onto the curve). A user who clearly reverses (phi_dot <
-// -retract_speed) ends a hold or a release: the stop re-arms and its hold timer restarts the
-// next time the door rests at it. A released stop also re-arms when the door has left the
+// open. Its brake acts only while phi_dot - v_c(phi) > -fade_in_speed, so once the user has
+// braked the door clearly below the curve the braking torque is gone (it retracts
+// continuously; no PD pulls the door back onto the curve). A user who clearly reverses
+// (phi_dot < -retract_speed) ends a hold or a release: the stop re-arms and its hold timer
+// restarts the next time the door rests at it. A released stop also re-arms when the door has left the
 // stop zone (phi < phi_stop - rearm_distance).
 // A door that is already beyond phi_stop when the stop first sees it (the obstacle appeared
 // closer than the door) gets only the released stop's damping, never a wall pushing it shut.

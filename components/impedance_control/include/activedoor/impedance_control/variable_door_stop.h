@@ -19,8 +19,8 @@
 // braked the door clearly below the curve the braking torque is gone (it retracts
 // continuously; no PD pulls the door back onto the curve). A user who clearly reverses
 // (phi_dot < -retract_speed) ends a hold or a release: the stop re-arms and its hold timer
-// restarts the next time the door rests at it. A released stop also re-arms when the door has left the
-// stop zone (phi < phi_stop - rearm_distance).
+// restarts the next time the door rests at it. A released stop also re-arms when the door
+// has left the stop zone (phi < phi_stop - rearm_distance).
 // A door that is already beyond phi_stop when the stop first sees it (the obstacle appeared
 // closer than the door) gets only the released stop's damping, never a wall pushing it shut.
 #pragma once

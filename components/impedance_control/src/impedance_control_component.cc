@@ -95,8 +95,9 @@ void ImpedanceControlComponent::PublishDisabled(const msg::DoorEstimate& estimat
   out_.torque({0.0});
   out_.torque_limit({torque_limit_.value()});
   out_.input_stamp_ns(estimate.header().stamp_ns());
-  if (auto s = command_.Publish(out_); !s)
+  if (auto s = command_.Publish(out_); !s) {
     logger().WarnThrottled(Now(), std::chrono::seconds(1), s.message());
+  }
 }
 
 void ImpedanceControlComponent::OnEstimate(const msg::DoorEstimate& estimate) {
@@ -138,8 +139,9 @@ void ImpedanceControlComponent::OnEstimate(const msg::DoorEstimate& estimate) {
   out_.torque({last_.torque});
   out_.torque_limit({torque_limit_.value()});
   out_.input_stamp_ns(stamp);
-  if (auto s = command_.Publish(out_); !s)
+  if (auto s = command_.Publish(out_); !s) {
     logger().WarnThrottled(Now(), std::chrono::seconds(1), s.message());
+  }
 }
 
 void ImpedanceControlComponent::OnUserCommand(const msg::UserCommand& command) {

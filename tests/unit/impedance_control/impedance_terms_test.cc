@@ -143,11 +143,11 @@ TEST(DoorNotch, EngagesAtStandstillWhereverTheDoorStopsAndFadesOutBeyondBreakawa
 
 TEST(LockingSupport, ReferenceSpeedCarriesTheSealEnergyToTheWindowMiddle) {
   const LockingSupportParams p;
-  const double J = 14.38;
-  LockingSupport lock(p, J);
+  const double inertia = 14.38;
+  LockingSupport lock(p, inertia);
   const double v_r = lock.ReferenceSpeed();
   const double mid = 0.5 * (p.speed_min + p.speed_max);
-  EXPECT_NEAR(0.5 * J * v_r * v_r - p.seal_energy, 0.5 * J * mid * mid, 1e-9);
+  EXPECT_NEAR(0.5 * inertia * v_r * v_r - p.seal_energy, 0.5 * inertia * mid * mid, 1e-9);
   // Only while closing inside the zone.
   EXPECT_DOUBLE_EQ(lock.Step(At(0.2, -0.2)), 0.0);
   EXPECT_DOUBLE_EQ(lock.Step(At(0.1, 0.2)), 0.0);

@@ -475,16 +475,22 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
     }
     return;
   }
-  if (watch.faulted) return;
+  // A reported fault is reported again only when frames start failing for another reason.
+  if (watch.faulted && watch.last_bad == watch.reported_bad) return;
   const auto& config = rx.checker().config();
   const std::int64_t grace =
       std::max(kStartupGraceNs, config.timeout_ns * (config.min_ok_init + 1));
   if (!watch.ever_valid && (!watch.required || now_ns - activated_ns_ <= grace)) return;
   watch.faulted = true;
+  watch.reported_bad = watch.last_bad;
   std::string why;
   if (!watch.ever_valid) {
     why = "no valid frame within " + std::to_string(grace / 1'000'000) +
-          " ms of activation (E2E state " + can::ToString(rx.state()) + ")";
+          " ms of activation (E2E state " + can::ToString(rx.state()) +
+          (watch.last_bad != can::E2eStatus::kOk
+               ? std::string(", frames rejected: ") + can::ToString(watch.last_bad)
+               : std::string()) +
+          ")";
   } else if (rx.state() == can::E2eState::kValid) {
     why = "no fresh frame for " +
           FormatMs(static_cast<double>(rx.checker().config().timeout_ns) * 1e-6) + " ms";

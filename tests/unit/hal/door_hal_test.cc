@@ -383,6 +383,21 @@ TEST(DoorHal, SensorNodeThatNeverSendsFaultsAfterTheStartupGrace) {
   EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorSensor_Fast (0x120): no valid frame"));
 }
 
+TEST(DoorHal, SensorNodeSendingOnlyBadCrcsIsReportedWithTheRejectionClass) {
+  HalWorld h;
+  h.ecu.corrupt_sensor_crc = true;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(110ms);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "DoorSensor_Fast (0x120): no valid frame within 100 ms of activation (E2E "
+                       "state NODATA, frames rejected: ERROR)"))
+      << h.probe.health.back().faults()[0].message().to_string();
+  h.ecu.corrupt_sensor_crc = false;  // the same frames with their right CRC are accepted
+  h.Run(10ms);
+  EXPECT_FALSE(HasFault(h.probe.health.back(), "DoorSensor_Fast"));
+  EXPECT_TRUE(h.probe.frame->valid_mask() & (1u << msg::SENSOR_POTENTIOMETER));
+}
+
 TEST(DoorHal, DeactivateSendsZeroTorqueWithBrake) {
   HalWorld h;
   h.controller.torque = 10.0;

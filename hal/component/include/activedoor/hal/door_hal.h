@@ -86,6 +86,7 @@ class DoorHal final : public runtime::Component {
     bool faulted = false;
     bool ever_valid = false;
     can::E2eStatus last_bad = can::E2eStatus::kOk;
+    can::E2eStatus reported_bad = can::E2eStatus::kOk;  // last_bad when the fault was reported
   };
 
   runtime::Status OnConfigure() override;

@@ -9,31 +9,39 @@
 #include <string>
 #include <vector>
 
+#include "activedoor/sim/scenarios/scenario_loader.h"
 #include "all_components.h"
 #include "sim_run.h"
 
 namespace activedoor::tools {
 namespace {
 
-std::vector<std::string> ScenarioNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(ACTIVEDOOR_SCENARIO_DIR)) {
-    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+// The scenario tests here and the shipped swing-door scenes of sim/scenarios (the two-DOF
+// doors are not simulated by this stack yet).
+std::vector<std::string> ScenarioFiles() {
+  std::vector<std::string> files;
+  for (const char* dir : {ACTIVEDOOR_SCENARIO_DIR, ACTIVEDOOR_SHIPPED_SCENARIO_DIR}) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      auto scenario = sim::LoadScenario(entry.path().string(), ACTIVEDOOR_PARAMS_DIR);
+      if (scenario && scenario->door.kind == sim::DoorKind::kSwing) {
+        files.push_back(entry.path().string());
+      }
+    }
   }
-  std::sort(names.begin(), names.end());
-  return names;
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
-runtime::Expected<LockstepRun> RunScenario(
-    const std::string& name, std::vector<std::pair<std::string, std::string>> params = {},
-    const std::string& run_suffix = "") {
+std::string Stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
+
+runtime::Expected<LockstepRun> RunScenario(const std::string& file) {
   runtime::ComponentRegistry registry;
   RegisterAllComponents(registry);
   LockstepRunOptions options;
-  options.scenario = std::string(ACTIVEDOOR_SCENARIO_DIR) + "/" + name + ".yaml";
-  options.run_dir = std::string(ACTIVEDOOR_SCENARIO_RUNS) + "/" + name + run_suffix;
+  options.scenario = file;
+  options.run_dir = std::string(ACTIVEDOOR_SCENARIO_RUNS) + "/" + Stem(file);
   options.record_topics = false;
-  options.parameters = std::move(params);
   return RunScenarioLockstep(options, registry);
 }
 
@@ -48,12 +56,11 @@ TEST_P(Scenario, EveryExpectationHolds) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(OneDofDoor, Scenario, ::testing::ValuesIn(ScenarioNames()),
-                         [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(OneDofDoor, Scenario, ::testing::ValuesIn(ScenarioFiles()),
+                         [](const auto& info) { return Stem(info.param); });
 
 // Mean |x(t) - x'(t)| over the run, the two runs sampled at the same times.
-double MeanDifference(const LockstepRun& a, const LockstepRun& b,
-                      double sim::TraceSample::*field) {
+double MeanDifference(const LockstepRun& a, const LockstepRun& b, double sim::TraceSample::*field) {
   const std::size_t n = std::min(a.trace.samples.size(), b.trace.samples.size());
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -75,8 +82,8 @@ double MeanAbsTorque(const LockstepRun& a) {
 // (hinge axis, detent, packing are not modelled) — 2 N m mean is well below the 14 N m.
 TEST(GravityFeedForward, UserTorqueIsTheSameOnALevelAndAnInclinedCar) {
   constexpr double kTolerance = 2.0;  // [N m] mean over the run
-  auto level = RunScenario("gravity_ff_roll_0deg");
-  auto inclined = RunScenario("gravity_ff_roll_5deg");
+  auto level = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/gravity_ff_roll_0deg.yaml");
+  auto inclined = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/gravity_ff_roll_5deg.yaml");
   ASSERT_TRUE(level) << level.message();
   ASSERT_TRUE(inclined) << inclined.message();
   ASSERT_GT(MeanAbsTorque(*level), 1.0) << "the hand must actually work the door";

@@ -120,8 +120,8 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
   const Reader r(path);
   if (!root.IsMap()) return Error{path + ": expected a map at the top level"};
   if (auto s = CheckKeys(r, root, "",
-                         {"ecu", "door", "binding", "domain", "duration_s", "seed",
-                          "qos_profiles", "topics", "components"});
+                         {"ecu", "door", "binding", "domain", "duration_s", "seed", "qos_profiles",
+                          "topics", "components"});
       !s) {
     return Error{s.message()};
   }
@@ -138,9 +138,12 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
     d.door = *door;
   }
   if (const YAML::Node b = root["binding"]) {
-    if (b.Scalar() == "fastdds") d.binding = Binding::kFastDds;
-    else if (b.Scalar() == "lockstep") d.binding = Binding::kLockstep;
-    else return r.Bad(b, "binding", "expected fastdds or lockstep");
+    if (b.Scalar() == "fastdds")
+      d.binding = Binding::kFastDds;
+    else if (b.Scalar() == "lockstep")
+      d.binding = Binding::kLockstep;
+    else
+      return r.Bad(b, "binding", "expected fastdds or lockstep");
   }
   if (const YAML::Node n = root["domain"]) {
     // DDS domain ids map onto UDP ports; 0..232 is the range valid for the default port mapping.
@@ -196,8 +199,8 @@ runtime::Status CheckParameters(const ComponentConfig& config,
                                 const runtime::Component& component) {
   const auto& specs = component.parameter_specs();
   for (const auto& [key, text] : config.parameters) {
-    const std::string where = config.parameter_where.at(key) + ": components." + config.name +
-                              ".parameters." + key;
+    const std::string where =
+        config.parameter_where.at(key) + ": components." + config.name + ".parameters." + key;
     auto spec = std::find_if(specs.begin(), specs.end(),
                              [&](const runtime::ParameterSpec& s) { return s.name == key; });
     if (spec == specs.end()) {

@@ -5,8 +5,8 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <optional>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "activedoor/runtime/executor.h"
@@ -24,8 +24,8 @@ Status AddComponents(const Deployment& d, const runtime::ComponentRegistry& regi
                      runtime::Executor& executor) {
   for (std::size_t i = 0; i < d.components.size(); ++i) {
     const ComponentConfig& c = d.components[i];
-    auto component = registry.Find(c.type)->create(
-        executor.MakeContext(c.name, c.door, c.remap, d.seed + i));
+    auto component =
+        registry.Find(c.type)->create(executor.MakeContext(c.name, c.door, c.remap, d.seed + i));
     if (Status s = CheckParameters(c, *component); !s) return s;
     if (Status s = executor.Add(std::move(component), c.parameters); !s) {
       return runtime::Error{c.where + ": " + s.message()};
@@ -34,8 +34,8 @@ Status AddComponents(const Deployment& d, const runtime::ComponentRegistry& regi
   return executor.ActivateAll();
 }
 
-int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry,
-                std::ostream& out, std::ostream& err) {
+int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry, std::ostream& out,
+                std::ostream& err) {
   runtime::LockstepLoop loop;
   runtime::LockstepTransport transport(loop);
   std::map<std::string, std::uint64_t> samples;
@@ -47,8 +47,10 @@ int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry,
   }
   const double duration = d.duration_s.value_or(10.0);
   const auto wall_start = std::chrono::steady_clock::now();
-  loop.RunFor(std::chrono::duration_cast<runtime::Duration>(std::chrono::duration<double>(duration)));
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  loop.RunFor(
+      std::chrono::duration_cast<runtime::Duration>(std::chrono::duration<double>(duration)));
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   executor.ShutdownAll();
   out << "lock-step run of " << d.ecu << ": " << duration << " s simulated in " << wall
       << " s wall (" << (wall > 0 ? duration / wall : 0) << "x real time), " << loop.tasks_run()
@@ -57,8 +59,8 @@ int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry,
   return 0;
 }
 
-int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
-                std::ostream& out, std::ostream& err) {
+int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry, std::ostream& out,
+                std::ostream& err) {
   // Block the stop signals in every thread (DDS threads inherit the mask); one thread waits.
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
@@ -107,10 +109,14 @@ int LaunchCommand(const std::vector<std::string>& args, const runtime::Component
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     try {
-      if (a == "--domain" && i + 1 < args.size()) domain = std::stoi(args[++i]);
-      else if (a == "--duration" && i + 1 < args.size()) duration = std::stod(args[++i]);
-      else if (!a.empty() && a[0] != '-' && path.empty()) path = a;
-      else throw std::invalid_argument(a);
+      if (a == "--domain" && i + 1 < args.size())
+        domain = std::stoi(args[++i]);
+      else if (a == "--duration" && i + 1 < args.size())
+        duration = std::stod(args[++i]);
+      else if (!a.empty() && a[0] != '-' && path.empty())
+        path = a;
+      else
+        throw std::invalid_argument(a);
     } catch (const std::exception&) {
       err << "activedoor launch: bad argument '" << a << "'\n" << usage;
       return 2;

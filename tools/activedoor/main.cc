@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
 
   const std::string command = args[0];
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (command == "launch") return activedoor::tools::LaunchCommand(rest, registry, std::cout, std::cerr);
+  if (command == "launch")
+    return activedoor::tools::LaunchCommand(rest, registry, std::cout, std::cerr);
   if (command == "sim") return activedoor::tools::SimCommand(rest, registry, std::cout, std::cerr);
   if (command == "topic") return activedoor::tools::TopicCommand(rest, std::cout, std::cerr);
   if (command == "can") return activedoor::tools::CanCommand(rest, std::cout, std::cerr);

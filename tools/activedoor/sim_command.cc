@@ -16,12 +16,14 @@ namespace {
 constexpr const char* kUsage =
     "usage: activedoor sim <scenario.yaml> [--out DIR] [--deployment FILE] "
     "[--set component.parameter=value ...] [--quiet]\n"
-    "       activedoor sim <scenario.yaml> --hil [--interface vcan0] [--domain N] [--out DIR]\n";
+    "       activedoor sim <scenario.yaml> --hil [--ecus a.yaml,b.yaml] [--interface vcan0] "
+    "[--domain N] [--out DIR]\n";
 
 struct HilArgs {
   bool enabled = false;
   std::string interface = "vcan0";
   std::optional<int> domain;
+  std::vector<std::string> ecus;  // empty: deployment/door_ecu.yaml
 };
 
 std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bool& quiet,
@@ -52,6 +54,13 @@ std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bo
       o.parameters.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (s == "--hil") {
       hil.enabled = true;
+    } else if (s == "--ecus") {
+      if (!value(v)) return std::nullopt;
+      for (std::size_t start = 0; start <= v.size();) {
+        const std::size_t comma = std::min(v.find(',', start), v.size());
+        if (comma > start) hil.ecus.push_back(v.substr(start, comma - start));
+        start = comma + 1;
+      }
     } else if (s == "--interface") {
       if (!value(hil.interface)) return std::nullopt;
     } else if (s == "--domain") {
@@ -116,6 +125,7 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
   options.scenario = lockstep.scenario;
   options.run_dir = lockstep.run_dir;
   options.interface = hil.interface;
+  if (!hil.ecus.empty()) options.ecu_deployments = hil.ecus;
   if (hil.domain) {
     options.domain = *hil.domain;
   } else if (const char* env = std::getenv("ACTIVEDOOR_DOMAIN")) {

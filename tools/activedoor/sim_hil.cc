@@ -128,7 +128,10 @@ runtime::Expected<LockstepRun> RunScenarioHil(const HilRunOptions& options,
   const auto wall_start = std::chrono::steady_clock::now();
   loop.Run(std::chrono::duration_cast<runtime::Duration>(
       std::chrono::duration<double>(options.start_delay + duration)));
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  // The wall time of the scenario itself, without the settling before its time 0.
+  run.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() -
+      options.start_delay;
   run.simulated_s = duration;
   world->set_wall_time(run.wall_s,
                        "real time (--hil), separate ECU processes on " + options.interface);

@@ -594,6 +594,18 @@ TEST(DoorHal, LockStatusThatStopsGivesUnknownLatchAndAFault) {
   EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorLock_Status (0x141): no fresh frame"));
 }
 
+TEST(DoorHal, SlowFrameTimeoutCyclesStretchTheLockTimeout) {
+  HalWorld h(runtime::ParameterMap{{"slow_frame_timeout_cycles", "10"}});
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(100ms);
+  h.ecu.send_lock = false;
+  h.Run(150ms);  // 7.5 cycles of 20 ms: still fresh
+  EXPECT_EQ(h.probe.frame->latch_state(), msg::LATCH_MAIN_LATCH);
+  h.Run(70ms);
+  EXPECT_EQ(h.probe.frame->latch_state(), msg::LATCH_UNKNOWN);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorLock_Status (0x141): no fresh frame for 200 ms"));
+}
+
 TEST(DoorHal, MissingDoorLockIsAFaultUnlessTheDoorHasNone) {
   HalWorld with_lock;
   with_lock.ecu.send_lock = false;

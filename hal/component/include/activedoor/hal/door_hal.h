@@ -155,6 +155,14 @@ class DoorHal final : public runtime::Component {
        .max = 1000.0,
        .description = "DoorSensor_Fast and DriveN_Feedback older than this are stale: zero "
                       "torque, brake, fault; at least their cycle time"}};
+  runtime::Parameter<std::int64_t> slow_timeout_cycles_{
+      *this,
+      {.name = "slow_frame_timeout_cycles",
+       .default_value = std::int64_t{3},
+       .min = 1.0,
+       .max = 100.0,
+       .description = "DoorSensor_Slow, DoorLock_Status and RemoteControl_Buttons are stale "
+                      "after this many of their cycle times (20 or 100 ms)"}};
   runtime::Parameter<bool> door_lock_{
       *this,
       {.name = "door_lock",

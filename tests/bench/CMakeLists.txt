@@ -47,3 +47,6 @@ target_link_libraries(impedance_control_bench PRIVATE activedoor_impedance_contr
 activedoor_warnings(impedance_control_bench)
 add_test(NAME impedance_control_bench COMMAND impedance_control_bench)
 set_tests_properties(impedance_control_bench PROPERTIES LABELS bench TIMEOUT 120)
+
+# hal: CAN -> hal -> DDS -> controller -> DDS -> hal -> CAN latency on vcan (labels bench, hil).
+include(can_loop.cmake)

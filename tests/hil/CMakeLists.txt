@@ -10,3 +10,11 @@ foreach(mode send crc hal)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/can_utils_hil_test.sh $<TARGET_FILE:activedoor> ${mode})
   set_tests_properties(can_utils_${mode} PROPERTIES LABELS hil TIMEOUT 240)
 endforeach()
+
+# The real hal process and sim.door_ecus as separate processes on vcan0, over DDS; cansend
+# frames that differ only in their CRC byte show the CRC decides (hal_sim_ecus_hil_test.sh).
+foreach(mode door crc)
+  add_test(NAME hal_sim_ecus_${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hal_sim_ecus_hil_test.sh $<TARGET_FILE:activedoor> ${mode})
+  set_tests_properties(hal_sim_ecus_${mode} PROPERTIES LABELS hil TIMEOUT 300)
+endforeach()

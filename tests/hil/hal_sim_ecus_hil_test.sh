@@ -1,0 +1,180 @@
+#!/usr/bin/env bash
+# The real hal process and sim.door_ecus as separate processes on vcan0, components over DDS
+# (run inside tools/vcan-sandbox; vcan0 is switched to CAN FD).
+#
+#   hal_sim_ecus_hil_test.sh <activedoor> door  the simulated door (drive, sensor node, lock;
+#                                               latched) and the hal close the loop: sensor_frame
+#                                               carries the potentiometer, encoder and latch as
+#                                               valid, latch_state MAIN_LATCH, angle ~0; no
+#                                               sensor, drive or lock fault on component_health;
+#                                               candump sees every frame of both sides
+#   hal_sim_ecus_hil_test.sh <activedoor> crc   the sensor node silent; cansend injects
+#                                               DoorSensor_Fast frames: with a bad CRC they are
+#                                               rejected and component_health names the
+#                                               rejection (ERROR); the very same frames with the
+#                                               right CRC are accepted (angle 0.5 rad on
+#                                               sensor_frame, valid) and the fault clears. The
+#                                               CRC byte is the only difference.
+set -uo pipefail
+
+activedoor=${1:?usage: $0 <activedoor> door|crc}
+mode=${2:?usage: $0 <activedoor> door|crc}
+here=$(cd "$(dirname "$0")" && pwd)
+for t in cansend candump timeout python3; do
+  command -v "$t" >/dev/null || { echo "FAIL: $t not found: run tools/install-deps"; exit 1; }
+done
+
+dir=$(mktemp -d) || exit 1
+pids=()
+cleanup() {
+  local p
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+
+fail=0
+check() { # check DESCRIPTION CONDITION...
+  local what=$1; shift
+  if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; fail=1; fi
+}
+show() { local f; for f in "$@"; do echo "--- $f"; cat "$dir/$f" 2>/dev/null; done; }
+alive() { kill -0 "$1" 2>/dev/null; }
+
+if [ "$(cat /sys/class/net/vcan0/mtu 2>/dev/null)" != 72 ]; then
+  ip link set vcan0 down && ip link set vcan0 mtu 72 && ip link set vcan0 up ||
+    { echo "FAIL: cannot switch vcan0 to CAN FD (mtu 72)"; exit 1; }
+fi
+
+# sensor_fast_frames good|bad: DoorSensor_Fast frames for cansend (FD, BRS), one line per
+# counter 0..14: angle and accelerometer valid, hinge angle 0.5 rad (raw 10000), accel 0; the
+# E2E CRC-8 (SAE J1850, data ID 3361 = 0x0D21 first, then bytes 1..7) right, or inverted for
+# "bad". Computed once: under UML a python start takes a good part of a second.
+sensor_fast_frames() {
+  python3 - "$1" <<'PY'
+import sys
+kind = sys.argv[1]
+table = []
+for i in range(256):
+    c = i
+    for _ in range(8):
+        c = ((c << 1) ^ 0x1D) & 0xFF if c & 0x80 else (c << 1) & 0xFF
+    table.append(c)
+def crc(data, c):
+    for b in data:
+        c = table[c ^ b]
+    return c
+for k in range(15):
+    payload = [0, 0x60 | k, 0x10, 0x27, 0, 0, 0, 0]
+    payload[0] = crc(payload[1:], crc([0x21, 0x0D], 0))
+    if kind == "bad":
+        payload[0] ^= 0xFF
+    print("120##1" + "".join("%02X" % b for b in payload))
+PY
+}
+
+# launch NAME YAML DOMAIN: starts `activedoor launch` in the background.
+launch() {
+  "$activedoor" launch "$here/$2" --domain "$3" --duration 300 >"$dir/$1.log" 2>&1 &
+  pids+=("$!")
+  eval "${1}_pid=$!"
+}
+
+# hal_health DOMAIN: the newest component_health sample of the hal (echo of 12 samples).
+hal_health() {
+  "$activedoor" topic echo component_health --count 12 --wait 30 --domain "$1" >"$dir/health_all" 2>&1
+  awk 'BEGIN {RS = "---"} /component_name: "hal"/ {last = $0} END {print last}' "$dir/health_all"
+}
+
+wait_for_hal() { # the hal sends Drive1_Command: it is up (else give up at once)
+  timeout 60 candump -n 1 vcan0,100:7FF >/dev/null 2>&1
+  check "the hal sends Drive1_Command (0x100) within 60 s" [ $? = 0 ]
+  [ "$fail" = 0 ] || { show hal.log ecus.log; exit 1; }
+}
+
+case $mode in
+door)
+  launch ecus sim_ecus_vcan0.yaml 82
+  launch hal hal_sim_ecus_vcan0.yaml 82
+  wait_for_hal
+  timeout 60 candump -L -n 400 vcan0 >"$dir/candump" 2>&1
+  # candump -L: "(1797136664.449686) vcan0 120##1..." (FD)
+  for id in 100 110 120 140 141; do
+    check "candump sees id $id" grep -q " vcan0 $id#" "$dir/candump"
+  done
+  sleep 3  # E2E VALID everywhere (the lock's 20 ms frames need 4)
+  "$activedoor" topic echo sensor_frame --count 1 --wait 30 --domain 82 >"$dir/frame" 2>&1
+  check "topic echo sensor_frame exits 0" [ $? = 0 ]
+  mask=$(awk '/^valid_mask:/ {print $2}' "$dir/frame")
+  mask=${mask:-0}
+  check "potentiometer, encoder and latch valid (valid_mask $mask has bits 0, 1, 8)" \
+    [ $((mask & 0x103)) = $((0x103)) ]
+  check "latch_state MAIN_LATCH (the simulated lock holds the door)" \
+    grep -q '^latch_state: LATCH_MAIN_LATCH' "$dir/frame"
+  angle=$(awk -F'[][]' '/^joint_angle:/ {print $2}' "$dir/frame")
+  check "joint_angle ~ 0 rad (latched; got ${angle:-none})" \
+    python3 -c "import sys; sys.exit(0 if abs(float('${angle:-9}')) < 0.01 else 1)"
+  hal_health 82 >"$dir/health"
+  check "component_health of the hal came" grep -q 'component_name: "hal"' "$dir/health"
+  for what in DoorSensor_Fast Drive1_Feedback DoorLock_Status; do
+    check "no $what fault on the hal's health" bash -c '! grep -q "$1" "$2"' _ "$what" "$dir/health"
+  done
+  check "the hal is still running" alive "$hal_pid"
+  check "the simulated ECUs are still running" alive "$ecus_pid"
+  [ "$fail" = 0 ] || { show hal.log ecus.log frame health health_all; head -20 "$dir/candump"; }
+  ;;
+
+crc)
+  launch ecus sim_ecus_silent_vcan0.yaml 83
+  launch hal hal_slow_sensor_vcan0.yaml 83
+  sensor_fast_frames bad >"$dir/bad_frames"
+  sensor_fast_frames good >"$dir/good_frames"
+  mapfile -t bad_frames <"$dir/bad_frames"
+  mapfile -t good_frames <"$dir/good_frames"
+  check "bad and good frames differ in the CRC byte only" \
+    [ "$(cut -c9- "$dir/bad_frames")" = "$(cut -c9- "$dir/good_frames")" ]
+  wait_for_hal
+  for k in 0 1 2 3 4 5; do cansend vcan0 "${bad_frames[$k]}"; done
+  sleep 6  # past the start-up grace (5 sensor timeouts of 1 s)
+  for k in 6 7; do cansend vcan0 "${bad_frames[$k]}"; done
+  hal_health 83 >"$dir/health_bad"
+  check "component_health: DoorSensor_Fast rejected as E2E ERROR (the CRC class)" \
+    grep -q 'DoorSensor_Fast (0x120): no valid frame .*frames rejected: ERROR' "$dir/health_bad"
+  "$activedoor" topic echo sensor_frame --count 1 --wait 30 --domain 83 >"$dir/frame_bad" 2>&1
+  mask=$(awk '/^valid_mask:/ {print $2}' "$dir/frame_bad")
+  check "bad-CRC frames: potentiometer not valid (valid_mask ${mask:-none})" \
+    [ $(( ${mask:-1} & 1 )) = 0 ]
+
+  # The same frames, CRC right, counters in sequence, ~10 per second until we are done.
+  start=$(date +%s.%N)
+  ( k=0; while :; do cansend vcan0 "${good_frames[$k]}"; k=$(( (k + 1) % 15 )); sleep 0.05; done ) &
+  pids+=("$!")
+  accepted=0
+  for try in $(seq 12); do
+    "$activedoor" topic echo sensor_frame --count 1 --wait 10 --domain 83 >"$dir/frame_good" 2>&1
+    mask=$(awk '/^valid_mask:/ {print $2}' "$dir/frame_good")
+    if [ $(( ${mask:-0} & 1 )) = 1 ]; then accepted=1; break; fi
+    sleep 0.5
+  done
+  echo "right-CRC frames accepted after $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}') s"
+  check "right-CRC frames: potentiometer valid on sensor_frame (valid_mask ${mask:-none})" [ "$accepted" = 1 ]
+  angle=$(awk -F'[][]' '/^joint_angle:/ {print $2}' "$dir/frame_good")
+  check "right-CRC frames: joint_angle 0.5 rad, the injected value (got ${angle:-none})" \
+    python3 -c "import sys; sys.exit(0 if abs(float('${angle:-9}') - 0.5) < 1e-3 else 1)"
+  cleared=0
+  for try in $(seq 5); do
+    hal_health 83 >"$dir/health_good"
+    if grep -q 'component_name: "hal"' "$dir/health_good" &&
+       ! grep -q 'DoorSensor_Fast' "$dir/health_good"; then cleared=1; break; fi
+  done
+  check "the DoorSensor_Fast fault cleared with the right CRC" [ "$cleared" = 1 ]
+  check "the hal logged the rejection" grep -q 'fault 1: DoorSensor_Fast (0x120): .*frames rejected: ERROR' "$dir/hal.log"
+  [ "$fail" = 0 ] || show hal.log ecus.log health_bad frame_bad frame_good health_good
+  ;;
+
+*)
+  echo "usage: $0 <activedoor> door|crc"; exit 2 ;;
+esac
+
+exit "$fail"

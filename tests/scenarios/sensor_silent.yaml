@@ -13,4 +13,4 @@ commands:
 faults:
   - {at: 1.0, kind: sensor_silent}
 expect:
-  - {kind: safe_state_within, value: 0.002}
+  - {kind: safe_state_within, cycles: 2}

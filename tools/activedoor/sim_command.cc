@@ -16,7 +16,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: activedoor sim <scenario.yaml> [--out DIR] [--deployment FILE] "
     "[--set component.parameter=value ...] [--quiet]\n"
-    "       activedoor sim <scenario.yaml> --hil [--ecus a.yaml,b.yaml] [--interface vcan0] "
+    "       activedoor sim <scenario.yaml> --hil [--ecus a.yaml,b.yaml] [--world w.yaml] "
+    "[--interface vcan0] "
     "[--domain N] [--out DIR]\n";
 
 struct HilArgs {
@@ -24,6 +25,7 @@ struct HilArgs {
   std::string interface = "vcan0";
   std::optional<int> domain;
   std::vector<std::string> ecus;  // empty: deployment/door_ecu.yaml
+  std::string world;              // empty: deployment/sim_1dof_hil_world.yaml
 };
 
 std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bool& quiet,
@@ -61,6 +63,8 @@ std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bo
         if (comma > start) hil.ecus.push_back(v.substr(start, comma - start));
         start = comma + 1;
       }
+    } else if (s == "--world") {
+      if (!value(hil.world)) return std::nullopt;
     } else if (s == "--interface") {
       if (!value(hil.interface)) return std::nullopt;
     } else if (s == "--domain") {
@@ -126,6 +130,7 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
   options.run_dir = lockstep.run_dir;
   options.interface = hil.interface;
   if (!hil.ecus.empty()) options.ecu_deployments = hil.ecus;
+  if (!hil.world.empty()) options.world_deployment = hil.world;
   if (hil.domain) {
     options.domain = *hil.domain;
   } else if (const char* env = std::getenv("ACTIVEDOOR_DOMAIN")) {
@@ -133,7 +138,7 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
   }
   out << "activedoor sim: " << options.scenario << " in real time on "
       << options.interface << ", DDS domain " << options.domain
-      << " (ECU processes: hal, control)\n"
+      << ", " << options.ecu_deployments.size() << " door ECU process(es)\n"
       << std::flush;
   return Report(RunScenarioHil(options, registry), options.run_dir, out, err);
 }

@@ -76,7 +76,8 @@ ExpectationResult ModeSequence(const RunTrace& trace, const Expectation& x) {
   return r;
 }
 
-// The safe state after a fault: the hal's gate blocks (zero torque, brake) within `value`,
+// The safe state after a fault: the hal's gate blocks (zero torque, brake) within `value`
+// control cycles (the run's step),
 // the drive — one command frame later — is off and braked by then plus one step, both stay so,
 // and the door mode reaches SAFE_STATE.
 ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
@@ -95,8 +96,12 @@ ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   double off = -1.0;
   double safe_mode = -1.0;
   bool stayed = true;
+  bool energised_before = false;  // the fault must hit a door under control to prove anything
   for (const TraceSample& s : trace.samples) {
-    if (s.t < fault) continue;
+    if (s.t < fault) {
+      energised_before = !s.gate_blocked && s.drive_enabled;
+      continue;
+    }
     const bool drive_safe = !s.drive_enabled && !s.brake_released && s.drive_torque == 0.0;
     if (s.gate_blocked && gate < 0.0) gate = s.t;
     if (drive_safe && off < 0.0) off = s.t;
@@ -107,9 +112,12 @@ ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   // shows `step` after it.
   const double gate_delay = gate - fault - step;
   const double off_delay = off - fault - step;
-  r.passed = gate >= 0.0 && off >= 0.0 && gate_delay <= x.value + 1e-9 &&
-             off_delay <= x.value + step + 1e-9 && stayed && safe_mode >= 0.0;
-  if (gate < 0.0 || off < 0.0) {
+  const double limit = x.value * step;
+  r.passed = energised_before && gate >= 0.0 && off >= 0.0 && gate_delay <= limit + 1e-9 &&
+             off_delay <= limit + step + 1e-9 && stayed && safe_mode >= 0.0;
+  if (!energised_before) {
+    r.measured = "the drive was not energised when the fault came";
+  } else if (gate < 0.0 || off < 0.0) {
     r.measured = gate < 0.0 ? "the gate never blocked" : "the drive never went off";
   } else {
     r.measured =

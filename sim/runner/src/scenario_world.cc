@@ -11,7 +11,7 @@ namespace activedoor::sim {
 namespace {
 
 constexpr int kMaxFramesPerCycle = 256;         // bounds one drain; the rest waits
-constexpr std::int64_t kCollisionPeriodMs = 5;  // collision_state and clamping_warning rate
+constexpr double kCollisionPeriod = 0.01;       // [s] collision_state and clamping_warning period
 constexpr double kMovingObstacleRefresh = 0.1;  // [s] phi_obs recomputed for moving obstacles
 constexpr double kClosing = -0.01;              // [rad/s] below this the door is closing
 constexpr double kPressTime = 0.1;              // [s] a brief press of a remote-key button
@@ -77,7 +77,10 @@ runtime::Status ScenarioWorld::OnConfigure() {
   config.initial_angle = scenario_->door.initial_angle;
   config.initially_latched = scenario_->door.initially_latched;
   config.seed = scenario_->seed;
+  if (step_.value() > 0) scenario_->step = step_.value();
   config.step_ns = static_cast<std::int64_t>(std::llround(scenario_->step * 1e9));
+  // The drive's safe torque off waits for at least three missing command frames.
+  config.command_timeout_ns = std::max(config.command_timeout_ns, 3 * config.step_ns);
   auto simulator = ecus::DoorEcuSimulator::Create(std::move(*db), config);
   if (!simulator) return runtime::Error{simulator.message()};
   simulator_.emplace(std::move(*simulator));
@@ -275,10 +278,9 @@ void ScenarioWorld::Cycle() {
       {.torque = user_torque_ + obstacle_torque_, .contact_force = hand_force_});
 
   ExchangeFrames(now);
-  const std::int64_t period_ms = std::max<std::int64_t>(1, std::llround(dt * 1e3));
-  const std::int64_t step_index = static_cast<std::int64_t>(std::llround(t / dt));
-  if (step_index % std::max<std::int64_t>(1, kCollisionPeriodMs / period_ms) == 0) {
+  if (t >= next_obstacles_t_) {
     PublishObstacles(t, door.angle, door.velocity);
+    next_obstacles_t_ = t + kCollisionPeriod - 0.5 * dt;
   }
   Record(t, simulator_->drive());
 }

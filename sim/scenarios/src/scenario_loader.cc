@@ -431,8 +431,8 @@ void ParseCommands(Parser& p, const YAML::Node& n, Scenario& s) {
 
 // The door modes of Tab. 5.4 plus the safe state, as DoorModeState names without MODE_.
 constexpr std::array<std::string_view, 10> kModeNames = {
-    "READY",      "AUTO_OPEN",    "AUTO_CLOSE",     "AUTO_PUSH_OPEN", "AUTO_PUSH_CLOSE",
-    "PUSH_STOP",  "REGULAR_STOP", "EMERGENCY_STOP", "HAND_MODE",      "SAFE_STATE"};
+    "READY",     "AUTO_OPEN",    "AUTO_CLOSE",     "AUTO_PUSH_OPEN", "AUTO_PUSH_CLOSE",
+    "PUSH_STOP", "REGULAR_STOP", "EMERGENCY_STOP", "HAND_MODE",      "SAFE_STATE"};
 
 std::vector<std::string> ParseModes(Parser& p, const YAML::Node& e, const std::string& path) {
   std::vector<std::string> modes;
@@ -488,7 +488,9 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string path = "expect[" + std::to_string(i) + "]";
     const YAML::Node e = n[i];
-    if (!p.Map(e, path, {"kind", "value", "min", "max", "by", "obstacle", "modes"})) continue;
+    if (!p.Map(e, path, {"kind", "value", "min", "max", "by", "obstacle", "modes", "cycles"})) {
+      continue;
+    }
     Expectation x;
     const std::string kind = p.Text(e, path, "kind", true);
     x.by = p.Number(e, path, "by", 0.0, false, 0.0, s.duration);
@@ -559,7 +561,7 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
       if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only swing doors have a latch");
     } else if (kind == "safe_state_within") {
       x.kind = ExpectationKind::kSafeStateWithin;
-      x.value = p.Number(e, path, "value", 0.0, true, 0.0, 10.0);
+      x.value = p.Number(e, path, "cycles", 0.0, true, 0.0, 1000.0);
       if (s.faults.empty()) {
         p.Fail(Line(e["kind"]), path + ".kind", kind, "needs an injected fault (faults:)");
       }

@@ -120,6 +120,15 @@ class ScenarioWorld final : public runtime::Component {
        .max = 60.0,
        .description = "the door ECUs run this long before the scenario's time 0 (lets separate "
                       "processes discover each other and the stack settle)"}};
+  runtime::Parameter<double> step_{
+      *this,
+      {.name = "step",
+       .unit = "s",
+       .default_value = 0.0,
+       .min = 0.0,
+       .max = 0.02,
+       .description = "period of the simulated door ECUs (plant step and frames); 0: the "
+                      "scenario's step. Real-time rigs too slow for 1 kHz run the door slower"}};
   runtime::Parameter<double> touch_force_{
       *this,
       {.name = "touch_force",
@@ -162,6 +171,7 @@ class ScenarioWorld final : public runtime::Component {
   double touch_until_ = -1.0;
   double phi_obs_ = 0.0;
   double last_obstacles_t_ = -1.0;
+  double next_obstacles_t_ = 0.0;
   double clamping_force_ = 0.0;
   double obstacle_torque_ = 0.0;
   double hand_force_ = 0.0;

@@ -76,8 +76,9 @@ enum class ExpectationKind {
   kMaxAngle,          // swing door angle stays <= value [rad]
   kModeSequence,      // the door modes `modes` are entered in this order (others may lie between)
   kLatchSpeed,        // the door latches, closing at a speed in [min, max] [rad/s]
-  kSafeStateWithin,   // drive off and braked at most value [s] after the first injected fault,
-                      // and the door mode SAFE_STATE entered
+  kSafeStateWithin,   // the hal's gate blocks at most value control cycles (simulation steps)
+                      // after the first injected fault, the drive one frame later, and the door
+                      // mode reaches SAFE_STATE
   kOpeningLimit,      // automatic opening stops at min(target, phi_obs): never beyond it by more
                       // than value [rad], and ends no more than 1 deg short of it
   kReachesSpeed,      // |phi_dot| reaches value [rad/s] at some time (the scene did what it says)

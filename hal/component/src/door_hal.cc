@@ -167,8 +167,8 @@ runtime::Status DoorHal::OnConfigure() {
   if (!fast_timeout) return fast_timeout;
   auto fast_rx = devices::ProtectedReceiver::CreateWithTimeout(fast->message(), sensor_timeout_ns);
   if (!fast_rx) return fast_rx.status();
-  auto slow_rx = devices::ProtectedReceiver::Create(
-      slow->message(), static_cast<int>(slow_timeout_cycles_.value()));
+  auto slow_rx = devices::ProtectedReceiver::Create(slow->message(),
+                                                    static_cast<int>(slow_timeout_cycles_.value()));
   if (!slow_rx) return slow_rx.status();
   fast_codec_.emplace(std::move(*fast));
   slow_codec_.emplace(std::move(*slow));
@@ -216,8 +216,8 @@ runtime::Status DoorHal::ConfigurePeripherals() {
   if (!lock_status) return lock_status.status();
   auto lock_command = devices::DoorLockCommandCodec::Create(*database_);
   if (!lock_command) return lock_command.status();
-  auto lock_rx = devices::ProtectedReceiver::Create(
-      lock_status->message(), static_cast<int>(slow_timeout_cycles_.value()));
+  auto lock_rx = devices::ProtectedReceiver::Create(lock_status->message(),
+                                                    static_cast<int>(slow_timeout_cycles_.value()));
   if (!lock_rx) return lock_rx.status();
   auto buttons = devices::RemoteButtonsCodec::Create(*database_);
   if (!buttons) return buttons.status();

@@ -603,7 +603,8 @@ TEST(DoorHal, SlowFrameTimeoutCyclesStretchTheLockTimeout) {
   EXPECT_EQ(h.probe.frame->latch_state(), msg::LATCH_MAIN_LATCH);
   h.Run(70ms);
   EXPECT_EQ(h.probe.frame->latch_state(), msg::LATCH_UNKNOWN);
-  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorLock_Status (0x141): no fresh frame for 200 ms"));
+  EXPECT_TRUE(
+      HasFault(h.probe.health.back(), "DoorLock_Status (0x141): no fresh frame for 200 ms"));
 }
 
 TEST(DoorHal, MissingDoorLockIsAFaultUnlessTheDoorHasNone) {

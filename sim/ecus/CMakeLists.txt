@@ -1,5 +1,6 @@
-# activedoor_sim_ecus: simulated drive ECU and sensor node of the swing door on CAN
-# (DoorEcuSimulator: plant, sensors, command timeout, E2E frames) and its component
+# activedoor_sim_ecus: simulated drive ECU, sensor node, door lock and remote control of the
+# swing door on CAN (DoorEcuSimulator: plant, sensors, command timeout, DoorLockModel with its
+# speed window, sensor-node faults, E2E frames) and its component
 # "sim.door_ecus", the hal's counterpart in lock-step and on vcan.
 add_library(activedoor_sim_ecus STATIC
   src/door_ecu_simulator.cc

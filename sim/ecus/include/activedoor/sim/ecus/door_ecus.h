@@ -1,7 +1,8 @@
 // sim.door_ecus: the simulated drive ECU (Drive1), sensor node and door lock of a 1-DOF
-// swing door on a CAN bus, the counterpart of hal.door_hal. A thin binding of DoorEcuSimulator (see
-// there for the model): every millisecond it drains the bus, steps the simulator and sends its
-// frames. No topics: the door talks CAN only.
+// swing door on a CAN bus, the counterpart of hal.door_hal. A thin binding of
+// DoorEcuSimulator (see there for the model): every millisecond it drains the bus, steps the
+// simulator and sends its frames. No topics: the door talks CAN only. Fault scenarios:
+// SetSensorNodeFault, or the parameter sensor_node_fault from the start.
 //
 // Faults: 1 CAN send/receive error, 2 a frame could not be encoded.
 #pragma once

@@ -93,7 +93,8 @@ runtime::Status ScenarioWorld::OnConfigure() {
 }
 
 void ScenarioWorld::PressButtons(double t) {
-  if (t == 0.0 && !scenario_->profile.empty()) {
+  if (t >= 0.0 && !profile_sent_ && !scenario_->profile.empty()) {
+    profile_sent_ = true;
     // The profile of manual operation goes out as a user_command; the buttons go over CAN.
     msg::UserCommand c;
     c.request(msg::REQUEST_NONE);

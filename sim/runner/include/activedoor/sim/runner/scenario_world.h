@@ -168,6 +168,7 @@ class ScenarioWorld final : public runtime::Component {
   std::vector<Press> presses_;
   devices::RemoteButtons buttons_;
   bool buttons_sent_ = false;
+  bool profile_sent_ = false;
   double touch_until_ = -1.0;
   double phi_obs_ = 0.0;
   double last_obstacles_t_ = -1.0;

@@ -98,6 +98,8 @@ door)
   launch ecus sim_ecus_vcan0.yaml 82
   launch hal hal_sim_ecus_vcan0.yaml 82
   wait_for_hal
+  timeout 60 candump -n 1 vcan0,120:7FF >/dev/null 2>&1  # the simulated ECUs may start later
+  check "the simulated sensor node sends DoorSensor_Fast (0x120) within 60 s" [ $? = 0 ]
   timeout 60 candump -L -n 400 vcan0 >"$dir/candump" 2>&1
   # candump -L: "(1797136664.449686) vcan0 120##1..." (FD)
   for id in 100 110 120 140 141; do

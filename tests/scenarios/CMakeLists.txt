@@ -13,12 +13,15 @@ target_compile_definitions(scenario_tests PRIVATE
 activedoor_warnings(scenario_tests)
 gtest_discover_tests(scenario_tests PROPERTIES LABELS scenario TIMEOUT 300)
 
-# A subset in real time with --hil: the hal and the control stack as separate processes over
-# DDS, the simulated door ECUs on vcan (run inside tools/vcan-sandbox by `ctest --preset hil`).
+# A subset in real time with --hil: the door's ECU (hal + control stack) as its own process over
+# DDS, the simulated door ECUs on vcan — run inside tools/vcan-sandbox by `ctest --preset hil`,
+# so with the UML rig's 100 Hz deployments (deployment/hil/).
 set(hil_domain 70)
 foreach(scenario auto_open_pillar touch_during_auto_open sensor_silent)
   add_test(NAME scenario_hil.${scenario}
            COMMAND activedoor sim ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.yaml --hil
+                   --ecus ${PROJECT_SOURCE_DIR}/deployment/hil/door_ecu.yaml
+                   --world ${PROJECT_SOURCE_DIR}/deployment/hil/sim_world.yaml
                    --domain ${hil_domain} --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/scenario-runs/hil-${scenario})
   set_tests_properties(scenario_hil.${scenario} PROPERTIES LABELS hil TIMEOUT 120)

@@ -35,7 +35,7 @@ std::vector<std::string> ScenarioFiles() {
 
 std::string Stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
-runtime::Expected<LockstepRun> RunScenario(const std::string& file) {
+runtime::Expected<ScenarioRun> RunScenario(const std::string& file) {
   runtime::ComponentRegistry registry;
   RegisterAllComponents(registry);
   LockstepRunOptions options;
@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(OneDofDoor, Scenario, ::testing::ValuesIn(ScenarioFiles
                          [](const auto& info) { return Stem(info.param); });
 
 // Mean |x(t) - x'(t)| over the run, the two runs sampled at the same times.
-double MeanDifference(const LockstepRun& a, const LockstepRun& b, double sim::TraceSample::*field) {
+double MeanDifference(const ScenarioRun& a, const ScenarioRun& b, double sim::TraceSample::*field) {
   const std::size_t n = std::min(a.trace.samples.size(), b.trace.samples.size());
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -69,7 +69,7 @@ double MeanDifference(const LockstepRun& a, const LockstepRun& b, double sim::Tr
   return n > 0 ? sum / static_cast<double>(n) : 0.0;
 }
 
-double MeanAbsTorque(const LockstepRun& a) {
+double MeanAbsTorque(const ScenarioRun& a) {
   double sum = 0.0;
   for (const sim::TraceSample& s : a.trace.samples) sum += std::abs(s.user_torque);
   return a.trace.samples.empty() ? 0.0 : sum / static_cast<double>(a.trace.samples.size());

@@ -105,7 +105,7 @@ std::string DefaultRunDir(const std::string& scenario) {
   return name.str();
 }
 
-int Report(runtime::Expected<LockstepRun> run, const std::string& run_dir, std::ostream& out,
+int Report(runtime::Expected<ScenarioRun> run, const std::string& run_dir, std::ostream& out,
            std::ostream& err) {
   if (!run) {
     err << "activedoor sim: " << run.message() << "\n";
@@ -137,8 +137,8 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
     options.domain = std::atoi(env);
   }
   out << "activedoor sim: " << options.scenario << " in real time on "
-      << options.interface << ", DDS domain " << options.domain
-      << ", " << options.ecu_deployments.size() << " door ECU process(es)\n"
+      << options.interface << ", DDS domain " << options.domain << ", "
+      << options.ecu_deployments.size() << " door ECU process(es)\n"
       << std::flush;
   return Report(RunScenarioHil(options, registry), options.run_dir, out, err);
 }

@@ -77,7 +77,7 @@ class EcuProcess {
 
 }  // namespace
 
-runtime::Expected<LockstepRun> RunScenarioHil(const HilRunOptions& options,
+runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
                                               const runtime::ComponentRegistry& registry) {
   auto deployment = LoadDeployment(options.world_deployment, registry);
   if (!deployment) return runtime::Error{deployment.message()};
@@ -123,7 +123,7 @@ runtime::Expected<LockstepRun> RunScenarioHil(const HilRunOptions& options,
   }
   if (runtime::Status s = executor.ActivateAll(); !s) return runtime::Error{s.message()};
 
-  LockstepRun run;
+  ScenarioRun run;
   run.scenario_name = world->scenario().name;
   const auto wall_start = std::chrono::steady_clock::now();
   loop.Run(std::chrono::duration_cast<runtime::Duration>(

@@ -37,12 +37,12 @@ runtime::Status ApplyOverrides(const LockstepRunOptions& options, Deployment& de
 
 }  // namespace
 
-bool LockstepRun::passed() const {
+bool ScenarioRun::passed() const {
   return std::all_of(results.begin(), results.end(),
                      [](const sim::ExpectationResult& r) { return r.passed; });
 }
 
-runtime::Expected<LockstepRun> RunScenarioLockstep(const LockstepRunOptions& options,
+runtime::Expected<ScenarioRun> RunScenarioLockstep(const LockstepRunOptions& options,
                                                    const runtime::ComponentRegistry& registry) {
   auto deployment = LoadDeployment(options.deployment, registry);
   if (!deployment) return runtime::Error{deployment.message()};
@@ -87,7 +87,7 @@ runtime::Expected<LockstepRun> RunScenarioLockstep(const LockstepRunOptions& opt
   auto* world = dynamic_cast<sim::ScenarioWorld*>(executor.Find(world_config->name));
   if (runtime::Status s = executor.ActivateAll(); !s) return runtime::Error{s.message()};
 
-  LockstepRun run;
+  ScenarioRun run;
   run.scenario_name = world->scenario().name;
   const double duration = world->scenario().duration;
   const auto wall_start = std::chrono::steady_clock::now();

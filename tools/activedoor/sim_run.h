@@ -28,7 +28,8 @@ struct LockstepRunOptions {
   std::function<void(const sim::TraceSample&)> progress;
 };
 
-struct LockstepRun {
+// The outcome of one scenario run, lock-step or real time.
+struct ScenarioRun {
   std::string scenario_name;
   std::vector<sim::ExpectationResult> results;
   sim::RunTrace trace;
@@ -38,7 +39,7 @@ struct LockstepRun {
 };
 
 // Errors: a bad deployment, scenario or parameter (the message names file:line and why).
-runtime::Expected<LockstepRun> RunScenarioLockstep(const LockstepRunOptions& options,
+runtime::Expected<ScenarioRun> RunScenarioLockstep(const LockstepRunOptions& options,
                                                    const runtime::ComponentRegistry& registry);
 
 }  // namespace activedoor::tools
@@ -59,7 +60,7 @@ struct HilRunOptions {
 // The scenario in real time: every ECU deployment as its own process over DDS, the simulated
 // door ECUs and the world in this process, all on the (v)CAN interface. The ECU processes'
 // output goes to <run_dir>/<ecu>.log.
-runtime::Expected<LockstepRun> RunScenarioHil(const HilRunOptions& options,
+runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
                                               const runtime::ComponentRegistry& registry);
 
 }  // namespace activedoor::tools

@@ -1,4 +1,4 @@
-# QoS of the UML vcan rig (see door_ecu.yaml here): as ../qos_profiles.yaml, with the control
+# QoS of the UML vcan rig (see door_hal_ecu.yaml here): as ../qos_profiles.yaml, with the control
 # deadline and liveliness lease widened for a guest whose one slow CPU delays a sample by tens
 # of milliseconds now and then.
 profiles:

@@ -1,4 +1,4 @@
-# The world of `activedoor sim --hil` in the UML rig (see door_ecu.yaml here): the simulated
+# The world of `activedoor sim --hil` in the UML rig (see door_hal_ecu.yaml here): the simulated
 # door ECUs step and send every 10 ms.
 ecu: sim_world
 door: front_left

@@ -24,7 +24,7 @@ struct HilArgs {
   bool enabled = false;
   std::string interface = "vcan0";
   std::optional<int> domain;
-  std::vector<std::string> ecus;  // empty: deployment/door_ecu.yaml
+  std::vector<std::string> ecus;  // empty: deployment/door_hal_ecu.yaml, door_control_ecu.yaml
   std::string world;              // empty: deployment/sim_1dof_hil_world.yaml
 };
 

@@ -51,9 +51,11 @@ struct HilRunOptions {
   std::string run_dir;
   std::string interface = "vcan0";  // the CAN interface every process uses
   int domain = 42;
-  double start_delay = 2.0;  // [s] discovery and settling before the scenario's time 0
+  double start_delay = 5.0;  // [s] discovery and settling before the scenario's time 0
   // The door's ECUs, each its own process (`activedoor launch`), and the world's deployment.
-  std::vector<std::string> ecu_deployments = {ACTIVEDOOR_SOURCE_DIR "/deployment/door_ecu.yaml"};
+  std::vector<std::string> ecu_deployments = {
+      ACTIVEDOOR_SOURCE_DIR "/deployment/door_hal_ecu.yaml",
+      ACTIVEDOOR_SOURCE_DIR "/deployment/door_control_ecu.yaml"};
   std::string world_deployment = ACTIVEDOOR_SOURCE_DIR "/deployment/sim_1dof_hil_world.yaml";
 };
 

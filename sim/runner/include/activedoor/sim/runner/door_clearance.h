@@ -42,8 +42,6 @@ class SwingDoorClearance {
   // At() then answers from the table inside it (nearest entry). No effect with moving obstacles.
   void Tabulate(double lo, double hi, double step = 0.001);
 
-  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
-  std::size_t samples() const { return samples_.size(); }
 
  private:
   SwingDoorParams door_;

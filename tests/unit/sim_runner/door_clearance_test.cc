@@ -1,0 +1,100 @@
+#include "activedoor/sim/runner/door_clearance.h"
+
+#include <gtest/gtest.h>
+
+#include "activedoor/sim/door_geometry.h"
+#include "activedoor/sim/swing_door_params.h"
+
+namespace activedoor::sim {
+namespace {
+
+Obstacle Sphere(Eigen::Vector3d c, double r) {
+  Obstacle o;
+  o.shape = ObstacleShape::kSphere;
+  o.center = c;
+  o.radius = r;
+  return o;
+}
+
+TEST(SignedDistance, OfEachPrimitiveIsExactOutsideAndNegativeInside) {
+  EXPECT_DOUBLE_EQ(SignedDistance(Sphere({0, 0, 0}, 1.0), {3, 0, 0}), 2.0);
+  EXPECT_DOUBLE_EQ(SignedDistance(Sphere({0, 0, 0}, 1.0), {0.25, 0, 0}), -0.75);
+
+  Obstacle box;
+  box.shape = ObstacleShape::kBox;
+  box.size = {2, 2, 2};
+  EXPECT_DOUBLE_EQ(SignedDistance(box, {4, 0, 0}), 3.0);
+  EXPECT_NEAR(SignedDistance(box, {2, 2, 0}), std::sqrt(2.0), 1e-12);  // to the edge
+  EXPECT_DOUBLE_EQ(SignedDistance(box, {0.5, 0, 0}), -0.5);
+  box.rotation = OrientedBox::FromRollPitchYaw(0, 0, M_PI / 4);  // the corner now points at +x
+  EXPECT_NEAR(SignedDistance(box, {3, 0, 0}), 3 - std::sqrt(2.0), 1e-12);
+
+  Obstacle post;
+  post.shape = ObstacleShape::kCylinder;
+  post.center = {0, 0, 0};
+  post.radius = 0.1;
+  post.height = 2.0;
+  EXPECT_DOUBLE_EQ(SignedDistance(post, {1.1, 0, 1.0}), 1.0);  // beside it
+  EXPECT_DOUBLE_EQ(SignedDistance(post, {0, 0, 3.0}), 1.0);    // above it
+  EXPECT_DOUBLE_EQ(SignedDistance(post, {0.05, 0, 1.0}), -0.05);
+}
+
+class ShippedDoor : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto door = LoadSwingDoorParams(ACTIVEDOOR_PARAMS_DIR "/swing_door_bmw3_like.yaml");
+    auto geometry = DoorGeometry::Load(ACTIVEDOOR_PARAMS_DIR "/door_geometry_bmw6.yaml");
+    ASSERT_TRUE(door) << door.message();
+    ASSERT_TRUE(geometry) << geometry.message();
+    door_ = *door;
+    geometry_.emplace(std::move(*geometry));
+  }
+  SwingDoorParams door_;
+  std::optional<DoorGeometry> geometry_;
+};
+
+TEST_F(ShippedDoor, LamppostOfThePillarSceneIsFirstTouchedNearItsStatedAngle) {
+  // sim/scenarios/d2_2_pillar.yaml: "first contact at phi = 0.58 rad" (plan-view check).
+  Obstacle post;
+  post.shape = ObstacleShape::kCylinder;
+  post.center = {1.55, -1.55, -0.35};
+  post.radius = 0.08;
+  post.height = 4.0;
+  SwingDoorClearance clearance(*geometry_, door_, {post});
+  const double contact = clearance.FirstContact(0.0, 1.2);
+  EXPECT_NEAR(contact, 0.58, 0.02);
+  EXPECT_GT(clearance.At(contact - 0.05).distance, 0.0);
+  EXPECT_LT(clearance.At(contact + 0.05).distance, 0.0);
+  // A margin stops the sweep earlier.
+  EXPECT_LT(clearance.FirstContact(0.0, 1.2, 0.05), contact);
+}
+
+TEST_F(ShippedDoor, SphereTouchingThePanelAwayFromItsEdgesIsFound) {
+  // A small ball just outside the middle of the outer skin at phi = 0.4: vertices alone would
+  // miss it, the skin's grid must not.
+  const Eigen::Vector3d middle = 0.5 * (geometry_->hull_min() + geometry_->hull_max());
+  const DoorPose pose = SwingDoorPose(door_, 0.4);
+  const Eigen::Vector3d outward = pose.rotation * Eigen::Vector3d(0, -1, 0);
+  const Eigen::Vector3d surface = pose.ToCar({middle.x(), geometry_->hull_min().y(), middle.z()});
+  SwingDoorClearance clearance(*geometry_, door_, {Sphere(surface + 0.05 * outward, 0.04)});
+  EXPECT_NEAR(clearance.At(0.4).distance, 0.01, 0.01);
+  EXPECT_LT(clearance.FirstContact(0.0, 1.2), 0.45);
+}
+
+TEST_F(ShippedDoor, TabulatedClearanceMatchesTheSweep) {
+  Obstacle post;
+  post.shape = ObstacleShape::kCylinder;
+  post.center = {1.55, -1.55, -0.35};
+  post.radius = 0.08;
+  post.height = 4.0;
+  SwingDoorClearance swept(*geometry_, door_, {post});
+  SwingDoorClearance table(*geometry_, door_, {post});
+  table.Tabulate(0.0, 1.2);
+  for (double phi = 0.0; phi < 1.2; phi += 0.0137) {
+    // Nearest entry of a 1 mrad table: the door moves at most 0.5 mrad * 1.2 m = 0.6 mm.
+    EXPECT_NEAR(table.At(phi).distance, swept.At(phi).distance, 1e-3) << phi;
+  }
+}
+
+}  // namespace
+}  // namespace activedoor::sim

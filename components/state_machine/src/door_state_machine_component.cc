@@ -34,7 +34,7 @@ msg::DoorSignal ToMessage(Signal s) {
     case Signal::kRelease:
       return msg::SIGNAL_RELEASE;
     case Signal::kStop:
-      return msg::SIGNAL_NONE;  // DoorSignal has no STOP (yet)
+      return msg::SIGNAL_STOP;
     case Signal::kTouch:
       return msg::SIGNAL_TOUCH;
     case Signal::kEmergency:

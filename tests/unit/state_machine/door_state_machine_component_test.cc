@@ -173,6 +173,16 @@ TEST(DoorStateMachineComponent, LeavesSafeStateOnceEstimatesComeThenAutoOpenSele
   EXPECT_EQ(m.header().door(), "front_left");
 }
 
+TEST(DoorStateMachineComponent, AStopRequestDuringAnOpeningIsRecordedAsSignalStop) {
+  World world;
+  ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));
+  world.Command(msg::REQUEST_AUTO_OPEN);
+  ASSERT_TRUE(world.RunUntil(msg::MODE_AUTO_OPEN, 10ms));
+  world.Command(msg::REQUEST_STOP);
+  ASSERT_TRUE(world.RunUntil(msg::MODE_REGULAR_STOP, 10ms));
+  EXPECT_EQ(world.probe.last().last_transition().signal(), msg::SIGNAL_STOP);
+}
+
 TEST(DoorStateMachineComponent, EveryActivationStartsInSafeState) {
   World world;
   ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));

@@ -27,7 +27,7 @@ std::string Number(double v) {
 // A line plot of some trace columns over time, with axes, ticks and a legend.
 bool Plot(const std::string& path, const std::string& title, const std::string& unit,
           const RunTrace& trace, const std::vector<Series>& series) {
-  constexpr int kWidth = 1000, kHeight = 420, kLeft = 80, kRight = 20, kTop = 40, kBottom = 50;
+  constexpr int kWidth = 1100, kHeight = 420, kLeft = 80, kRight = 20, kTop = 40, kBottom = 50;
   cv::Mat image(kHeight, kWidth, CV_8UC3, cv::Scalar(255, 255, 255));
   const auto& s = trace.samples;
   if (s.empty()) return cv::imwrite(path, image);
@@ -77,7 +77,7 @@ bool Plot(const std::string& path, const std::string& title, const std::string& 
               1);
   // At most ~2 points per pixel column keep the plot cheap for long runs.
   const std::size_t stride = std::max<std::size_t>(1, s.size() / (2 * w));
-  int legend_x = kLeft + 10;
+  int legend_x = kLeft + 330;  // the legend shares the title's line, above the plot
   for (const Series& line : series) {
     std::vector<cv::Point> points;
     for (std::size_t i = 0; i < s.size(); i += stride) {
@@ -85,9 +85,8 @@ bool Plot(const std::string& path, const std::string& title, const std::string& 
       if (std::isfinite(v)) points.emplace_back(px(s[i].t), py(v));
     }
     if (points.size() > 1) cv::polylines(image, points, false, line.color, 2, cv::LINE_AA);
-    cv::line(image, {legend_x, kTop + 12}, {legend_x + 20, kTop + 12}, line.color, 2);
-    cv::putText(image, line.label, {legend_x + 25, kTop + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                black, 1);
+    cv::line(image, {legend_x, 20}, {legend_x + 20, 20}, line.color, 2);
+    cv::putText(image, line.label, {legend_x + 25, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1);
     legend_x += 40 + 9 * static_cast<int>(line.label.size());
   }
   return cv::imwrite(path, image);

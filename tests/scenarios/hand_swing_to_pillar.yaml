@@ -13,7 +13,7 @@ obstacles:
   # 2 rad/s in about 0.6 rad, so the post stands that far beyond where the hand lets go.
   - {name: post, type: cylinder, center: [0.99, -1.71, -0.35], radius: 0.08, height: 4.0}
 user:
-  - {at: 0.2, action: push, force: 90, release_angle: 0.4}
+  - {at: 0.2, action: push, force: 90, release_angle: 0.45}
 expect:
   - {kind: reaches_speed, value: 1.9}
   - {kind: within_phi_obs}

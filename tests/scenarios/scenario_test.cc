@@ -95,3 +95,29 @@ TEST(GravityFeedForward, UserTorqueIsTheSameOnALevelAndAnInclinedCar) {
 
 }  // namespace
 }  // namespace activedoor::tools
+
+namespace activedoor::tools {
+namespace {
+
+double PeakSpeed(const ScenarioRun& run) {
+  double peak = 0.0;
+  for (const sim::TraceSample& s : run.trace.samples) peak = std::max(peak, std::abs(s.velocity));
+  return peak;
+}
+
+// The user profile goes to impedance control at run time (scenario `profile:` -> user_command).
+// The same push hands the same work to a door rendered with relative mass 0.6 or 1.4, so its
+// speed goes as 1/sqrt(m_rel): ideally 1.53 times faster when light. The hand's finite
+// stiffness and force bandwidth spread the push over the motion and the real inertia is only
+// partly compensated, so less is seen (measured 1.26); 1.15 is well clear of "no effect".
+TEST(UserProfile, SelectedAtRunTimeTheLightDoorSwingsFasterThanTheHeavyOne) {
+  auto light = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/profile_light_swing.yaml");
+  auto heavy = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/profile_heavy_swing.yaml");
+  ASSERT_TRUE(light) << light.message();
+  ASSERT_TRUE(heavy) << heavy.message();
+  EXPECT_GT(PeakSpeed(*light), 1.15 * PeakSpeed(*heavy))
+      << "light " << PeakSpeed(*light) << " rad/s, heavy " << PeakSpeed(*heavy) << " rad/s";
+}
+
+}  // namespace
+}  // namespace activedoor::tools

@@ -1,4 +1,4 @@
-# activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node, door lock, remote control buttons) on top
+# activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node, door lock, remote control buttons, ultrasonic array) on top
 # of activedoor_can, and the safety gate. Plain C++: no middleware.
 add_library(activedoor_devices STATIC
   src/door_lock.cc
@@ -7,6 +7,8 @@ add_library(activedoor_devices STATIC
   src/remote_control.cc
   src/safety_gate.cc
   src/sensor_node.cc
+  src/ultrasonic.cc
+  src/ultrasonic_array.cc
   src/signal_lookup.cc
 )
 target_include_directories(activedoor_devices PUBLIC include PRIVATE src)

@@ -149,6 +149,9 @@ runtime::Status DoorHal::OnConfigure() {
   lock_rx_.reset();
   buttons_codec_.reset();
   buttons_rx_.reset();
+  ultrasonic_codec_.reset();
+  ultrasonic_rx_.reset();
+  ultrasonic_geometry_.reset();
 
   auto modes = ParseModes(allowed_modes_.value());
   if (!modes) return modes.status();
@@ -193,6 +196,7 @@ runtime::Status DoorHal::OnConfigure() {
   }
 
   if (auto p = ConfigurePeripherals(); !p) return p;
+  if (auto u = ConfigureUltrasonic(); !u) return u;
 
   devices::SafetyGateConfig gate_config;
   gate_config.joints = joints;
@@ -233,11 +237,46 @@ runtime::Status DoorHal::ConfigurePeripherals() {
   return {};
 }
 
+runtime::Status DoorHal::ConfigureUltrasonic() {
+  if (!ultrasonic_) return {};
+  auto codec = devices::UltrasonicCodec::Create(*database_);
+  if (!codec) return codec.status();
+  auto rx = devices::ProtectedReceiver::Create(codec->message(),
+                                               static_cast<int>(slow_timeout_cycles_.value()));
+  if (!rx) return rx.status();
+  auto mounts =
+      devices::ParseNumbers(ultrasonic_mounts_.value(), 12, "parameter ultrasonic_mounts");
+  if (!mounts) return mounts.status();
+  auto axes = devices::ParseNumbers(ultrasonic_axes_.value(), 12, "parameter ultrasonic_axes");
+  if (!axes) return axes.status();
+  auto hinge = devices::ParseNumbers(hinge_axis_.value(), 6, "parameter hinge_axis");
+  if (!hinge) return hinge.status();
+  std::array<devices::UltrasonicMount, devices::kUltrasonicChannels> m{};
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      m[i].position[k] = (*mounts)[3 * i + k];
+      m[i].axis[k] = (*axes)[3 * i + k];
+    }
+  }
+  const devices::Vec3 lower{(*hinge)[0], (*hinge)[1], (*hinge)[2]};
+  const devices::Vec3 upper{(*hinge)[3], (*hinge)[4], (*hinge)[5]};
+  auto geometry = devices::UltrasonicArrayGeometry::Create(m, lower, upper,
+                                                           {.half_angle = ultrasonic_half_angle_,
+                                                            .min_radius = ultrasonic_min_radius_,
+                                                            .max_radius = ultrasonic_max_radius_});
+  if (!geometry) return runtime::Error{"hal parameters: " + geometry.message()};
+  ultrasonic_codec_.emplace(std::move(*codec));
+  ultrasonic_rx_.emplace(*rx);
+  ultrasonic_geometry_.emplace(*geometry);
+  return {};
+}
+
 runtime::Status DoorHal::OnActivate() {
   activated_ns_ = Now().count();
   commands_.Clear();  // nothing from before this activation may reach the drives
   buttons_ = {};
   lock_request_sent_.reset();
+  obstacles_sent_ns_ = 0;
   return {};
 }
 
@@ -264,6 +303,7 @@ void DoorHal::Cycle() {
   WatchReceiver(*lock_rx_, lock_watch_, now);
   WatchReceiver(*buttons_rx_, buttons_watch_, now);
   if (!buttons_rx_->valid(now)) ReleaseHeldButtons();
+  WatchUltrasonic(now);
   for (auto& d : drives_) WatchReceiver(d.receiver, d.watch, now);
 
   PublishSensorFrame(now);
@@ -420,7 +460,71 @@ void DoorHal::OnFrame(const can::Frame& frame, std::int64_t now_ns) {
     OnButtons(buttons);
     return;
   }
-  // Frames of other devices (ultrasonic) are not this component's.
+  if (ultrasonic_rx_ && frame.id == ultrasonic_rx_->message().id &&
+      frame.extended == ultrasonic_rx_->message().extended) {
+    OnUltrasonic(frame, now_ns);
+  }
+}
+
+void DoorHal::OnUltrasonic(const can::Frame& frame, std::int64_t now_ns) {
+  bool released = false;
+  CheckFrame(*ultrasonic_rx_, ultrasonic_watch_, frame, now_ns, released);
+  if (!released) return;
+  devices::UltrasonicDistances distances;
+  if (auto s = ultrasonic_codec_->Decode(frame, distances); !s) {
+    ReportFault(kFaultUltrasonicStatus, s.message() + "; obstacle set empty");
+    PublishObstacles(nullptr, now_ns);
+    return;
+  }
+  if (devices::Usable(distances.status)) {
+    ClearFault(kFaultUltrasonicStatus);
+  } else {
+    ReportFault(kFaultUltrasonicStatus,
+                Describe(ultrasonic_rx_->message()) + ": the array reports " +
+                    devices::ToString(distances.status) + "; obstacle set empty");
+  }
+  PublishObstacles(&distances, now_ns);
+}
+
+void DoorHal::WatchUltrasonic(std::int64_t now_ns) {
+  if (!ultrasonic_rx_) return;
+  (void)ultrasonic_rx_->Poll(now_ns);
+  WatchReceiver(*ultrasonic_rx_, ultrasonic_watch_, now_ns);
+  if (!ultrasonic_watch_.ever_valid || ultrasonic_rx_->valid(now_ns)) return;
+  // Invalid or stale after it was valid: an empty set, at the frame's own rate.
+  const std::int64_t period_ns = ultrasonic_rx_->message().cycle_time_ms.value_or(20) * 1'000'000;
+  if (now_ns - obstacles_sent_ns_ >= period_ns) PublishObstacles(nullptr, now_ns);
+}
+
+void DoorHal::PublishObstacles(const devices::UltrasonicDistances* distances, std::int64_t now_ns) {
+  std::vector<msg::Obstacle> obstacles;
+  const bool angle_valid = fast_rx_->valid(now_ns) && fast_.angle_valid;
+  if (distances != nullptr && devices::Usable(distances->status) && angle_valid) {
+    const double phi = fast_.hinge_angle;
+    const float confidence = distances->status == devices::UltrasonicStatus::kOk ? 1.0F : 0.5F;
+    for (std::size_t i = 0; i < devices::kUltrasonicChannels; ++i) {
+      if (!distances->distance[i]) continue;
+      const double d = *distances->distance[i];
+      const devices::Vec3 c = ultrasonic_geometry_->EchoPoint(i, d, phi);
+      msg::Obstacle o;
+      o.id(static_cast<std::uint32_t>(i + 1));
+      o.shape(msg::SHAPE_SPHERE);
+      o.source(msg::SOURCE_ULTRASONIC);
+      o.pose().position().x(c[0]);
+      o.pose().position().y(c[1]);
+      o.pose().position().z(c[2]);
+      o.pose().orientation().w(1.0);
+      const double r = ultrasonic_geometry_->Radius(d);
+      o.size().x(r);
+      o.size().y(r);
+      o.size().z(r);
+      o.confidence(confidence);
+      obstacles.push_back(o);
+    }
+  }
+  obstacles_.obstacles(std::move(obstacles));
+  (void)obstacle_set_.Publish(obstacles_);
+  obstacles_sent_ns_ = now_ns;
 }
 
 void DoorHal::OnButtons(const devices::RemoteButtons& buttons) {
@@ -501,10 +605,11 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
     why = std::string("E2E state ") + can::ToString(rx.state()) + " after " +
           can::ToString(watch.last_bad);
   }
-  const char* effect = watch.code == kFaultSensorSlow ? "; inclination marked invalid"
-                       : watch.code == kFaultDoorLock ? "; latch state unknown"
-                       : watch.code == kFaultButtons  ? "; held buttons released"
-                                                      : "; drives in safe state";
+  const char* effect = watch.code == kFaultSensorSlow   ? "; inclination marked invalid"
+                       : watch.code == kFaultDoorLock   ? "; latch state unknown"
+                       : watch.code == kFaultButtons    ? "; held buttons released"
+                       : watch.code == kFaultUltrasonic ? "; obstacle set empty"
+                                                        : "; drives in safe state";
   ReportFault(watch.code, Describe(rx.message()) + ": " + why + effect);
 }
 

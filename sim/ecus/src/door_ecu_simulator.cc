@@ -91,6 +91,8 @@ runtime::Expected<DoorEcuSimulator> DoorEcuSimulator::Create(can::Database db,
   if (!lock_rx) return runtime::Error{lock_rx.message()};
   auto buttons = devices::RemoteButtonsCodec::Create(*database);
   if (!buttons) return runtime::Error{buttons.message()};
+  auto ultrasonic = devices::UltrasonicCodec::Create(*database);
+  if (!ultrasonic) return runtime::Error{ultrasonic.message()};
   if (auto s = config.lock.Validate(); !s) return runtime::Error{s.message()};
   auto spindle = SpindleKinematics::Create(config.spindle_la, config.spindle_lc, config.spindle_lm);
   if (!spindle) return runtime::Error{"spindle geometry: " + spindle.message()};
@@ -102,11 +104,12 @@ runtime::Expected<DoorEcuSimulator> DoorEcuSimulator::Create(can::Database db,
   plant->SetVehicleInclination(config.inclination);
   plant->Reset(
       {.angle = config.initial_angle, .velocity = 0.0, .latched = config.initially_latched});
-  return DoorEcuSimulator(
-      std::move(database), config, std::move(*plant), drive_ptr, std::move(*decoder), *receiver,
-      std::move(*feedback), std::move(*fast), std::move(*slow),
-      Peripherals{std::move(*lock_status), std::move(*lock_command), *lock_rx, std::move(*buttons)},
-      *spindle);
+  return DoorEcuSimulator(std::move(database), config, std::move(*plant), drive_ptr,
+                          std::move(*decoder), *receiver, std::move(*feedback), std::move(*fast),
+                          std::move(*slow),
+                          Peripherals{std::move(*lock_status), std::move(*lock_command), *lock_rx,
+                                      std::move(*buttons), std::move(*ultrasonic)},
+                          *spindle);
 }
 
 DoorEcuSimulator::DoorEcuSimulator(
@@ -271,6 +274,12 @@ runtime::Status DoorEcuSimulator::SendPeripherals(std::int64_t now_ns,
     out.push_back(*frame);
     last_buttons_ns_ = now_ns;
     last_buttons_sent_ = buttons_;
+  }
+  if (ultrasonic_ && due(last_ultrasonic_ns_, config_.ultrasonic_period_ns, false)) {
+    auto frame = peripherals_.ultrasonic.Encode(*ultrasonic_);
+    if (!frame) return frame.status();
+    out.push_back(*frame);
+    last_ultrasonic_ns_ = now_ns;
   }
   return {};
 }

@@ -1,9 +1,12 @@
 #include "activedoor/sim/runner/scenario_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
 
+#include "activedoor/devices/ultrasonic_array.h"
+#include "activedoor/sim/door_pose.h"
 #include "activedoor/sim/runner/run_report.h"
 #include "activedoor/sim/scenarios/scenario_loader.h"
 
@@ -15,6 +18,7 @@ constexpr double kCollisionPeriod = 0.01;       // [s] collision_state and clamp
 constexpr double kMovingObstacleRefresh = 0.1;  // [s] phi_obs recomputed for moving obstacles
 constexpr double kClosing = -0.01;              // [rad/s] below this the door is closing
 constexpr double kPressTime = 0.1;              // [s] a brief press of a remote-key button
+constexpr double kUltrasonicPeriod = 0.02;      // [s] a new measurement per Ultrasonic_Distance
 
 double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -214,6 +218,25 @@ void ScenarioWorld::PublishObstacles(double t, double angle, double velocity) {
   (void)clamping_.Publish(w);
 }
 
+void ScenarioWorld::MeasureUltrasonic(double t, double angle) {
+  if (t < next_ultrasonic_t_) return;
+  next_ultrasonic_t_ = t + kUltrasonicPeriod - 0.5 * scenario_->step;
+  const DoorPose pose = SwingDoorPose(*door_, angle);
+  devices::UltrasonicDistances d;
+  for (std::size_t i = 0; i < devices::kUltrasonicChannels; ++i) {
+    const auto& p = devices::kDefaultUltrasonicMounts[i].position;
+    const Eigen::Vector3d mount = pose.ToCar(Eigen::Vector3d(p[0], p[1], p[2]));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Obstacle o : scenario_->obstacles) {
+      if (o.stiffness > 0) continue;  // body parts: see clamping_warning
+      o.center += o.velocity * std::max(t, 0.0);
+      nearest = std::min(nearest, SignedDistance(o, mount));
+    }
+    if (nearest <= devices::kUltrasonicMaxRange) d.distance[i] = std::max(nearest, 0.0);
+  }
+  simulator_->SetUltrasonicDistances(d);
+}
+
 void ScenarioWorld::ExchangeFrames(std::int64_t now) {
   received_.clear();
   for (int i = 0; i < kMaxFramesPerCycle; ++i) {
@@ -250,6 +273,7 @@ void ScenarioWorld::Cycle() {
   const SwingDoorState& door = simulator_->plant().state();
   if (t < 0.0) {  // before the scenario starts: the door ECUs run, nobody touches the door
     if (!buttons_sent_) PressButtons(-1.0);  // the remote control's receiver is on from the start
+    MeasureUltrasonic(t, door.angle);
     ExchangeFrames(now);
     return;
   }
@@ -278,6 +302,7 @@ void ScenarioWorld::Cycle() {
   simulator_->SetUserContact(
       {.torque = user_torque_ + obstacle_torque_, .contact_force = hand_force_});
 
+  MeasureUltrasonic(t, door.angle);
   ExchangeFrames(now);
   if (t >= next_obstacles_t_) {
     PublishObstacles(t, door.angle, door.velocity);

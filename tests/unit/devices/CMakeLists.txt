@@ -5,6 +5,7 @@ add_executable(devices_unit_tests
   protected_receiver_test.cc
   safety_gate_test.cc
   sensor_node_test.cc
+  ultrasonic_test.cc
 )
 target_compile_definitions(devices_unit_tests PRIVATE
   ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")

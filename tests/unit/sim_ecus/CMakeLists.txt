@@ -6,6 +6,7 @@ add_executable(sim_ecus_unit_tests
   door_lock_model_test.cc
   door_lock_sim_test.cc
   sensor_fault_test.cc
+  ultrasonic_test.cc
 )
 target_include_directories(sim_ecus_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sim_ecus_unit_tests PRIVATE activedoor_sim_ecus activedoor_hal

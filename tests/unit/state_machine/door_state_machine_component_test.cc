@@ -223,7 +223,7 @@ TEST(DoorStateMachineComponent, AToleratedDegradationOfTheHalIsNoFault) {
   World world;
   EXPECT_EQ(world.machine.tolerated_faults(),
             (std::vector<DoorStateMachineComponent::ToleratedFault>{
-                {"hal", 2}, {"hal", 9}, {"hal", 10}}));
+                {"hal", 2}, {"hal", 9}, {"hal", 10}, {"hal", 11}, {"hal", 12}}));
   ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));
   world.hal.code = 10;  // the buttons' frame is lost: the hal releases held buttons itself
   world.hal.faulty = true;

@@ -111,9 +111,10 @@ class DoorStateMachineComponent final : public runtime::Component {
       .description = "comma-separated instance names whose ERROR/FATAL faults are a FAULT"}};
 
   runtime::Parameter<std::string> tolerated_faults_{*this, {.name = "tolerated_faults",
-      .default_value = std::string("hal:2,hal:9,hal:10"),
+      .default_value = std::string("hal:2,hal:9,hal:10,hal:11,hal:12"),
       .description = "comma-separated component:code faults that are degradations, not a FAULT "
-                     "(hal 2: inclination invalid, 9: latch state unknown, 10: buttons lost)"}};
+                     "(hal 2: inclination invalid, 9: latch state unknown, 10: buttons lost, "
+                     "11: ultrasonic array lost, 12: ultrasonic array blind or faulty)"}};
 
   runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control",
       [this](const msg::DoorEstimate& e) { OnEstimate(e); }};

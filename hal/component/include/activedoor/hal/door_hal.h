@@ -27,7 +27,19 @@
 // Faults: 1 DoorSensor_Fast, 2 DoorSensor_Slow, 3/4 Drive1/2_Feedback invalid, 5/6 drive
 // 1/2 reports a fault, 7 CAN send/receive error, 8 command stale, 9 DoorLock_Status invalid
 // (from start-up if door_lock is set, else once it was valid), 10 RemoteControl_Buttons
-// invalid after it was valid once (the remote control is optional).
+// invalid after it was valid once (the remote control is optional), 11 Ultrasonic_Distance
+// invalid after it was valid once, 12 the ultrasonic array reports Blind or Fault.
+//
+// The ultrasonic array (optional; parameter `ultrasonic`): Ultrasonic_Distance, E2E-checked
+// (a 20 ms frame: stale after slow_frame_timeout_cycles) -> obstacle_set on every released
+// frame: one SHAPE_SPHERE per channel with an echo while the array's status is Ok or Degraded
+// (source SOURCE_ULTRASONIC, id = channel 1..4, confidence 1 / 0.5), centred on the sensor's
+// axis at the echo distance, in the car frame of thesis Tab. B.1 (x rearward, y right, z up;
+// the frame the sim and door model use) at the potentiometer angle of the newest DoorSensor_Fast,
+// radius = the cone's half-width there, bounded (devices/ultrasonic_array.h). Without a valid
+// angle, or with Blind/Fault, the set is empty. Once the frame was valid, an invalid or stale
+// frame publishes an empty set every 20 ms and faults (11); neither blocks the gate (the
+// state machine tolerates hal:11 and hal:12).
 #pragma once
 
 #include <array>
@@ -44,10 +56,13 @@
 #include "activedoor/devices/remote_control.h"
 #include "activedoor/devices/safety_gate.h"
 #include "activedoor/devices/sensor_node.h"
+#include "activedoor/devices/ultrasonic.h"
+#include "activedoor/devices/ultrasonic_array.h"
 #include "activedoor/hal/can_bus_parameters.h"
 #include "activedoor/hal/command_selector.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
+#include "activedoor/msg/obstacle_set.h"
 #include "activedoor/msg/sensor_frame.h"
 #include "activedoor/msg/user_command.h"
 #include "activedoor/runtime/ports.h"
@@ -74,6 +89,8 @@ class DoorHal final : public runtime::Component {
     kFaultCommandStale = 8,
     kFaultDoorLock = 9,
     kFaultButtons = 10,
+    kFaultUltrasonic = 11,
+    kFaultUltrasonicStatus = 12,
   };
 
  private:
@@ -103,7 +120,11 @@ class DoorHal final : public runtime::Component {
   void SendLockCommand(std::int64_t now_ns);
   void OnButtons(const devices::RemoteButtons& buttons);
   void ReleaseHeldButtons();
+  void OnUltrasonic(const can::Frame& frame, std::int64_t now_ns);
+  void PublishObstacles(const devices::UltrasonicDistances* distances, std::int64_t now_ns);
+  void WatchUltrasonic(std::int64_t now_ns);
   runtime::Status ConfigurePeripherals();
+  runtime::Status ConfigureUltrasonic();
 
   CanBusParameters can_bus_{*this};
   runtime::Parameter<std::int64_t> joints_{*this,
@@ -168,6 +189,54 @@ class DoorHal final : public runtime::Component {
       {.name = "door_lock",
        .default_value = true,
        .description = "a door lock is on the bus: no DoorLock_Status after start-up is a fault"}};
+  runtime::Parameter<bool> ultrasonic_{
+      *this,
+      {.name = "ultrasonic",
+       .default_value = true,
+       .description = "decode Ultrasonic_Distance and publish obstacle_set (optional device: "
+                      "no fault while it never sent); false: its frames are ignored"}};
+  runtime::Parameter<std::string> ultrasonic_mounts_{
+      *this,
+      {.name = "ultrasonic_mounts",
+       .unit = "m",
+       .default_value = devices::DefaultUltrasonicMountsText(),
+       .description = "x y z of channels 1..4 in the door frame (origin lower hinge point, car "
+                      "axes with the door closed), 12 numbers"}};
+  runtime::Parameter<std::string> ultrasonic_axes_{
+      *this,
+      {.name = "ultrasonic_axes",
+       .default_value = devices::DefaultUltrasonicAxesText(),
+       .description = "look direction of channels 1..4 in the door frame, 12 numbers"}};
+  runtime::Parameter<std::string> hinge_axis_{
+      *this,
+      {.name = "hinge_axis",
+       .unit = "m",
+       .default_value = devices::DefaultHingeAxisText(),
+       .description = "lower and upper hinge point in the car frame (Tab. B.1), 6 numbers"}};
+  runtime::Parameter<double> ultrasonic_half_angle_{
+      *this,
+      {.name = "ultrasonic_cone_half_angle",
+       .unit = "rad",
+       .default_value = devices::UltrasonicCone{}.half_angle,
+       .min = 0.01,
+       .max = 1.4,
+       .description = "half opening angle of a sensor's cone: sphere radius d tan(angle)"}};
+  runtime::Parameter<double> ultrasonic_min_radius_{
+      *this,
+      {.name = "ultrasonic_min_radius",
+       .unit = "m",
+       .default_value = devices::UltrasonicCone{}.min_radius,
+       .min = 0.0,
+       .max = 1.0,
+       .description = "smallest radius of an ultrasonic obstacle sphere"}};
+  runtime::Parameter<double> ultrasonic_max_radius_{
+      *this,
+      {.name = "ultrasonic_max_radius",
+       .unit = "m",
+       .default_value = devices::UltrasonicCone{}.max_radius,
+       .min = 0.0,
+       .max = 2.0,
+       .description = "largest radius of an ultrasonic obstacle sphere"}};
   runtime::Parameter<std::string> allowed_modes_{
       *this,
       {.name = "allowed_modes",
@@ -185,6 +254,7 @@ class DoorHal final : public runtime::Component {
   runtime::Output<msg::SensorFrame> sensor_frame_{*this, "sensor_frame", "control"};
   runtime::Output<msg::ActuatorStatus> status_{*this, "actuator_status", "control"};
   runtime::Output<msg::UserCommand> user_command_{*this, "user_command", "command"};
+  runtime::Output<msg::ObstacleSet> obstacle_set_{*this, "obstacle_set", "control"};
   runtime::Timer cycle_{*this, "cycle", std::chrono::milliseconds(1), [this] { Cycle(); }};
 
   struct Drive {
@@ -210,6 +280,12 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::ProtectedReceiver> buttons_rx_;
   Watch lock_watch_{.code = kFaultDoorLock};
   Watch buttons_watch_{.code = kFaultButtons, .required = false};
+  std::optional<devices::UltrasonicCodec> ultrasonic_codec_;
+  std::optional<devices::ProtectedReceiver> ultrasonic_rx_;
+  std::optional<devices::UltrasonicArrayGeometry> ultrasonic_geometry_;
+  Watch ultrasonic_watch_{.code = kFaultUltrasonic, .required = false};
+  std::int64_t obstacles_sent_ns_ = 0;
+  msg::ObstacleSet obstacles_;
   devices::DoorLockStatus lock_status_;
   devices::RemoteButtons buttons_;  // as last published (all released before the first frame)
   std::optional<msg::LockRequest> lock_request_sent_;

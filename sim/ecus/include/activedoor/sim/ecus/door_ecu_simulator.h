@@ -18,7 +18,8 @@
 //   4. The sensors are sampled and DoorSensor_Fast + Drive1_Feedback are returned (every step),
 //      DoorSensor_Slow every slow_period_ns, DoorLock_Status every lock_status_period_ns and on
 //      a change, RemoteControl_Buttons every buttons_period_ns and on a change once SetButtons
-//      was called (a change goes out at once, at most every 5 ms) (the receiver is then powered);
+//      was called (a change goes out at once, at most every 5 ms) (the receiver is then powered),
+//      Ultrasonic_Distance every ultrasonic_period_ns once SetUltrasonicDistances was called;
 //      all E2E-protected (alive counter, CRC). A sensor node fault (SetSensorNodeFault) drops or
 //      corrupts the two sensor-node frames.
 // The drive is an ideal rotary torque source behind a gear of `gear_ratio`:
@@ -42,6 +43,7 @@
 #include "activedoor/devices/protected_receiver.h"
 #include "activedoor/devices/remote_control.h"
 #include "activedoor/devices/sensor_node.h"
+#include "activedoor/devices/ultrasonic.h"
 #include "activedoor/runtime/result.h"
 #include "activedoor/sim/ecus/door_lock_model.h"
 #include "activedoor/sim/sensors/swing_door_sensors.h"
@@ -70,6 +72,7 @@ struct DoorEcuConfig {
   DoorLockParams lock;                              // speed window, release and cinch times
   std::int64_t lock_status_period_ns = 20'000'000;  // DoorLock_Status (DBC: 20 ms)
   std::int64_t buttons_period_ns = 20'000'000;      // RemoteControl_Buttons (DBC: 20 ms)
+  std::int64_t ultrasonic_period_ns = 20'000'000;   // Ultrasonic_Distance (DBC: 20 ms)
   double spindle_la = 0.400;  // [m] hinge to the spindle's door joint (force sensor reading)
   double spindle_lc = 0.076;  // [m] hinge to the spindle's body joint
   double spindle_lm = 0.360;  // [m] spindle length with the door closed
@@ -117,6 +120,13 @@ class DoorEcuSimulator {
   // The buttons held from the next Step on; the first call powers the remote control receiver
   // (RemoteControl_Buttons on the bus from then on).
   void SetButtons(const devices::RemoteButtons& buttons);
+  // The distances the ultrasonic array measures from the next Step on; the first call powers
+  // the array (Ultrasonic_Distance every ultrasonic_period_ns from then on).
+  void SetUltrasonicDistances(const devices::UltrasonicDistances& distances) {
+    ultrasonic_ = distances;
+  }
+  // Unpowers the array: no Ultrasonic_Distance from the next Step on.
+  void PowerOffUltrasonic() { ultrasonic_.reset(); }
 
   // The door lock: its latch position, the last catch of the door (closing speed and whether
   // it was inside the lock's speed window) and the slams counted.
@@ -145,6 +155,7 @@ class DoorEcuSimulator {
     devices::DoorLockCommandCodec lock_command;
     devices::ProtectedReceiver lock_rx;
     devices::RemoteButtonsCodec buttons;
+    devices::UltrasonicCodec ultrasonic;
   };
   DoorEcuSimulator(std::unique_ptr<can::Database> database, const DoorEcuConfig& config,
                    SwingDoorPlant plant, Drive* drive, devices::DriveCommandDecoder decoder,
@@ -178,6 +189,8 @@ class DoorEcuSimulator {
   std::optional<devices::RemoteButtons> buttons_;  // nullopt: receiver not powered
   std::optional<devices::RemoteButtons> last_buttons_sent_;
   std::optional<std::int64_t> last_buttons_ns_;
+  std::optional<devices::UltrasonicDistances> ultrasonic_;  // nullopt: array not powered
+  std::optional<std::int64_t> last_ultrasonic_ns_;
   std::optional<devices::DriveCommand> command_;
   std::optional<std::int64_t> command_ns_;
   std::optional<std::int64_t> last_slow_ns_;

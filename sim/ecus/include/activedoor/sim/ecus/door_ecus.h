@@ -33,6 +33,8 @@ class DoorEcus final : public runtime::Component {
 
   // The simulator, once configured (tests, diagnostics); nullptr before.
   const DoorEcuSimulator* simulator() const { return simulator_ ? &*simulator_ : nullptr; }
+  // The same, to script the peripherals (buttons, ultrasonic distances) in tests.
+  DoorEcuSimulator* mutable_simulator() { return simulator_ ? &*simulator_ : nullptr; }
   // Fault scenarios: silence or corrupt the sensor node from the next cycle on. Call it from
   // the thread that runs the lock-step loop (between RunFor calls), after configure.
   void SetSensorNodeFault(SensorNodeFault fault);

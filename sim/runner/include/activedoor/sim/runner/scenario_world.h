@@ -8,6 +8,14 @@
 // profile goes out on user_command. It records the run (RunTrace) and, on deactivation, checks the
 // scenario's expectations and writes the run folder when `run_dir` is set.
 //
+// The ultrasonic array (Ultrasonic_Distance, via the simulator, every 20 ms from the first
+// cycle): each channel's distance is the Euclidean distance from its mount point (the hal's
+// default mounts, devices/ultrasonic_array.h, placed with SwingDoorPose at the true angle) to
+// the nearest rigid obstacle surface (SignedDistance, obstacles moved to time t). That stands
+// in for "the nearest echo within the sensor's cone": it ignores the cone (an obstacle beside
+// or behind the sensor echoes too) and the body boxes. Beyond 4.0 m, inside an obstacle below
+// 0 m -> 0, or without obstacles: no echo.
+//
 // Faults: 1 CAN send/receive error, 2 frame encode error.
 #pragma once
 
@@ -69,6 +77,7 @@ class ScenarioWorld final : public runtime::Component {
   void PressButtons(double t);
   void PublishObstacles(double t, double angle, double velocity);
   void ExchangeFrames(std::int64_t now);
+  void MeasureUltrasonic(double t, double angle);
   void Record(double t, const ecus::DriveOutput& drive);
 
   hal::CanBusParameters can_bus_{*this};
@@ -173,6 +182,7 @@ class ScenarioWorld final : public runtime::Component {
   double phi_obs_ = 0.0;
   double last_obstacles_t_ = -1.0;
   double next_obstacles_t_ = 0.0;
+  double next_ultrasonic_t_ = -1e9;
   double clamping_force_ = 0.0;
   double obstacle_torque_ = 0.0;
   double hand_force_ = 0.0;

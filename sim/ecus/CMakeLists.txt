@@ -3,6 +3,7 @@
 # speed window, sensor-node faults, E2E frames) and its component
 # "sim.door_ecus", the hal's counterpart in lock-step and on vcan.
 add_library(activedoor_sim_ecus STATIC
+  src/bus_exchange.cc
   src/door_ecu_simulator.cc
   src/door_ecus.cc
   src/door_lock_model.cc

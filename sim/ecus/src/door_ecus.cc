@@ -5,13 +5,13 @@
 
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/hal/in_process_buses.h"
+#include "activedoor/sim/ecus/bus_exchange.h"
 #include "activedoor/sim/swing_door_params.h"
 
 namespace activedoor::sim::ecus {
 namespace {
 
 constexpr std::string_view kDoorParamsFile = "swing_door_bmw3_like.yaml";
-constexpr int kMaxFramesPerCycle = 256;  // bounds one drain; the rest waits for the next cycle
 
 }  // namespace
 
@@ -64,31 +64,11 @@ void DoorEcus::Cycle() {
   const std::int64_t now = Now().count();
   if (inproc_ != nullptr) inproc_->set_now(now);
 
-  received_.clear();
-  for (int i = 0; i < kMaxFramesPerCycle; ++i) {
-    auto r = bus_->Receive();
-    if (!r) {
-      ReportFault(kFaultBus, "CAN receive on " + can_bus_.interface() + ": " + r.message());
-      break;
-    }
-    if (!*r) break;
-    if ((*r)->is_error()) continue;
-    received_.push_back((*r)->frame);
-  }
-
-  auto frames = simulator_->Step(now, received_);
-  if (!frames) {
-    ReportFault(kFaultEncode, frames.message());
-    return;
-  }
-  for (const can::Frame& f : *frames) {
-    auto sent = bus_->Send(f);
-    if (!sent) {
-      ReportFault(kFaultBus, "CAN send on " + can_bus_.interface() + ": " + sent.message());
-    } else if (*sent == can::SendOutcome::kWouldBlock) {
-      ReportFault(kFaultBus, "CAN send on " + can_bus_.interface() + ": transmit queue full");
-    }
-  }
+  ExchangeFrames(*bus_, can_bus_.interface(), *simulator_, now, received_,
+                 [this](ExchangeError e, std::string message) {
+                   ReportFault(e == ExchangeError::kBus ? kFaultBus : kFaultEncode,
+                               std::move(message));
+                 });
 }
 
 }  // namespace activedoor::sim::ecus

@@ -7,13 +7,13 @@
 
 #include "activedoor/devices/ultrasonic_array.h"
 #include "activedoor/sim/door_pose.h"
+#include "activedoor/sim/ecus/bus_exchange.h"
 #include "activedoor/sim/runner/run_report.h"
 #include "activedoor/sim/scenarios/scenario_loader.h"
 
 namespace activedoor::sim {
 namespace {
 
-constexpr int kMaxFramesPerCycle = 256;         // bounds one drain; the rest waits
 constexpr double kCollisionPeriod = 0.01;       // [s] collision_state and clamping_warning period
 constexpr double kMovingObstacleRefresh = 0.1;  // [s] phi_obs recomputed for moving obstacles
 constexpr double kClosing = -0.01;              // [rad/s] below this the door is closing
@@ -238,30 +238,11 @@ void ScenarioWorld::MeasureUltrasonic(double t, double angle) {
 }
 
 void ScenarioWorld::ExchangeFrames(std::int64_t now) {
-  received_.clear();
-  for (int i = 0; i < kMaxFramesPerCycle; ++i) {
-    auto r = bus_->Receive();
-    if (!r) {
-      ReportFault(kFaultBus, "CAN receive on " + can_bus_.interface() + ": " + r.message());
-      break;
-    }
-    if (!*r) break;
-    if ((*r)->is_error()) continue;
-    received_.push_back((*r)->frame);
-  }
-  auto frames = simulator_->Step(now, received_);
-  if (!frames) {
-    ReportFault(kFaultEncode, frames.message());
-    return;
-  }
-  for (const can::Frame& f : *frames) {
-    auto sent = bus_->Send(f);
-    if (!sent) {
-      ReportFault(kFaultBus, "CAN send on " + can_bus_.interface() + ": " + sent.message());
-    } else if (*sent == can::SendOutcome::kWouldBlock) {
-      ReportFault(kFaultBus, "CAN send on " + can_bus_.interface() + ": transmit queue full");
-    }
-  }
+  ecus::ExchangeFrames(*bus_, can_bus_.interface(), *simulator_, now, received_,
+                       [this](ecus::ExchangeError e, std::string message) {
+                         ReportFault(e == ecus::ExchangeError::kBus ? kFaultBus : kFaultEncode,
+                                     std::move(message));
+                       });
 }
 
 void ScenarioWorld::Cycle() {

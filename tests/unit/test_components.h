@@ -6,6 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "activedoor/msg/actuator.h"
+#include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/sensor_frame.h"
 #include "activedoor/runtime/executor.h"
 #include "activedoor/runtime/lockstep.h"
@@ -67,6 +69,34 @@ class Listener final : public runtime::Component {
 
  private:
   runtime::Input<msg::SensorFrame> in_;
+};
+
+// Stands in for the state machine and motion control in front of a hal: every millisecond a
+// door_mode (`mode`; motion control is its law unless SAFE_STATE) and a torque command of
+// `torque` [N m] from motion control.
+class HalDriver final : public runtime::Component {
+ public:
+  explicit HalDriver(runtime::ComponentContext c) : Component(std::move(c)) {}
+  double torque = 0.0;
+  msg::DoorModeState mode = msg::MODE_AUTO_OPEN;
+  msg::LockRequest lock_request = msg::LOCK_REQUEST_NONE;
+
+ private:
+  void Tick() {
+    msg::DoorMode m;
+    m.state(mode);
+    m.active_law(mode == msg::MODE_SAFE_STATE ? msg::LAW_NONE : msg::LAW_MOTION_CONTROL);
+    m.lock_request(lock_request);
+    (void)mode_.Publish(m);
+    msg::ActuatorCommand c;
+    c.mode(msg::ACTUATOR_MODE_TORQUE);
+    c.source(msg::COMMAND_SOURCE_MOTION_CONTROL);
+    c.torque({torque});
+    (void)command_.Publish(c);
+  }
+  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
+  runtime::Output<msg::DoorMode> mode_{*this, "door_mode", "state"};
+  runtime::Timer tick_{*this, "tick", 1ms, [this] { Tick(); }};
 };
 
 // One lock-step world: loop, transport and executor.

@@ -20,32 +20,8 @@ namespace activedoor::sim::ecus {
 namespace {
 
 using namespace std::chrono_literals;
+using activedoor::testing::HalDriver;
 using activedoor::testing::LockstepWorld;
-
-class Controller final : public runtime::Component {
- public:
-  explicit Controller(runtime::ComponentContext c) : Component(std::move(c)) {}
-  double torque = 0.0;
-  msg::DoorModeState mode = msg::MODE_AUTO_OPEN;
-  msg::LockRequest lock_request = msg::LOCK_REQUEST_NONE;
-
- private:
-  void Tick() {
-    msg::DoorMode m;
-    m.state(mode);
-    m.active_law(mode == msg::MODE_SAFE_STATE ? msg::LAW_NONE : msg::LAW_MOTION_CONTROL);
-    m.lock_request(lock_request);
-    (void)mode_.Publish(m);
-    msg::ActuatorCommand c;
-    c.mode(msg::ACTUATOR_MODE_TORQUE);
-    c.source(msg::COMMAND_SOURCE_MOTION_CONTROL);
-    c.torque({torque});
-    (void)command_.Publish(c);
-  }
-  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
-  runtime::Output<msg::DoorMode> mode_{*this, "door_mode", "state"};
-  runtime::Timer tick_{*this, "tick", 1ms, [this] { Tick(); }};
-};
 
 class Probe final : public runtime::Component {
  public:
@@ -66,14 +42,14 @@ struct World {
   LockstepWorld w;
   DoorEcus& ecus;
   hal::DoorHal& hal;
-  Controller& controller;
+  HalDriver& controller;
   Probe& probe;
 
   explicit World(runtime::ParameterMap ecu_params = {})
       : ecus(w.Add<DoorEcus>("ecus", WithDefaults(std::move(ecu_params)))),
         hal(w.Add<hal::DoorHal>(
             "hal", {{"can_interface", "inproc:sim_ecus_test"}, {"torque_limit", "30"}})),
-        controller(w.Add<Controller>("controller")),
+        controller(w.Add<HalDriver>("controller")),
         probe(w.Add<Probe>("probe")) {}
 
   static runtime::ParameterMap WithDefaults(runtime::ParameterMap p) {

@@ -20,29 +20,8 @@ namespace activedoor::sim::ecus {
 namespace {
 
 using namespace std::chrono_literals;
+using activedoor::testing::HalDriver;
 using activedoor::testing::LockstepWorld;
-
-// Motion control in AUTO_OPEN: 20 Nm opening, every ms.
-class Controller final : public runtime::Component {
- public:
-  explicit Controller(runtime::ComponentContext c) : Component(std::move(c)) {}
-
- private:
-  void Tick() {
-    msg::DoorMode m;
-    m.state(msg::MODE_AUTO_OPEN);
-    m.active_law(msg::LAW_MOTION_CONTROL);
-    (void)mode_.Publish(m);
-    msg::ActuatorCommand c;
-    c.mode(msg::ACTUATOR_MODE_TORQUE);
-    c.source(msg::COMMAND_SOURCE_MOTION_CONTROL);
-    c.torque({20.0});
-    (void)command_.Publish(c);
-  }
-  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
-  runtime::Output<msg::DoorMode> mode_{*this, "door_mode", "state"};
-  runtime::Timer tick_{*this, "tick", 1ms, [this] { Tick(); }};
-};
 
 class Probe final : public runtime::Component {
  public:
@@ -73,15 +52,17 @@ struct World {
   LockstepWorld w;
   DoorEcus& ecus;
   hal::DoorHal& hal;
-  Controller& controller;
+  HalDriver& controller;
   Probe& probe;
 
   World()
       : ecus(w.Add<DoorEcus>("ecus", {{"can_interface", "inproc:sensor_fault_test"}})),
         hal(w.Add<hal::DoorHal>(
             "hal", {{"can_interface", "inproc:sensor_fault_test"}, {"rate_limit", "100000"}})),
-        controller(w.Add<Controller>("controller")),
-        probe(w.Add<Probe>("probe")) {}
+        controller(w.Add<HalDriver>("controller")),
+        probe(w.Add<Probe>("probe")) {
+    controller.torque = 20.0;  // motion control opening in AUTO_OPEN
+  }
 
   bool Energised() const {
     return probe.status && probe.status->gate_decision() == msg::GATE_PASSED &&

@@ -24,29 +24,8 @@ namespace activedoor::sim::ecus {
 namespace {
 
 using namespace std::chrono_literals;
+using activedoor::testing::HalDriver;
 using activedoor::testing::LockstepWorld;
-
-class Controller final : public runtime::Component {
- public:
-  explicit Controller(runtime::ComponentContext c) : Component(std::move(c)) {}
-  double torque = 0.0;
-
- private:
-  void Tick() {
-    msg::DoorMode m;
-    m.state(msg::MODE_AUTO_OPEN);
-    m.active_law(msg::LAW_MOTION_CONTROL);
-    (void)mode_.Publish(m);
-    msg::ActuatorCommand c;
-    c.mode(msg::ACTUATOR_MODE_TORQUE);
-    c.source(msg::COMMAND_SOURCE_MOTION_CONTROL);
-    c.torque({torque});
-    (void)command_.Publish(c);
-  }
-  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
-  runtime::Output<msg::DoorMode> mode_{*this, "door_mode", "state"};
-  runtime::Timer tick_{*this, "tick", 1ms, [this] { Tick(); }};
-};
 
 class Probe final : public runtime::Component {
  public:
@@ -84,7 +63,7 @@ struct World {
   LockstepWorld w;
   DoorEcus& ecus;
   hal::DoorHal& hal;
-  Controller& controller;
+  HalDriver& controller;
   Probe& probe;
 
   explicit World(double initial_angle)
@@ -92,7 +71,7 @@ struct World {
                                       {"initial_angle", std::to_string(initial_angle)},
                                       {"seed", "3"}})),
         hal(w.Add<hal::DoorHal>("hal", {{"can_interface", "inproc:ultrasonic_test"}})),
-        controller(w.Add<Controller>("controller")),
+        controller(w.Add<HalDriver>("controller")),
         probe(w.Add<Probe>("probe")) {}
 
   DoorEcuSimulator& sim() { return *ecus.mutable_simulator(); }

@@ -22,29 +22,8 @@ namespace activedoor::state_estimation {
 namespace {
 
 using namespace std::chrono_literals;
+using activedoor::testing::HalDriver;
 using activedoor::testing::LockstepWorld;
-
-class TorqueController final : public runtime::Component {
- public:
-  explicit TorqueController(runtime::ComponentContext c) : Component(std::move(c)) {}
-  double torque = 0.0;  // [N m]
-
- private:
-  void Tick() {
-    msg::DoorMode m;
-    m.state(msg::MODE_AUTO_OPEN);
-    m.active_law(msg::LAW_MOTION_CONTROL);
-    (void)mode_.Publish(m);
-    msg::ActuatorCommand c;
-    c.mode(msg::ACTUATOR_MODE_TORQUE);
-    c.source(msg::COMMAND_SOURCE_MOTION_CONTROL);
-    c.torque({torque});
-    (void)command_.Publish(c);
-  }
-  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
-  runtime::Output<msg::DoorMode> mode_{*this, "door_mode", "state"};
-  runtime::Timer tick_{*this, "tick", 1ms, [this] { Tick(); }};
-};
 
 class Recorder final : public runtime::Component {
  public:
@@ -87,7 +66,7 @@ TEST(StateEstimatorBehindTheHal, TracksTheSimulatedDoorDrivenThroughCan) {
                                           {"seed", "5"}});
   w.Add<hal::DoorHal>("hal",
                       {{"can_interface", "inproc:state_estimation_test"}, {"torque_limit", "40"}});
-  auto& controller = w.Add<TorqueController>("controller");
+  auto& controller = w.Add<HalDriver>("controller");
   auto& estimator = w.Add<StateEstimator>("estimator");
   auto& recorder = w.Add<Recorder>("recorder", {}, 1, &ecus);
   ASSERT_TRUE(w.executor.ActivateAll());

@@ -148,7 +148,7 @@ Clearance SwingDoorClearance::Sweep(double phi, bool only_compliant, bool skip_c
 
 double SwingDoorClearance::FirstContact(double from, double to, double margin, double step) const {
   for (double phi = from; phi < to; phi += step) {
-    if (Sweep(phi, false, true).distance < margin) return std::max(from, phi - step);
+    if (At(phi, false, true).distance < margin) return std::max(from, phi - step);
   }
   return to;
 }

@@ -64,9 +64,10 @@ runtime::Status ScenarioWorld::OnConfigure() {
     auto geometry = DoorGeometry::Load(scenario_->door.geometry_path);
     if (!geometry) return runtime::Error{"scenario door.geometry: " + geometry.message()};
     clearance_.emplace(*geometry, *door_, scenario_->obstacles);
-    phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
-    // The door never leaves [-0.05, max_opening + 0.1] rad (packing and end stop).
+    // The door never leaves [-0.05, max_opening + 0.1] rad (packing and end stop). The table
+    // also serves the sweep for phi_obs, so the door is checked once per angle.
     clearance_->Tabulate(-0.05, max_opening_.value() + 0.1);
+    phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
   }
 
   auto hand = VirtualHand::Create({});

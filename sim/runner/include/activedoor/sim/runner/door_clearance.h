@@ -38,8 +38,9 @@ class SwingDoorClearance {
   double FirstContact(double from, double to, double margin = 0.0, double step = 0.002) const;
 
   // Tabulates At() over [lo, hi] every `step` [rad] for static obstacles, so the per-step
-  // queries of a real-time run cost an interpolation instead of a sweep over every sample;
-  // At() then answers from the table inside it (nearest entry). No effect with moving obstacles.
+  // queries of a real-time run cost a lookup instead of a sweep over every sample; At() and
+  // FirstContact() then answer from the table inside it (nearest entry). No effect with moving
+  // obstacles.
   void Tabulate(double lo, double hi, double step = 0.001);
 
 

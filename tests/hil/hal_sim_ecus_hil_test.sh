@@ -24,28 +24,8 @@ for t in cansend candump timeout python3; do
   command -v "$t" >/dev/null || { echo "FAIL: $t not found: run tools/install-deps"; exit 1; }
 done
 
-dir=$(mktemp -d) || exit 1
-pids=()
-cleanup() {
-  local p
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
-  wait 2>/dev/null
-  rm -rf "$dir"
-}
-trap cleanup EXIT
-
-fail=0
-check() { # check DESCRIPTION CONDITION...
-  local what=$1; shift
-  if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; fail=1; fi
-}
-show() { local f; for f in "$@"; do echo "--- $f"; cat "$dir/$f" 2>/dev/null; done; }
-alive() { kill -0 "$1" 2>/dev/null; }
-
-if [ "$(cat /sys/class/net/vcan0/mtu 2>/dev/null)" != 72 ]; then
-  ip link set vcan0 down && ip link set vcan0 mtu 72 && ip link set vcan0 up ||
-    { echo "FAIL: cannot switch vcan0 to CAN FD (mtu 72)"; exit 1; }
-fi
+# shellcheck source-path=SCRIPTDIR source=hil_lib.sh
+. "$here/hil_lib.sh"
 
 # sensor_fast_frames good|bad: DoorSensor_Fast frames for cansend (FD, BRS), one line per
 # counter 0..14: angle and accelerometer valid, hinge angle 0.5 rad (raw 10000), accel 0; the

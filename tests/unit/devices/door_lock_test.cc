@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/devices/protected_receiver.h"
@@ -16,20 +14,7 @@ namespace activedoor::devices {
 namespace {
 
 using testing::DoorDb;
-
-// The door database with `from` replaced by `to` (once).
-can::Database EditedDb(const std::string& from, const std::string& to) {
-  std::ifstream in(ACTIVEDOOR_DOOR_DBC);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string dbc = text.str();
-  const auto at = dbc.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  dbc.replace(at, from.size(), to);
-  auto db = can::ParseDbc(dbc, "edited.dbc");
-  EXPECT_TRUE(db) << db.message();
-  return std::move(*db);
-}
+using testing::EditedDb;
 
 TEST(DoorLockStatus, RoundTripsEveryLatchPositionAndTheSwitches) {
   auto codec = DoorLockStatusCodec::Create(DoorDb());

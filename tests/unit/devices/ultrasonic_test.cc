@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/devices/protected_receiver.h"
@@ -17,19 +15,7 @@ namespace activedoor::devices {
 namespace {
 
 using testing::DoorDb;
-
-can::Database EditedDb(const std::string& from, const std::string& to) {
-  std::ifstream in(ACTIVEDOOR_DOOR_DBC);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string dbc = text.str();
-  const auto at = dbc.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  dbc.replace(at, from.size(), to);
-  auto db = can::ParseDbc(dbc, "edited.dbc");
-  EXPECT_TRUE(db) << db.message();
-  return std::move(*db);
-}
+using testing::EditedDb;
 
 TEST(UltrasonicCodec, RoundTripsDistancesNoEchoAndEveryStatus) {
   auto codec = UltrasonicCodec::Create(DoorDb());

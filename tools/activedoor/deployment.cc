@@ -215,4 +215,18 @@ runtime::Status CheckParameters(const ComponentConfig& config,
   return {};
 }
 
+runtime::Status AddComponents(const Deployment& d, const runtime::ComponentRegistry& registry,
+                              runtime::Executor& executor) {
+  for (std::size_t i = 0; i < d.components.size(); ++i) {
+    const ComponentConfig& c = d.components[i];
+    auto component =
+        registry.Find(c.type)->create(executor.MakeContext(c.name, c.door, c.remap, d.seed + i));
+    if (runtime::Status s = CheckParameters(c, *component); !s) return s;
+    if (runtime::Status s = executor.Add(std::move(component), c.parameters); !s) {
+      return runtime::Error{c.where + ": " + s.message()};
+    }
+  }
+  return {};
+}
+
 }  // namespace activedoor::tools

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "activedoor/runtime/component.h"
+#include "activedoor/runtime/executor.h"
 #include "activedoor/runtime/qos.h"
 #include "activedoor/runtime/registry.h"
 #include "activedoor/runtime/result.h"
@@ -42,6 +43,11 @@ struct Deployment {
 // Reads and checks a deployment file. Every error names file:line, the key and the value.
 runtime::Expected<Deployment> LoadDeployment(const std::string& path,
                                              const runtime::ComponentRegistry& registry);
+
+// Creates every component of `d` and adds it to `executor` (configured, not yet activated);
+// a bad parameter or configuration is an error naming the deployment file and line.
+runtime::Status AddComponents(const Deployment& d, const runtime::ComponentRegistry& registry,
+                              runtime::Executor& executor);
 
 // Checks the configured parameters against the component's declared schema, naming the
 // deployment file and line of a bad one.

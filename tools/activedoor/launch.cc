@@ -20,17 +20,10 @@ namespace {
 
 using runtime::Status;
 
-Status AddComponents(const Deployment& d, const runtime::ComponentRegistry& registry,
-                     runtime::Executor& executor) {
-  for (std::size_t i = 0; i < d.components.size(); ++i) {
-    const ComponentConfig& c = d.components[i];
-    auto component =
-        registry.Find(c.type)->create(executor.MakeContext(c.name, c.door, c.remap, d.seed + i));
-    if (Status s = CheckParameters(c, *component); !s) return s;
-    if (Status s = executor.Add(std::move(component), c.parameters); !s) {
-      return runtime::Error{c.where + ": " + s.message()};
-    }
-  }
+// The deployment's components, configured and activated.
+Status StartComponents(const Deployment& d, const runtime::ComponentRegistry& registry,
+                       runtime::Executor& executor) {
+  if (Status s = AddComponents(d, registry, executor); !s) return s;
   return executor.ActivateAll();
 }
 
@@ -41,7 +34,7 @@ int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry,
   std::map<std::string, std::uint64_t> samples;
   transport.set_tap([&](const runtime::TopicSpec& w, const void*) { ++samples[w.topic]; });
   runtime::Executor executor(loop, transport, d.qos, d.ecu);
-  if (Status s = AddComponents(d, registry, executor); !s) {
+  if (Status s = StartComponents(d, registry, executor); !s) {
     err << "activedoor launch: " << s.message() << "\n";
     return 1;
   }
@@ -75,7 +68,7 @@ int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
   }
   runtime::RealtimeLoop loop;
   runtime::Executor executor(loop, **transport, d.qos, d.ecu);
-  if (Status s = AddComponents(d, registry, executor); !s) {
+  if (Status s = StartComponents(d, registry, executor); !s) {
     err << "activedoor launch: " << s.message() << "\n";
     return 1;
   }

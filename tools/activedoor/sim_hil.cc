@@ -99,16 +99,10 @@ runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
   if (!transport) return runtime::Error{transport.message()};
   runtime::RealtimeLoop loop;
   runtime::Executor executor(loop, **transport, deployment->qos, deployment->ecu);
-  auto component = registry.Find(world_config.type)
-                       ->create(executor.MakeContext(world_config.name, world_config.door,
-                                                     world_config.remap, deployment->seed));
-  auto* world = dynamic_cast<sim::ScenarioWorld*>(component.get());
-  if (runtime::Status s = CheckParameters(world_config, *component); !s) {
+  if (runtime::Status s = AddComponents(*deployment, registry, executor); !s) {
     return runtime::Error{s.message()};
   }
-  if (runtime::Status s = executor.Add(std::move(component), world_config.parameters); !s) {
-    return runtime::Error{world_config.where + ": " + s.message()};
-  }
+  auto* world = dynamic_cast<sim::ScenarioWorld*>(executor.Find(world_config.name));
   const double duration = world->scenario().duration;
 
   // The ECUs outlive the world by a margin, so none of them stops while the scenario runs.

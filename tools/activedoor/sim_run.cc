@@ -75,14 +75,8 @@ runtime::Expected<ScenarioRun> RunScenarioLockstep(const LockstepRunOptions& opt
     });
   }
   runtime::Executor executor(loop, transport, deployment->qos, deployment->ecu);
-  for (std::size_t i = 0; i < deployment->components.size(); ++i) {
-    const ComponentConfig& c = deployment->components[i];
-    auto component = registry.Find(c.type)->create(
-        executor.MakeContext(c.name, c.door, c.remap, deployment->seed + i));
-    if (runtime::Status s = CheckParameters(c, *component); !s) return runtime::Error{s.message()};
-    if (runtime::Status s = executor.Add(std::move(component), c.parameters); !s) {
-      return runtime::Error{c.where + ": " + s.message()};
-    }
+  if (runtime::Status s = AddComponents(*deployment, registry, executor); !s) {
+    return runtime::Error{s.message()};
   }
   auto* world = dynamic_cast<sim::ScenarioWorld*>(executor.Find(world_config->name));
   if (runtime::Status s = executor.ActivateAll(); !s) return runtime::Error{s.message()};

@@ -67,10 +67,7 @@ can::Expected<can::Frame> DriveCommandEncoder::Encode(const DriveCommand& comman
   values_[fault_reset_] = command.fault_reset ? 1.0 : 0.0;
   values_[mode_] = kTorqueMode;
   values_[torque_] = command.torque;
-  auto frame = can::Encode(*message_, values_);
-  if (!frame) return frame;
-  if (auto s = protector_.Protect(*frame); !s) return can::Error{s.message()};
-  return frame;
+  return detail::EncodeProtected(*message_, values_, protector_);
 }
 
 can::Expected<DriveCommandDecoder> DriveCommandDecoder::Create(const can::Database& db, int joint) {
@@ -154,10 +151,7 @@ can::Expected<can::Frame> DriveFeedbackEncoder::Encode(const DriveFeedback& feed
   values_[speed_] = feedback.motor_speed;
   values_[temperature_] = feedback.temperature;
   values_[fault_code_] = feedback.fault_code;
-  auto frame = can::Encode(*message_, values_);
-  if (!frame) return frame;
-  if (auto s = protector_.Protect(*frame); !s) return can::Error{s.message()};
-  return frame;
+  return detail::EncodeProtected(*message_, values_, protector_);
 }
 
 }  // namespace activedoor::devices

@@ -17,29 +17,10 @@ can::Status Resolve(const can::Message& message, const char* prefix,
   return {};
 }
 
-can::Expected<const can::Message*> ProtectedMessage(const can::Database& db, const char* name) {
-  auto message = detail::FindMessage(db, name);
-  if (!message) return message;
-  if (!(*message)->e2e_data_id) {
-    return can::Error{can::Where(**message) + ": message " + name +
-                      " is not E2E-protected (no E2EDataId)"};
-  }
-  return message;
-}
-
-can::Expected<can::Frame> EncodeProtected(const can::Message& message,
-                                          const std::vector<double>& values,
-                                          can::E2eProtector& protector) {
-  auto frame = can::Encode(message, values);
-  if (!frame) return frame;
-  if (auto s = protector.Protect(*frame); !s) return can::Error{s.message()};
-  return frame;
-}
-
 }  // namespace
 
 can::Expected<SensorNodeFastCodec> SensorNodeFastCodec::Create(const can::Database& db) {
-  auto message = ProtectedMessage(db, "DoorSensor_Fast");
+  auto message = detail::FindProtectedMessage(db, "DoorSensor_Fast");
   if (!message) return can::Error{message.message()};
   SensorNodeFastCodec c(**message, *(*message)->e2e_data_id);
   auto s = Resolve(**message, "DoorSensorFast_",
@@ -61,7 +42,7 @@ can::Expected<can::Frame> SensorNodeFastCodec::Encode(const SensorNodeFast& valu
   values_[angle_] = value.hinge_angle;
   values_[accel_] = value.accel;
   values_[age_] = value.sample_age;
-  return EncodeProtected(*message_, values_, protector_);
+  return detail::EncodeProtected(*message_, values_, protector_);
 }
 
 can::Status SensorNodeFastCodec::Decode(const can::Frame& frame, SensorNodeFast& out) {
@@ -77,7 +58,7 @@ can::Status SensorNodeFastCodec::Decode(const can::Frame& frame, SensorNodeFast&
 }
 
 can::Expected<SensorNodeSlowCodec> SensorNodeSlowCodec::Create(const can::Database& db) {
-  auto message = ProtectedMessage(db, "DoorSensor_Slow");
+  auto message = detail::FindProtectedMessage(db, "DoorSensor_Slow");
   if (!message) return can::Error{message.message()};
   SensorNodeSlowCodec c(**message, *(*message)->e2e_data_id);
   auto s = Resolve(**message, "DoorSensorSlow_",
@@ -95,7 +76,7 @@ can::Expected<can::Frame> SensorNodeSlowCodec::Encode(const SensorNodeSlow& valu
   values_[pitch_] = value.pitch;
   values_[roll_] = value.roll;
   values_[temperature_] = value.temperature;
-  return EncodeProtected(*message_, values_, protector_);
+  return detail::EncodeProtected(*message_, values_, protector_);
 }
 
 can::Status SensorNodeSlowCodec::Decode(const can::Frame& frame, SensorNodeSlow& out) {

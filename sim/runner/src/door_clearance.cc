@@ -80,6 +80,7 @@ double SignedDistance(const Obstacle& o, const Eigen::Vector3d& p) {
 SwingDoorClearance::SwingDoorClearance(const DoorGeometry& geometry, const SwingDoorParams& door,
                                        std::vector<Obstacle> obstacles, double spacing)
     : door_(door), initial_(obstacles), obstacles_(std::move(obstacles)) {
+  for (const Obstacle& o : obstacles_) moving_ = moving_ || o.velocity.norm() > 0;
   // The hull holds the outline on the outer skin, then the same outline on the inner skin.
   const std::vector<Eigen::Vector3d>& hull = geometry.hull();
   const std::size_t n = hull.size() / 2;
@@ -95,9 +96,7 @@ void SwingDoorClearance::MoveObstacles(double t) {
 
 void SwingDoorClearance::Tabulate(double lo, double hi, double step) {
   table_.reset();
-  for (const Obstacle& o : obstacles_) {
-    if (o.velocity.norm() > 0) return;
-  }
+  if (moving_) return;
   Table t;
   t.lo = lo;
   t.step = step;

@@ -187,9 +187,7 @@ void ScenarioWorld::PublishObstacles(double t, double angle, double velocity) {
   c.minimum_distance(rigid_clearance_);
   c.time_to_collision(-1.0);
   if (clearance_) {
-    bool moving = false;
-    for (const Obstacle& o : scenario_->obstacles) moving = moving || o.velocity.norm() > 0;
-    if (moving && t - last_obstacles_t_ >= kMovingObstacleRefresh) {
+    if (clearance_->has_moving_obstacles() && t - last_obstacles_t_ >= kMovingObstacleRefresh) {
       phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
       last_obstacles_t_ = t;
     }

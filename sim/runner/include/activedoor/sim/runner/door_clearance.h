@@ -28,6 +28,8 @@ class SwingDoorClearance {
   SwingDoorClearance(const DoorGeometry& geometry, const SwingDoorParams& door,
                      std::vector<Obstacle> obstacles, double spacing = 0.03);
 
+  // Whether any obstacle moves (then phi_obs changes over time and nothing is tabulated).
+  bool has_moving_obstacles() const { return moving_; }
   // Obstacles moved to where they are at time t [s] (their velocity).
   void MoveObstacles(double t);
   // The closest obstacle at door angle phi; `only_compliant`: only obstacles with a stiffness
@@ -43,12 +45,12 @@ class SwingDoorClearance {
   // obstacles.
   void Tabulate(double lo, double hi, double step = 0.001);
 
-
  private:
   SwingDoorParams door_;
   std::vector<Obstacle> initial_;
   std::vector<Obstacle> obstacles_;
   std::vector<Eigen::Vector3d> samples_;  // door frame
+  bool moving_ = false;
   struct Table {
     double lo = 0.0;
     double step = 0.0;

@@ -4,6 +4,12 @@ add_test(NAME vcan_sandbox
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vcan_sandbox_test.sh)
 set_tests_properties(vcan_sandbox PROPERTIES LABELS hil TIMEOUT 120)
 
+# The clocks inside the sandbox (tools/uml/clock_shim.c in User-Mode Linux) agree with its kernel's.
+add_executable(clock_shim_check clock_shim_check.cc)
+add_test(NAME vcan_sandbox_clock
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/vcan-sandbox --no-stdin --timeout 60 -- $<TARGET_FILE:clock_shim_check>)
+set_tests_properties(vcan_sandbox_clock PROPERTIES LABELS hil TIMEOUT 120)
+
 # `activedoor can` and the hal process against can-utils (candump, cansend) on vcan0.
 foreach(mode send crc hal)
   add_test(NAME can_utils_${mode}

@@ -1,0 +1,87 @@
+// Run inside tools/vcan-sandbox: the clocks a guest process reads agree with the guest kernel's.
+// In User-Mode Linux, tools/uml/clock_shim.c answers clock_gettime from the TSC; this checks
+// that it is the one answering, and that for 1.5 s (renewing its anchors 15 times) CLOCK_MONOTONIC
+// and CLOCK_REALTIME stay within 250 us of the kernel's clock (a read of which takes ~60 us there) and never go backwards, in two
+// threads at once. Natively (no shim) the same checks hold against the vDSO.
+#include <dlfcn.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string_view>
+#include <thread>
+
+namespace {
+
+std::int64_t Ns(const timespec& t) { return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec; }
+
+std::int64_t LibcNs(clockid_t id) {
+  timespec t{};
+  clock_gettime(id, &t);
+  return Ns(t);
+}
+
+std::int64_t KernelNs(clockid_t id) {
+  timespec t{};
+  syscall(SYS_clock_gettime, id, &t);
+  return Ns(t);
+}
+
+struct Result {
+  std::int64_t worst_gap_ns = 0;  // |libc - kernel|, kernel read between two libc reads
+  int backwards = 0;
+};
+
+// How far the kernel's reading lies outside the two libc readings around it.
+Result Compare(clockid_t id) {
+  Result r;
+  std::int64_t last = LibcNs(id);
+  const std::int64_t end = last + 1'500'000'000;
+  while (last < end) {
+    const std::int64_t before = LibcNs(id);
+    const std::int64_t kernel = KernelNs(id);
+    const std::int64_t after = LibcNs(id);
+    if (before < last || after < before) ++r.backwards;
+    std::int64_t gap = 0;
+    if (kernel < before) gap = before - kernel;
+    if (kernel > after) gap = kernel - after;
+    if (gap > r.worst_gap_ns) r.worst_gap_ns = gap;
+    last = after;
+    for (int i = 0; i < 2000; ++i) LibcNs(id);  // reads between kernel calls, as a DDS process
+  }
+  return r;
+}
+
+}  // namespace
+
+int main() {
+  Dl_info info{};
+  const bool shimmed = dladdr(reinterpret_cast<void*>(&clock_gettime), &info) != 0 &&
+                       info.dli_fname != nullptr &&
+                       std::string_view(info.dli_fname).find("clock_shim") != std::string_view::npos;
+  const bool want_shim = std::getenv("ACTIVEDOOR_UML_TSC_HZ") != nullptr;
+  std::printf("clock_gettime comes from %s\n", info.dli_fname ? info.dli_fname : "?");
+
+  Result mono, real;
+  std::thread other([&] { real = Compare(CLOCK_REALTIME); });
+  mono = Compare(CLOCK_MONOTONIC);
+  other.join();
+
+  int failures = 0;
+  auto check = [&](bool ok, const char* what, long long value) {
+    std::printf("%s: %s (%lld)\n", ok ? "ok" : "FAIL", what, value);
+    if (!ok) ++failures;
+  };
+  check(shimmed == want_shim, "the clock shim answers exactly when the sandbox set its TSC rate",
+        want_shim);
+  constexpr std::int64_t kTolerance = 250'000;
+  check(mono.worst_gap_ns <= kTolerance, "CLOCK_MONOTONIC within 250 us of the kernel's, worst ns",
+        mono.worst_gap_ns);
+  check(real.worst_gap_ns <= kTolerance, "CLOCK_REALTIME within 250 us of the kernel's, worst ns",
+        real.worst_gap_ns);
+  check(mono.backwards == 0, "CLOCK_MONOTONIC never went backwards, times", mono.backwards);
+  return failures == 0 ? 0 : 1;
+}

@@ -14,6 +14,6 @@ components:
     parameters:
       can_interface: vcan0
       control_period: 10000
-      sensor_timeout: 30
+      sensor_timeout: 15
       command_timeout: 50
       slow_frame_timeout_cycles: 25

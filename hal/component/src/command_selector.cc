@@ -22,7 +22,11 @@ void CommandSelector::Store(const msg::ActuatorCommand& command, std::int64_t re
 }
 
 CommandSelector::Selection CommandSelector::Select(msg::ControlLaw law, std::int64_t now_ns,
-                                                   std::int64_t timeout_ns) const {
+                                                   std::int64_t timeout_ns) {
+  if (law_ != law) {
+    law_ = law;
+    law_since_ns_ = now_ns;
+  }
   const std::optional<msg::CommandSource> selected = SourceFor(law);
   const auto age = [now_ns](const Held& h) { return now_ns - h.received_ns; };
   const auto fresh = [&](const Held& h) { return age(h) >= 0 && age(h) <= timeout_ns; };
@@ -39,7 +43,9 @@ CommandSelector::Selection CommandSelector::Select(msg::ControlLaw law, std::int
     if (other == nullptr || held_[s]->received_ns > other->received_ns) other = &*held_[s];
   }
   if (other != nullptr) return {&other->command, age(*other), true};
-  if (own != nullptr) return {&own->command, age(*own), false};
+  if (own != nullptr) {
+    return {&own->command, age(*own), false, now_ns - law_since_ns_ <= timeout_ns};
+  }
   return {};
 }
 

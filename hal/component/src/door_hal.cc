@@ -354,7 +354,8 @@ void DoorHal::Cycle() {
   }
   const devices::GateOutput out = gate_->Step(in);
   if (devices::IsBlocked(out.reason)) ++gate_rejections_;
-  if (out.reason == devices::GateReason::kBlockedStale && in.command_age_ns) {
+  if (out.reason == devices::GateReason::kBlockedStale && in.command_age_ns &&
+      !selection.awaiting_answer) {
     ReportFault(kFaultCommandStale, "actuator_command older than " + FormatMs(command_timeout_ms_) +
                                         " ms: zero torque, brake engaged");
   } else if (out.reason != devices::GateReason::kBlockedStale) {

@@ -82,16 +82,18 @@ ExpectationResult ModeSequence(const RunTrace& trace, const Expectation& x) {
 // and the door mode reaches SAFE_STATE.
 ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   ExpectationResult r;
+  const std::size_t n = trace.samples.size();
+  const double step = n < 2 ? 0.0 : (trace.samples.back().t - trace.samples.front().t) / (n - 1);
+  const double limit = x.value * step;
   r.expectation = Format(
-      "gate blocks within %.4f s of the first fault, drive off one frame "
+      "gate blocks within %g control cycles (%.4f s) of the first fault, drive off one frame "
       "later, then SAFE_STATE",
-      x.value);
+      x.value, limit);
   if (trace.fault_times.empty() || trace.samples.size() < 2) {
     r.measured = "no fault was injected";
     return r;
   }
   const double fault = trace.fault_times.front();
-  const double step = trace.samples[1].t - trace.samples[0].t;
   double gate = -1.0;
   double off = -1.0;
   double safe_mode = -1.0;
@@ -108,13 +110,18 @@ ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
     if ((gate >= 0.0 && !s.gate_blocked) || (off >= 0.0 && !drive_safe)) stayed = false;
     if (s.mode == ModeFromName("SAFE_STATE") && safe_mode < 0.0) safe_mode = s.t;
   }
-  // Samples are stamped at the end of their step, so a reaction in the fault's own step
-  // shows `step` after it.
-  const double gate_delay = gate - fault - step;
+  // The gate's decision shows twice: in actuator_status over DDS and in the drive's safe command
+  // on CAN. In real time the CAN frame may arrive a step before the DDS sample; the earlier of
+  // the two times the decision. Samples are stamped at the end of their step, so a reaction in
+  // the fault's own step shows `step` after it.
+  const double decided = gate >= 0.0 && off >= 0.0 ? std::min(gate, off) : gate;
+  const double gate_delay = decided - fault - step;
   const double off_delay = off - fault - step;
-  const double limit = x.value * step;
-  r.passed = energised_before && gate >= 0.0 && off >= 0.0 && gate_delay <= limit + 1e-9 &&
-             off_delay <= limit + step + 1e-9 && stayed && safe_mode >= 0.0;
+  // Delays are whole steps in lock-step; in real time the steps jitter: half a step of slack
+  // tells the same cycles apart in both.
+  const double slack = 0.5 * step;
+  r.passed = energised_before && gate >= 0.0 && off >= 0.0 && gate_delay <= limit + slack &&
+             off_delay <= limit + step + slack && stayed && safe_mode >= 0.0;
   if (!energised_before) {
     r.measured = "the drive was not energised when the fault came";
   } else if (gate < 0.0 || off < 0.0) {

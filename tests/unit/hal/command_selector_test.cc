@@ -64,6 +64,25 @@ TEST(CommandSelector, StaleCommandOfTheSelectedSourceIsHandedOnAsStale) {
   EXPECT_EQ(sel.command->torque()[0], 4.0);
 }
 
+TEST(CommandSelector, StaleCommandIsAwaitedForOneTimeoutAfterItsLawBegins) {
+  CommandSelector s;
+  s.Store(Command(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL, 5.0), 0);
+  s.Select(msg::LAW_NONE, 100 * kMs, kTimeout);  // safe state: nobody's command counts
+  auto just_switched = s.Select(msg::LAW_IMPEDANCE_CONTROL, 101 * kMs, kTimeout);
+  ASSERT_NE(just_switched.command, nullptr);
+  EXPECT_EQ(just_switched.age_ns, 101 * kMs) << "still handed on as stale: the gate blocks it";
+  EXPECT_TRUE(just_switched.awaiting_answer);
+  EXPECT_TRUE(s.Select(msg::LAW_IMPEDANCE_CONTROL, 111 * kMs, kTimeout).awaiting_answer)
+      << "a whole timeout after the switch";
+  EXPECT_FALSE(s.Select(msg::LAW_IMPEDANCE_CONTROL, 112 * kMs, kTimeout).awaiting_answer)
+      << "more than a timeout: the controller is late";
+  s.Select(msg::LAW_MOTION_CONTROL, 113 * kMs, kTimeout);
+  EXPECT_TRUE(s.Select(msg::LAW_IMPEDANCE_CONTROL, 114 * kMs, kTimeout).awaiting_answer)
+      << "every switch starts the wait again";
+  s.Store(Command(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL, 6.0), 115 * kMs);
+  EXPECT_FALSE(s.Select(msg::LAW_IMPEDANCE_CONTROL, 116 * kMs, kTimeout).awaiting_answer);
+}
+
 TEST(CommandSelector, NothingHeldOrOnlyStaleOthersSelectsNothing) {
   CommandSelector s;
   EXPECT_EQ(s.Select(msg::LAW_MOTION_CONTROL, 0, kTimeout).command, nullptr);

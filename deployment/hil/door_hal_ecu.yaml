@@ -1,8 +1,8 @@
-# deployment/door_hal_ecu.yaml for the vcan sandbox's User-Mode Linux: one slow CPU (every
-# system call traps into the UML kernel; a CAN -> DDS -> CAN round trip takes ~20 ms there),
-# where the 1 kHz door cannot keep its deadlines. The door runs at 100 Hz and every freshness
-# limit is scaled to it: a stale sensor frame is 3 periods, a stale command 5. Paired with
-# door_control_ecu.yaml and sim_world.yaml here.
+# deployment/door_hal_ecu.yaml for the vcan sandbox's User-Mode Linux: one CPU on which every
+# system call traps into the UML kernel (~60 us), where the 1 kHz door does not fit in real time.
+# The door runs at 100 Hz and every freshness limit is scaled to it: a stale sensor frame is 1.5
+# periods (as at 1 kHz), a stale command 5. Paired with door_control_ecu.yaml and sim_world.yaml
+# here.
 ecu: door_hal_ecu
 door: front_left
 binding: fastdds

@@ -8,7 +8,8 @@
  * this machine kind, against 20 ns natively. A DDS process reads the clock about ten times per
  * sample, so at 100 Hz the door's three processes (world, hal ECU, control ECU) spent more than
  * the guest's one CPU on reading the time. The door then fell into its safe state, because
- * sensor frames were late by 100 ms and more. With this shim the same run needs about a fifth of the CPU.
+ * sensor frames were late by 100 ms and more. With this shim the same run needs about a fifth
+ * of the CPU.
  *
  * How: the guest's clocks run at the host's CLOCK_MONOTONIC rate (UML's clock source is the
  * host's clock_gettime), and the host's TSC is invariant (tsc_rate checks this). vcan-sandbox
@@ -17,7 +18,7 @@
  * system call and renewed every 100 ms. A read is ns = anchor.ns + (rdtsc - anchor.tsc) / rate.
  * Renewing the anchor bounds the drift: at the 500 ppm an NTP slew may reach, it is 50 us. Reads
  * never go backwards: a process-wide high-water mark absorbs the small step a renewal may make.
- * The guest's clocks are never set, so this costs nothing there.
+ * (Nothing sets the guest's clocks, so it never holds CLOCK_REALTIME back after a real step.)
  *
  * Every other clock (CLOCK_BOOTTIME, CPU-time clocks, ...) and every process without a valid
  * ACTIVEDOOR_UML_TSC_HZ goes to the kernel unchanged. gettimeofday and time use CLOCK_REALTIME.
@@ -83,9 +84,10 @@ __attribute__((constructor)) static void init(void) {
   pthread_atfork(NULL, NULL, reset_in_child);
 }
 
-static void renew(struct tsc_clock* c) {
+/* Takes a new anchor; false if another thread is at it, or the call was too slow to trust. */
+static int renew(struct tsc_clock* c) {
   int expected = 0;
-  if (!atomic_compare_exchange_strong(&c->renewing, &expected, 1)) return;
+  if (!atomic_compare_exchange_strong(&c->renewing, &expected, 1)) return 0;
   uint64_t before = __rdtsc();
   int64_t ns = kernel_ns(c->id);
   uint64_t after = __rdtsc();
@@ -93,7 +95,7 @@ static void renew(struct tsc_clock* c) {
    * anchor serves until the next read tries again. */
   if (after - before > max_call_ticks && atomic_load(&c->current) >= 0) {
     atomic_store(&c->renewing, 0);
-    return;
+    return 0;
   }
   struct anchor* a = &c->slot[atomic_load(&c->current) == 0 ? 1 : 0];
   atomic_fetch_add(&a->seq, 1);
@@ -102,6 +104,7 @@ static void renew(struct tsc_clock* c) {
   atomic_fetch_add(&a->seq, 1);
   atomic_store(&c->current, (int)(a - c->slot));
   atomic_store(&c->renewing, 0);
+  return 1;
 }
 
 static int64_t tsc_ns(struct tsc_clock* c) {
@@ -118,10 +121,7 @@ static int64_t tsc_ns(struct tsc_clock* c) {
     atomic_thread_fence(memory_order_acquire);
     if ((seq & 1) || atomic_load(&c->slot[i].seq) != seq) continue; /* being rewritten */
     uint64_t ticks = __rdtsc() - tsc;
-    if (ticks > renew_ticks && atomic_load(&c->renewing) == 0) {
-      renew(c);
-      continue;
-    }
+    if (ticks > renew_ticks && atomic_load(&c->renewing) == 0 && renew(c)) continue;
     int64_t ns = anchor_ns + (int64_t)((double)ticks * ns_per_tick);
     int64_t high = atomic_load(&c->high_water);
     while (ns > high && !atomic_compare_exchange_weak(&c->high_water, &high, ns)) {

@@ -1,8 +1,9 @@
 // Run inside tools/vcan-sandbox: the clocks a guest process reads agree with the guest kernel's.
 // In User-Mode Linux, tools/uml/clock_shim.c answers clock_gettime from the TSC; this checks
-// that it is the one answering, and that for 1.5 s (renewing its anchors 15 times) CLOCK_MONOTONIC
-// and CLOCK_REALTIME stay within 250 us of the kernel's clock (a read of which takes ~60 us there) and never go backwards, in two
-// threads at once. Natively (no shim) the same checks hold against the vDSO.
+// that it is the one answering, and that for 1.5 s (renewing its anchors 15 times)
+// CLOCK_MONOTONIC and CLOCK_REALTIME stay within 250 us of the kernel's clock (a read of which
+// takes ~60 us there) and never go backwards, in two threads at once. Natively (no shim) the
+// same checks hold against the vDSO.
 #include <dlfcn.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -59,9 +60,9 @@ Result Compare(clockid_t id) {
 
 int main() {
   Dl_info info{};
-  const bool shimmed = dladdr(reinterpret_cast<void*>(&clock_gettime), &info) != 0 &&
-                       info.dli_fname != nullptr &&
-                       std::string_view(info.dli_fname).find("clock_shim") != std::string_view::npos;
+  const bool shimmed =
+      dladdr(reinterpret_cast<void*>(&clock_gettime), &info) != 0 && info.dli_fname != nullptr &&
+      std::string_view(info.dli_fname).find("clock_shim") != std::string_view::npos;
   const bool want_shim = std::getenv("ACTIVEDOOR_UML_TSC_HZ") != nullptr;
   std::printf("clock_gettime comes from %s\n", info.dli_fname ? info.dli_fname : "?");
 

@@ -34,7 +34,7 @@
 #include <unistd.h>
 #include <x86intrin.h>
 
-#define RENEW_NS 100000000  /* anchor age limit: 100 ms */
+#define RENEW_NS 100000000 /* anchor age limit: 100 ms */
 #define MAX_CALL_NS 200000 /* a renewal's system call takes ~60 us; longer: it was preempted */
 
 /* A seqlock: seq is odd while the anchor is written. */

@@ -14,7 +14,7 @@
 #include <x86intrin.h>
 
 struct sample {
-  uint64_t tsc;  /* mid-point of the bracket */
+  uint64_t tsc; /* mid-point of the bracket */
   int64_t ns;
 };
 

@@ -77,18 +77,20 @@ ExpectationResult ModeSequence(const RunTrace& trace, const Expectation& x) {
 }
 
 // The safe state after a fault: the hal's gate blocks (zero torque, brake) within `value`
-// control cycles (the run's step),
-// the drive — one command frame later — is off and braked by then plus one step, both stay so,
-// and the door mode reaches SAFE_STATE.
+// control cycles (the run's step), the drive — one command frame later — is off and braked by
+// then plus one step, both stay so, and the door mode reaches SAFE_STATE. When the hal is not in
+// step with the world (real time), the world sees it react up to one step late: one more step.
 ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   ExpectationResult r;
   const std::size_t n = trace.samples.size();
-  const double step = n < 2 ? 0.0 : (trace.samples.back().t - trace.samples.front().t) / (n - 1);
-  const double limit = x.value * step;
+  const double step =
+      n < 2 ? 0.0 : (trace.samples.back().t - trace.samples.front().t) / static_cast<double>(n - 1);
+  const double observation = trace.hal_in_step ? 0.0 : step;
+  const double limit = x.value * step + observation;
   r.expectation = Format(
-      "gate blocks within %g control cycles (%.4f s) of the first fault, drive off one frame "
+      "gate blocks within %g control cycles (%.4f s%s) of the first fault, drive off one frame "
       "later, then SAFE_STATE",
-      x.value, limit);
+      x.value, limit, trace.hal_in_step ? "" : ", one step of it to see the hal's reaction");
   if (trace.fault_times.empty() || trace.samples.size() < 2) {
     r.measured = "no fault was injected";
     return r;

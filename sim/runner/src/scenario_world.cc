@@ -94,6 +94,7 @@ runtime::Status ScenarioWorld::OnConfigure() {
   auto bus = can_bus_.OpenBus(&inproc_);
   if (!bus) return bus.status();
   bus_ = std::move(*bus);
+  trace_.hal_in_step = inproc_ != nullptr;
   return {};
 }
 

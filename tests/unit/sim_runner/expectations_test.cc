@@ -104,6 +104,30 @@ TEST(SafeStateWithin, CountsControlCyclesAndNeedsAnEnergisedDriveBefore) {
   EXPECT_FALSE(Check(Fault(0, /*energised_before=*/false), x).passed);
 }
 
+TEST(SafeStateWithin, InRealTimeAllowsOneStepToSeeTheHalsReaction) {
+  const Expectation x = Expect(ExpectationKind::kSafeStateWithin, 2);
+  RunTrace late = Fault(3);
+  EXPECT_FALSE(Check(late, x).passed) << "in step: 3 cycles are too many";
+  late.hal_in_step = false;
+  EXPECT_TRUE(Check(late, x).passed) << Check(late, x).measured;
+  RunTrace later = Fault(4);
+  later.hal_in_step = false;
+  EXPECT_FALSE(Check(later, x).passed) << "one step of observation, not two";
+}
+
+TEST(SafeStateWithin, TheDrivesSafeFrameTimesTheGateWhenItsStatusComesLater) {
+  const Expectation x = Expect(ExpectationKind::kSafeStateWithin, 2);
+  RunTrace trace = Fault(1);  // drive off 2 steps after the fault
+  for (TraceSample& s : trace.samples) {
+    if (s.t < 1.001 + 0.0045) s.gate_blocked = false;  // actuator_status seen only at step 4
+  }
+  EXPECT_TRUE(Check(trace, x).passed)
+      << "the drive went off within 2 cycles: " << Check(trace, x).measured;
+  RunTrace late = Fault(3);
+  for (TraceSample& s : late.samples) s.gate_blocked = false;
+  EXPECT_FALSE(Check(late, x).passed) << "a gate that never reports blocked fails";
+}
+
 TEST(AngleDrift, IsMeasuredFromTheAngleAtItsStartTime) {
   RunTrace trace = Opening(0.6, 0.6, 1.2, 1.15);
   Expectation x = Expect(ExpectationKind::kAngleDrift, 0.01);

@@ -48,6 +48,9 @@ struct RunTrace {
   std::vector<TraceSample> samples;
   std::vector<ModeChange> modes;
   std::vector<double> fault_times;  // [s] injected faults
+  // The world and the hal share a clock (the in-process bus of a lock-step run). On a real bus
+  // the hal runs on its own cycle: the world sees each of its reactions up to one step late.
+  bool hal_in_step = true;
 
   void WriteCsv(std::ostream& out) const;
 };

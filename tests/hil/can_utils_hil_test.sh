@@ -8,8 +8,9 @@
 #   can_utils_hil_test.sh <activedoor> crc    cansend 120#... with a bad CRC -> can dump reports
 #                                             a CRC error
 #   can_utils_hil_test.sh <activedoor> hal    activedoor launch hal_vcan0.yaml: Drive1_Command at
-#                                             1 kHz +-20 % (candump -t a; under UML only >= 75 Hz,
-#                                             see below), E2E ok, counter in sequence, zero torque;
+#                                             1 kHz +-20 % (candump -t a; UML without the clock
+#                                             shim: >= 75 Hz, see below), E2E ok, counter in
+#                                             sequence, zero torque;
 #                                             a bad-CRC DoorSensor_Fast leaves it at zero torque
 #                                             and component_health names the DoorSensor_Fast fault
 set -uo pipefail
@@ -105,10 +106,11 @@ hal)
          "$dir/rate")
   frames=$(wc -l <"$dir/rate")
   echo "Drive1_Command: $frames frames, $rate Hz"
-  if grep -q '^vendor_id.*User Mode Linux' /proc/cpuinfo; then
-    # In UML every syscall is a ptrace round trip (~65 us, clock_gettime included: no vDSO);
-    # the hal's ~35 syscalls per cycle make it CPU-bound at ~150-200 Hz. Cyclic is all we ask.
-    echo "NOTE: under User-Mode Linux the 1 kHz +-20 % check is replaced by >= 75 Hz"
+  if grep -q '^vendor_id.*User Mode Linux' /proc/cpuinfo && [ -z "${ACTIVEDOOR_UML_TSC_HZ:-}" ]; then
+    # In UML every syscall is a ptrace round trip (~60 us); without the sandbox's clock shim
+    # clock_gettime is one too (no vDSO), and the hal is CPU-bound at ~150-200 Hz. With the shim
+    # it keeps 1 kHz (997 Hz measured). Without it, cyclic is all we ask.
+    echo "NOTE: under User-Mode Linux without the clock shim the 1 kHz +-20 % check is replaced by >= 75 Hz"
     check "Drive1_Command rate $rate Hz >= 75 Hz (UML)" test "$rate" -ge 75
   else
     check "Drive1_Command rate $rate Hz within 20 % of 1000 Hz" test "$rate" -ge 800 -a "$rate" -le 1200

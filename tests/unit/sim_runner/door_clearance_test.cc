@@ -16,6 +16,18 @@ Obstacle Sphere(Eigen::Vector3d c, double r) {
   return o;
 }
 
+Obstacle Cylinder(Eigen::Vector3d base_center, double r, double height) {
+  Obstacle o;
+  o.shape = ObstacleShape::kCylinder;
+  o.center = base_center;
+  o.radius = r;
+  o.height = height;
+  return o;
+}
+
+// The lamppost of sim/scenarios/d2_2_pillar.yaml.
+Obstacle PillarLamppost() { return Cylinder({1.55, -1.55, -0.35}, 0.08, 4.0); }
+
 TEST(SignedDistance, OfEachPrimitiveIsExactOutsideAndNegativeInside) {
   EXPECT_DOUBLE_EQ(SignedDistance(Sphere({0, 0, 0}, 1.0), {3, 0, 0}), 2.0);
   EXPECT_DOUBLE_EQ(SignedDistance(Sphere({0, 0, 0}, 1.0), {0.25, 0, 0}), -0.75);
@@ -29,11 +41,7 @@ TEST(SignedDistance, OfEachPrimitiveIsExactOutsideAndNegativeInside) {
   box.rotation = OrientedBox::FromRollPitchYaw(0, 0, M_PI / 4);  // the corner now points at +x
   EXPECT_NEAR(SignedDistance(box, {3, 0, 0}), 3 - std::sqrt(2.0), 1e-12);
 
-  Obstacle post;
-  post.shape = ObstacleShape::kCylinder;
-  post.center = {0, 0, 0};
-  post.radius = 0.1;
-  post.height = 2.0;
+  const Obstacle post = Cylinder({0, 0, 0}, 0.1, 2.0);
   EXPECT_DOUBLE_EQ(SignedDistance(post, {1.1, 0, 1.0}), 1.0);  // beside it
   EXPECT_DOUBLE_EQ(SignedDistance(post, {0, 0, 3.0}), 1.0);    // above it
   EXPECT_DOUBLE_EQ(SignedDistance(post, {0.05, 0, 1.0}), -0.05);
@@ -55,11 +63,7 @@ class ShippedDoor : public ::testing::Test {
 
 TEST_F(ShippedDoor, LamppostOfThePillarSceneIsFirstTouchedNearItsStatedAngle) {
   // sim/scenarios/d2_2_pillar.yaml: "first contact at phi = 0.58 rad" (plan-view check).
-  Obstacle post;
-  post.shape = ObstacleShape::kCylinder;
-  post.center = {1.55, -1.55, -0.35};
-  post.radius = 0.08;
-  post.height = 4.0;
+  const Obstacle post = PillarLamppost();
   SwingDoorClearance clearance(*geometry_, door_, {post});
   const double contact = clearance.FirstContact(0.0, 1.2);
   EXPECT_NEAR(contact, 0.58, 0.02);
@@ -82,11 +86,7 @@ TEST_F(ShippedDoor, SphereTouchingThePanelAwayFromItsEdgesIsFound) {
 }
 
 TEST_F(ShippedDoor, TabulatedClearanceMatchesTheSweep) {
-  Obstacle post;
-  post.shape = ObstacleShape::kCylinder;
-  post.center = {1.55, -1.55, -0.35};
-  post.radius = 0.08;
-  post.height = 4.0;
+  const Obstacle post = PillarLamppost();
   SwingDoorClearance swept(*geometry_, door_, {post});
   SwingDoorClearance table(*geometry_, door_, {post});
   table.Tabulate(0.0, 1.2);

@@ -181,7 +181,8 @@ runtime::Expected<std::vector<can::Frame>> DoorEcuSimulator::Step(
 
   const double dt = static_cast<double>(config_.step_ns) * 1e-9;
   const double closing_speed = -plant_.state().velocity;  // before the step: see DoorLockModel
-  plant_.Step(dt, {.user_torque = user_.torque, .actuator_command = drive_.torque});  // [N m]
+  plant_.Step(dt, {.user_torque = user_.torque, .actuator_command = drive_.torque},  // [N m]
+              contacts_);
 
   // A lock request holds while its 20 ms command keeps coming (the receiver's timeout).
   const bool request_fresh =

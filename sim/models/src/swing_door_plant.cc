@@ -53,28 +53,44 @@ double SwingDoorPlant::KineticEnergy() const {
 
 double SwingDoorPlant::PotentialEnergy() const { return model_.PotentialEnergy(state_.angle); }
 
-void SwingDoorPlant::Step(double dt, const SwingDoorInput& input) {
+void SwingDoorPlant::Step(double dt, const SwingDoorInput& input,
+                          std::span<const DoorContact> contacts) {
   if (!(dt > 0)) return;
   if (actuator_) actuator_->SetCommand(input.actuator_command);
   const int n = std::max(1, static_cast<int>(std::ceil(dt / model_.params().max_substep - 1e-9)));
   const double h = dt / n;
   const double v0 = state_.velocity;
-  for (int i = 0; i < n; ++i) SubStep(h, input.user_torque);
+  contact_forces_.assign(contacts.size(), 0.0);
+  for (int i = 0; i < n; ++i) SubStep(h, input.user_torque, contacts);
   acceleration_ = (state_.velocity - v0) / dt;
 }
 
-void SwingDoorPlant::Record(const ActuatorEffect& effect, double friction, double user_torque) {
+double SwingDoorPlant::ContactTorque(std::span<const DoorContact> contacts, double phi,
+                                     double v) const {
+  double tau = 0.0;
+  for (const DoorContact& c : contacts) tau += c.HingeTorque(phi, v);
+  return tau;
+}
+
+void SwingDoorPlant::Record(const ActuatorEffect& effect, double friction, double user_torque,
+                            std::span<const DoorContact> contacts) {
   torques_ = model_.Torques(state_.angle, state_.velocity);
   torques_.actuator = effect.torque - effect.damping * state_.velocity;
   torques_.friction = friction;
   torques_.user = user_torque;
+  torques_.contact = 0.0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const double f = contacts[i].NormalForce(state_.angle, state_.velocity);
+    torques_.contact += f * contacts[i].gap.slope;
+    if (i < contact_forces_.size()) contact_forces_[i] = std::max(contact_forces_[i], f);
+  }
 }
 
-void SwingDoorPlant::SubStep(double h, double user_torque) {
+void SwingDoorPlant::SubStep(double h, double user_torque, std::span<const DoorContact> contacts) {
   const DoorMotion start{state_.angle, state_.velocity};
   if (state_.latched) {
     if (actuator_) actuator_->Advance(h, {state_.angle, 0.0});
-    Record({}, 0.0, user_torque);
+    Record({}, 0.0, user_torque, contacts);
     return;
   }
   const ActuatorEffect effect = actuator_ ? actuator_->Effect(start) : ActuatorEffect{};
@@ -85,10 +101,11 @@ void SwingDoorPlant::SubStep(double h, double user_torque) {
   double direction = Sign(start.velocity);
   if (sticking_) {
     // 4.2.1.5: at rest the door moves only if the other torques overcome static friction.
-    const double others = model_.SmoothTorque(start.angle, 0.0) + driving;
+    const double others =
+        model_.SmoothTorque(start.angle, 0.0) + driving + ContactTorque(contacts, start.angle, 0.0);
     if (std::abs(others) <= static_level) {
       if (actuator_) actuator_->Advance(h, start);
-      Record(effect, -others, user_torque);
+      Record(effect, -others, user_torque, contacts);
       return;
     }
     direction = Sign(others);
@@ -98,8 +115,8 @@ void SwingDoorPlant::SubStep(double h, double user_torque) {
 
   // RK4 on (phi, phi_dot) with friction and the actuator held over the sub-step.
   const auto accel = [&](double phi, double v) {
-    const double tau = model_.SmoothTorque(phi, v) + driving - effect.damping * v + friction -
-                       0.5 * InertiaSlope(phi) * v * v;
+    const double tau = model_.SmoothTorque(phi, v) + ContactTorque(contacts, phi, v) + driving -
+                       effect.damping * v + friction - 0.5 * InertiaSlope(phi) * v * v;
     return tau / Inertia(phi);
   };
   const double p0 = start.angle;
@@ -127,7 +144,7 @@ void SwingDoorPlant::SubStep(double h, double user_torque) {
     sticking_ = true;
   }
   if (actuator_) actuator_->Advance(h, {state_.angle, state_.velocity});
-  Record(effect, friction, user_torque);
+  Record(effect, friction, user_torque, contacts);
 }
 
 }  // namespace activedoor::sim

@@ -86,6 +86,11 @@ SwingDoorClearance::SwingDoorClearance(const DoorGeometry& geometry, const Swing
   const std::size_t n = hull.size() / 2;
   SampleSkin({hull.begin(), hull.begin() + static_cast<std::ptrdiff_t>(n)}, spacing, samples_);
   SampleSkin({hull.begin() + static_cast<std::ptrdiff_t>(n), hull.end()}, spacing, samples_);
+  // The door frame's origin lies on the hinge axis, its axes are the car's.
+  const Eigen::Vector3d axis = (door_.hinge_upper - door_.hinge_lower).normalized();
+  for (const Eigen::Vector3d& s : samples_) {
+    max_lever_ = std::max(max_lever_, (s - s.dot(axis) * axis).norm());
+  }
 }
 
 void SwingDoorClearance::MoveObstacles(double t) {
@@ -101,48 +106,109 @@ void SwingDoorClearance::Tabulate(double lo, double hi, double step) {
   t.lo = lo;
   t.step = step;
   for (double phi = lo; phi <= hi + 0.5 * step; phi += step) {
-    t.rigid.push_back(Sweep(phi, false, true));
-    t.compliant.push_back(Sweep(phi, true, false));
-    t.all.push_back(Sweep(phi, false, false));
+    const std::vector<Clearance> each = Sweep(phi);
+    t.each.insert(t.each.end(), each.begin(), each.end());
+    ++t.angles;
   }
   table_ = std::move(t);
 }
 
-Clearance SwingDoorClearance::At(double phi, bool only_compliant, bool skip_compliant) const {
-  if (table_) {
-    const long i = std::lround((phi - table_->lo) / table_->step);
-    if (i >= 0 && i < static_cast<long>(table_->all.size())) {
-      const auto k = static_cast<std::size_t>(i);
-      return only_compliant   ? table_->compliant[k]
-             : skip_compliant ? table_->rigid[k]
-                              : table_->all[k];
-    }
-  }
-  return Sweep(phi, only_compliant, skip_compliant);
+std::optional<std::size_t> SwingDoorClearance::Entry(double phi) const {
+  if (!table_ || obstacles_.empty()) return std::nullopt;
+  const double x = (phi - table_->lo) / table_->step;
+  if (!(x >= 0.0) || x > static_cast<double>(table_->angles - 1)) return std::nullopt;
+  return static_cast<std::size_t>(x);
 }
 
-Clearance SwingDoorClearance::Sweep(double phi, bool only_compliant, bool skip_compliant) const {
+Clearance SwingDoorClearance::Closest(const std::vector<Clearance>& each, bool only_compliant,
+                                      bool skip_compliant) const {
   Clearance best;
   best.distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < each.size(); ++k) {
+    const bool compliant = obstacles_[k].stiffness > 0;
+    if ((only_compliant && !compliant) || (skip_compliant && compliant)) continue;
+    if (each[k].distance < best.distance) best = each[k];
+  }
+  return best;
+}
+
+Clearance SwingDoorClearance::ClosestAt(std::size_t entry, bool only_compliant,
+                                        bool skip_compliant) const {
+  const std::size_t n = obstacles_.size();
+  const auto first = table_->each.begin() + static_cast<std::ptrdiff_t>(entry * n);
+  return Closest({first, first + static_cast<std::ptrdiff_t>(n)}, only_compliant, skip_compliant);
+}
+
+std::optional<std::size_t> SwingDoorClearance::NearestEntry(double phi) const {
+  const auto i = Entry(phi);
+  if (!i) return std::nullopt;
+  const double above = table_->lo + static_cast<double>(*i + 1) * table_->step;
+  return *i + 1 < table_->angles && above - phi < 0.5 * table_->step ? *i + 1 : *i;
+}
+
+Clearance SwingDoorClearance::At(double phi, bool only_compliant, bool skip_compliant) const {
+  if (const auto k = NearestEntry(phi)) return ClosestAt(*k, only_compliant, skip_compliant);
+  return Closest(Sweep(phi), only_compliant, skip_compliant);
+}
+
+std::vector<Clearance> SwingDoorClearance::Each(double phi) const {
+  if (const auto k = NearestEntry(phi)) {
+    const auto first = table_->each.begin() + static_cast<std::ptrdiff_t>(*k * obstacles_.size());
+    return {first, first + static_cast<std::ptrdiff_t>(obstacles_.size())};
+  }
+  return Sweep(phi);
+}
+
+std::vector<ObstacleGap> SwingDoorClearance::GapsWithin(double phi, double reach) const {
+  std::vector<ObstacleGap> gaps;
+  const std::size_t n = obstacles_.size();
+  const auto entry = Entry(phi);
+  if (entry && *entry + 1 < table_->angles) {
+    const double frac =
+        (phi - (table_->lo + static_cast<double>(*entry) * table_->step)) / table_->step;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d0 = table_->each[*entry * n + k].distance;
+      const double d1 = table_->each[(*entry + 1) * n + k].distance;
+      const double gap = d0 + frac * (d1 - d0);
+      if (gap < reach) {
+        gaps.push_back({static_cast<int>(k), {phi, gap, (d1 - d0) / table_->step}});
+      }
+    }
+    return gaps;
+  }
+  constexpr double kDelta = 1e-3;  // [rad] of the finite difference
+  const std::vector<Clearance> here = Sweep(phi);
+  std::vector<Clearance> there;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (here[k].distance >= reach) continue;
+    if (there.empty()) there = Sweep(phi + kDelta);
+    gaps.push_back({static_cast<int>(k),
+                    {phi, here[k].distance, (there[k].distance - here[k].distance) / kDelta}});
+  }
+  return gaps;
+}
+
+std::vector<Clearance> SwingDoorClearance::Sweep(double phi) const {
+  std::vector<Clearance> each(obstacles_.size());
   const DoorPose pose = SwingDoorPose(door_, phi);
   const Eigen::Vector3d axis = (door_.hinge_upper - door_.hinge_lower).normalized();
   for (std::size_t k = 0; k < obstacles_.size(); ++k) {
     const Obstacle& o = obstacles_[k];
-    const bool compliant = o.stiffness > 0;
-    if ((only_compliant && !compliant) || (skip_compliant && compliant)) continue;
+    Clearance& best = each[k];
+    best.distance = std::numeric_limits<double>::infinity();
+    best.obstacle = static_cast<int>(k);
     for (const Eigen::Vector3d& s : samples_) {
       const Eigen::Vector3d p = pose.ToCar(s);
       const double d = SignedDistance(o, p);
       if (d < best.distance) {
         best.distance = d;
-        best.obstacle = static_cast<int>(k);
         best.door_point = p;
-        const Eigen::Vector3d r = p - door_.hinge_lower;
-        best.lever = (r - r.dot(axis) * axis).norm();
       }
     }
+    const Eigen::Vector3d r = best.door_point - door_.hinge_lower;
+    best.lever = (r - r.dot(axis) * axis).norm();
   }
-  return best;
+  return each;
 }
 
 double SwingDoorClearance::FirstContact(double from, double to, double margin, double step) const {

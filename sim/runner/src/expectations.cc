@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace activedoor::sim {
 namespace {
@@ -26,20 +27,32 @@ const TraceSample* Extreme(const RunTrace& trace, F value, double sign = 1.0) {
   return best;
 }
 
-ExpectationResult Clearance(const RunTrace& trace, double limit, bool collision_only) {
+// The closest the door came to the rigid obstacles, or to the named obstacle.
+ExpectationResult Clearance(const RunTrace& trace, double limit, bool collision_only,
+                            const std::string& name) {
   ExpectationResult r;
-  r.expectation = collision_only ? std::string("no collision with a rigid obstacle")
-                                 : Format("clearance to rigid obstacles >= %.3f m", limit);
-  const TraceSample* s = Extreme(
-      trace, [](const TraceSample& x) { return x.clearance; }, -1.0);
-  if (s == nullptr || !std::isfinite(s->clearance)) {
+  const std::string what = name.empty() ? std::string("rigid obstacles") : "'" + name + "'";
+  r.expectation = collision_only ? "no contact with " + what
+                                 : Format("clearance to %s >= %.3f m", what.c_str(), limit);
+  std::optional<std::size_t> only;
+  for (std::size_t k = 0; k < trace.obstacles.size() && trace.PerObstacle(); ++k) {
+    if (trace.obstacles[k].name == name) only = k;
+  }
+  const auto gap = [&](std::size_t i) {
+    return only ? trace.Gap(i, *only) : trace.samples[i].clearance;
+  };
+  std::size_t closest = 0;
+  for (std::size_t i = 1; i < trace.samples.size(); ++i) {
+    if (gap(i) < gap(closest)) closest = i;
+  }
+  if (trace.samples.empty() || !std::isfinite(gap(closest))) {
     r.measured = "no obstacle in reach";
     r.passed = true;
     return r;
   }
-  r.measured =
-      Format("closest %.4f m at t = %.3f s (phi = %.4f rad)", s->clearance, s->t, s->angle);
-  r.passed = collision_only ? s->clearance >= 0.0 : s->clearance >= limit;
+  const TraceSample& s = trace.samples[closest];
+  r.measured = Format("closest %.4f m at t = %.3f s (phi = %.4f rad)", gap(closest), s.t, s.angle);
+  r.passed = collision_only ? gap(closest) >= 0.0 : gap(closest) >= limit;
   return r;
 }
 
@@ -194,6 +207,59 @@ ExpectationResult AngleDrift(const RunTrace& trace, const Expectation& x) {
   return r;
 }
 
+// Whether obstacle k of the trace is judged: rigid, and the named one if a name is given.
+bool Judged(const RunTrace& trace, std::size_t k, const std::string& name) {
+  return trace.obstacles[k].rigid && (name.empty() || trace.obstacles[k].name == name);
+}
+
+std::string Named(const std::string& name) {
+  return name.empty() ? std::string("a rigid obstacle") : "'" + name + "'";
+}
+
+ExpectationResult MaxImpactSpeed(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  r.expectation =
+      Format("door speed when it touches %s <= %.3f rad/s", Named(x.obstacle).c_str(), x.value);
+  const Impact* worst = nullptr;
+  int count = 0;
+  for (const Impact& i : trace.impacts) {
+    if (!Judged(trace, static_cast<std::size_t>(i.obstacle), x.obstacle)) continue;
+    ++count;
+    if (worst == nullptr || i.speed > worst->speed) worst = &i;
+  }
+  r.passed = worst == nullptr || worst->speed <= x.value;
+  r.measured = worst == nullptr
+                   ? std::string("never touched")
+                   : Format("%d contact(s), fastest %.4f rad/s (%.3f m/s into '%s') at t = %.3f s",
+                            count, worst->speed, worst->normal_speed,
+                            trace.obstacles[static_cast<std::size_t>(worst->obstacle)].name.c_str(),
+                            worst->t);
+  return r;
+}
+
+ExpectationResult MaxContactForce(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  r.expectation = Format("contact force of %s <= %.1f N", Named(x.obstacle).c_str(), x.value);
+  const std::size_t n = trace.obstacles.size();
+  double worst = 0.0;
+  double at = 0.0;
+  std::size_t which = 0;
+  for (std::size_t i = 0; i < trace.samples.size() && trace.PerObstacle(); ++i) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (Judged(trace, k, x.obstacle) && trace.Force(i, k) > worst) {
+        worst = trace.Force(i, k);
+        at = trace.samples[i].t;
+        which = k;
+      }
+    }
+  }
+  r.passed = worst <= x.value;
+  r.measured = worst > 0 ? Format("max %.1f N from '%s' at t = %.3f s", worst,
+                                  trace.obstacles[which].name.c_str(), at)
+                         : std::string("never touched");
+  return r;
+}
+
 }  // namespace
 
 bool LatchingSpeed(const RunTrace& trace, double& speed, double& t) {
@@ -214,10 +280,10 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
     ExpectationResult r;
     switch (x.kind) {
       case ExpectationKind::kNoCollision:
-        r = Clearance(trace, 0.0, true);
+        r = Clearance(trace, 0.0, true, x.obstacle);
         break;
       case ExpectationKind::kMinClearance:
-        r = Clearance(trace, x.value, false);
+        r = Clearance(trace, x.value, false, x.obstacle);
         break;
       case ExpectationKind::kFinalAngle:
         r.expectation = Format("final angle in [%.3f, %.3f] rad", x.min, x.max);
@@ -304,6 +370,12 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
         r.passed = s != nullptr && s->angle <= limit + x.value;
         break;
       }
+      case ExpectationKind::kMaxImpactSpeed:
+        r = MaxImpactSpeed(trace, x);
+        break;
+      case ExpectationKind::kMaxContactForce:
+        r = MaxContactForce(trace, x);
+        break;
     }
     results.push_back(std::move(r));
   }

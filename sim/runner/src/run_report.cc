@@ -168,12 +168,19 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
       md << "| " << (r.passed ? "PASS" : "FAIL") << " | " << r.expectation << " | " << r.measured
          << " |\n";
     }
+    md << "\ncontacts with obstacles:\n\n";
+    if (trace.impacts.empty()) md << "- none\n";
+    for (const Impact& i : trace.impacts) {
+      const TracedObstacle& o = trace.obstacles[static_cast<std::size_t>(i.obstacle)];
+      md << "- " << i.t << " s: '" << o.name << "' (" << (o.rigid ? "rigid" : "compliant")
+         << ") touched at " << i.speed << " rad/s (" << i.normal_speed << " m/s into it)\n";
+    }
     md << "\nmode changes:\n\n";
     for (const ModeChange& c : trace.modes) {
       md << "- " << c.t << " s: " << ModeName(c.from) << " -> " << ModeName(c.to) << "\n";
     }
     md << "\nfiles: trace.csv, topics.txt (lock-step), angle.png, velocity.png, torques.png, "
-          "user_force.png, mode.png\n";
+          "user_force.png, contact_force.png, mode.png\n";
     if (!md) return runtime::Error{dir + "/summary.md: write failed"};
   }
   const cv::Scalar red(40, 40, 220), blue(200, 90, 20), green(40, 160, 40), grey(120, 120, 120),
@@ -195,11 +202,14 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
              {"user", [](const TraceSample& s) { return s.user_torque; }, green},
              {"gravity", [](const TraceSample& s) { return s.gravity_torque; }, grey},
              {"observed external", [](const TraceSample& s) { return s.external_torque; }, orange},
-             {"clamped body", [](const TraceSample& s) { return s.obstacle_torque; }, red}})},
+             {"obstacles", [](const TraceSample& s) { return s.obstacle_torque; }, red}})},
       {"user_force.png",
        Plot(dir + "/user_force.png", "user's hand force", "N", trace,
             {{"hand", [](const TraceSample& s) { return s.contact_force; }, green},
              {"clamping", [](const TraceSample& s) { return s.clamping_force; }, red}})},
+      {"contact_force.png",
+       Plot(dir + "/contact_force.png", "largest contact force of a rigid obstacle", "N", trace,
+            {{"rigid contact", [](const TraceSample& s) { return s.obstacle_force; }, red}})},
       {"mode.png", PlotModes(dir + "/mode.png", trace)},
   };
   for (const auto& [name, ok] : plots) {

@@ -24,17 +24,65 @@ int ModeFromName(const std::string& name) {
 }
 
 void RunTrace::WriteCsv(std::ostream& out) const {
-  out << "t_s,angle_rad,velocity_rad_s,acceleration_rad_s2,latched,user_torque_Nm,"
-         "contact_force_N,obstacle_torque_Nm,clamping_force_N,drive_torque_Nm,drive_enabled,"
-         "brake_released,gate_blocked,gravity_torque_Nm,estimate_angle_rad,estimate_velocity_rad_s,"
-         "external_torque_Nm,mode,target_rad,phi_obs_rad,clearance_m\n";
-  for (const TraceSample& s : samples) {
-    out << s.t << ',' << s.angle << ',' << s.velocity << ',' << s.acceleration << ',' << s.latched
-        << ',' << s.user_torque << ',' << s.contact_force << ',' << s.obstacle_torque << ','
-        << s.clamping_force << ',' << s.drive_torque << ',' << s.drive_enabled << ','
-        << s.brake_released << ',' << s.gravity_torque << ',' << s.estimate_angle << ','
-        << s.estimate_velocity << ',' << s.external_torque << ',' << ModeName(s.mode) << ','
-        << s.target << ',' << s.phi_obs << ',' << s.clearance << '\n';
+  // One table of (name, value) makes the header and the rows agree by construction.
+  using Value = double (*)(const TraceSample&);
+  struct Column {
+    const char* name;
+    Value value;
+  };
+  static constexpr Column kColumns[] = {
+      {"t_s", [](const TraceSample& s) { return s.t; }},
+      {"angle_rad", [](const TraceSample& s) { return s.angle; }},
+      {"velocity_rad_s", [](const TraceSample& s) { return s.velocity; }},
+      {"acceleration_rad_s2", [](const TraceSample& s) { return s.acceleration; }},
+      {"latched", [](const TraceSample& s) { return s.latched ? 1.0 : 0.0; }},
+      {"user_torque_Nm", [](const TraceSample& s) { return s.user_torque; }},
+      {"contact_force_N", [](const TraceSample& s) { return s.contact_force; }},
+      {"obstacle_torque_Nm", [](const TraceSample& s) { return s.obstacle_torque; }},
+      {"clamping_force_N", [](const TraceSample& s) { return s.clamping_force; }},
+      {"obstacle_force_N", [](const TraceSample& s) { return s.obstacle_force; }},
+      {"drive_torque_Nm", [](const TraceSample& s) { return s.drive_torque; }},
+      {"drive_enabled", [](const TraceSample& s) { return s.drive_enabled ? 1.0 : 0.0; }},
+      {"brake_released", [](const TraceSample& s) { return s.brake_released ? 1.0 : 0.0; }},
+      {"gate_blocked", [](const TraceSample& s) { return s.gate_blocked ? 1.0 : 0.0; }},
+      {"gravity_torque_Nm", [](const TraceSample& s) { return s.gravity_torque; }},
+      {"estimate_angle_rad", [](const TraceSample& s) { return s.estimate_angle; }},
+      {"estimate_velocity_rad_s", [](const TraceSample& s) { return s.estimate_velocity; }},
+      {"external_torque_Nm", [](const TraceSample& s) { return s.external_torque; }},
+      {"mode", nullptr},  // a name, written below
+      {"target_rad", [](const TraceSample& s) { return s.target; }},
+      {"phi_obs_rad", [](const TraceSample& s) { return s.phi_obs; }},
+      {"clearance_m", [](const TraceSample& s) { return s.clearance; }},
+  };
+  const char* separator = "";
+  for (const Column& c : kColumns) {
+    out << separator << c.name;
+    separator = ",";
+  }
+  for (const TracedObstacle& o : obstacles)
+    out << ",gap_" << o.name << "_m,force_" << o.name << "_N";
+  out << '\n';
+  const bool per_obstacle = PerObstacle();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const TraceSample& s = samples[i];
+    separator = "";
+    for (const Column& c : kColumns) {
+      out << separator;
+      separator = ",";
+      if (c.value == nullptr) {
+        out << ModeName(s.mode);
+      } else {
+        out << c.value(s);
+      }
+    }
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      if (per_obstacle) {
+        out << ',' << Gap(i, k) << ',' << Force(i, k);
+      } else {
+        out << ",nan,nan";
+      }
+    }
+    out << '\n';
   }
 }
 

@@ -56,6 +56,12 @@ runtime::Status ScenarioWorld::OnConfigure() {
 
   phi_obs_ = max_opening_.value();
   clearance_.reset();
+  trace_.obstacles.clear();
+  for (const Obstacle& o : scenario_->obstacles) {
+    trace_.obstacles.push_back({.name = o.name, .rigid = o.stiffness == 0});
+  }
+  obstacle_gaps_.assign(scenario_->obstacles.size(), std::numeric_limits<double>::infinity());
+  obstacle_forces_.assign(scenario_->obstacles.size(), 0.0);
   if (!scenario_->obstacles.empty()) {
     if (scenario_->door.geometry_path.empty()) {
       return runtime::Error{"parameter scenario: " + scenario_->file +
@@ -268,28 +274,77 @@ void ScenarioWorld::Cycle() {
   hand_force_ = std::abs(hand.force) + scripted_.ContactForce(t) +
                 (t < touch_until_ ? touch_force_.value() : 0.0);
   user_torque_ = hand.torque + scripted_.Torque(t);
-  // A compliant body part in the closing gap pushes back like a spring.
-  clamping_force_ = obstacle_torque_ = 0.0;
-  rigid_clearance_ = std::numeric_limits<double>::infinity();
-  if (clearance_) {
-    const Clearance body = clearance_->At(door.angle, /*only_compliant=*/true);
-    if (body.obstacle >= 0 && body.distance < 0) {
-      const Obstacle& o = scenario_->obstacles[static_cast<std::size_t>(body.obstacle)];
-      clamping_force_ = o.stiffness * -body.distance;
-      obstacle_torque_ = clamping_force_ * body.lever;  // opening: the door closes onto it
-    }
-    rigid_clearance_ = clearance_->At(door.angle, false, /*skip_compliant=*/true).distance;
-  }
-  simulator_->SetUserContact(
-      {.torque = user_torque_ + obstacle_torque_, .contact_force = hand_force_});
+  simulator_->SetUserContact({.torque = user_torque_, .contact_force = hand_force_});
+  const double velocity_before = door.velocity;
+  SetContacts(dt, door.angle, door.velocity);
 
   MeasureUltrasonic(t, door.angle);
-  ExchangeFrames(now);
+  ExchangeFrames(now);  // the plant steps
+  MeasureContacts(t, velocity_before);
   if (t >= next_obstacles_t_) {
     PublishObstacles(t, door.angle, door.velocity);
     next_obstacles_t_ = t + kCollisionPeriod - 0.5 * dt;
   }
   Record(t, simulator_->drive());
+}
+
+// Every obstacle the door can reach within this step, rigid or compliant, becomes a contact of
+// the plant: rigid ones with the world's contact material, body parts with their stiffness
+// and no damping (a spring, as the clamping force limits assume).
+void ScenarioWorld::SetContacts(double dt, double angle, double velocity) {
+  std::vector<DoorContact> contacts;
+  contact_gaps_.clear();
+  if (clearance_) {
+    // Farthest the door's edge can travel in the step, with 5 mm to spare for acceleration.
+    const double reach = clearance_->max_lever() * std::abs(velocity) * dt + 0.005;
+    for (const ObstacleGap& g : clearance_->GapsWithin(angle, reach)) {
+      const Obstacle& o = scenario_->obstacles[static_cast<std::size_t>(g.obstacle)];
+      const ContactMaterial material =
+          o.stiffness > 0 ? ContactMaterial{.stiffness = o.stiffness, .dissipation = 0.0}
+                          : ContactMaterial{.stiffness = contact_stiffness_.value(),
+                                            .dissipation = contact_dissipation_.value()};
+      contacts.push_back({.gap = g.gap, .material = material});
+      contact_gaps_.push_back(g);
+    }
+  }
+  simulator_->SetObstacleContacts(std::move(contacts));
+}
+
+// The forces of this step's contacts, the gaps after it, and the impacts it began.
+void ScenarioWorld::MeasureContacts(double t, double velocity_before) {
+  const std::size_t n = scenario_->obstacles.size();
+  const std::vector<double> previous = obstacle_forces_;
+  obstacle_forces_.assign(n, 0.0);
+  const std::vector<double>& forces = simulator_->plant().contact_forces();
+  std::vector<double> slopes(n, 0.0);
+  for (std::size_t i = 0; i < contact_gaps_.size() && i < forces.size(); ++i) {
+    const auto k = static_cast<std::size_t>(contact_gaps_[i].obstacle);
+    obstacle_forces_[k] = forces[i];
+    slopes[k] = contact_gaps_[i].gap.slope;
+  }
+  obstacle_torque_ = simulator_->plant().torques().contact;
+  clamping_force_ = obstacle_force_ = 0.0;
+  rigid_clearance_ = std::numeric_limits<double>::infinity();
+  obstacle_gaps_.assign(n, std::numeric_limits<double>::infinity());
+  if (!clearance_) return;
+  const std::vector<Clearance> each = clearance_->Each(simulator_->plant().state().angle);
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool rigid = scenario_->obstacles[k].stiffness == 0;
+    obstacle_gaps_[k] = each[k].distance;
+    if (rigid) {
+      rigid_clearance_ = std::min(rigid_clearance_, each[k].distance);
+      obstacle_force_ = std::max(obstacle_force_, obstacle_forces_[k]);
+    } else {
+      clamping_force_ = std::max(clamping_force_, obstacle_forces_[k]);
+    }
+    const bool began = obstacle_forces_[k] > 0 && (previous.size() != n || previous[k] == 0);
+    if (began) {
+      trace_.impacts.push_back({.obstacle = static_cast<int>(k),
+                                .t = t + scenario_->step,
+                                .speed = std::abs(velocity_before),
+                                .normal_speed = std::abs(velocity_before * slopes[k])});
+    }
+  }
 }
 
 void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
@@ -304,6 +359,7 @@ void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
   s.contact_force = hand_force_;
   s.obstacle_torque = obstacle_torque_;
   s.clamping_force = clamping_force_;
+  s.obstacle_force = obstacle_force_;
   s.drive_torque = drive.torque;
   s.drive_enabled = drive.enabled;
   s.brake_released = drive.brake_released;
@@ -327,6 +383,10 @@ void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
   s.phi_obs = phi_obs_;
   s.clearance = rigid_clearance_;
   trace_.samples.push_back(s);
+  trace_.obstacle_gaps.insert(trace_.obstacle_gaps.end(), obstacle_gaps_.begin(),
+                              obstacle_gaps_.end());
+  trace_.obstacle_forces.insert(trace_.obstacle_forces.end(), obstacle_forces_.begin(),
+                                obstacle_forces_.end());
 }
 
 runtime::Status ScenarioWorld::OnDeactivate() {

@@ -479,6 +479,22 @@ void ParseFaults(Parser& p, const YAML::Node& n, Scenario& s) {
   }
 }
 
+// Contact expectations judge rigid obstacles: the named one must be rigid, or one must exist.
+void CheckRigidObstacle(Parser& p, const YAML::Node& e, const std::string& path,
+                        const std::string& kind, const Scenario& s, const std::string& name) {
+  bool rigid = false;
+  for (const Obstacle& o : s.obstacles) {
+    if (o.name == name && o.stiffness > 0) {
+      p.Fail(Line(e["obstacle"]), path + ".obstacle", name,
+             "is compliant (a stiffness); " + kind + " judges rigid obstacles");
+    }
+    rigid = rigid || ((name.empty() || o.name == name) && o.stiffness == 0);
+  }
+  if (!rigid && name.empty()) {
+    p.Fail(Line(e["kind"]), path + ".kind", kind, "needs a rigid obstacle");
+  }
+}
+
 void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
   if (!n.IsDefined()) return;
   if (!n.IsSequence()) {
@@ -580,11 +596,19 @@ void ParseExpectations(Parser& p, const YAML::Node& n, Scenario& s) {
       x.kind = ExpectationKind::kWithinPhiObs;
       x.value = p.Number(e, path, "value", 0.0, false, 0.0, 0.5);
       if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
+    } else if (kind == "max_impact_speed" || kind == "max_contact_force") {
+      const bool speed = kind == "max_impact_speed";
+      x.kind = speed ? ExpectationKind::kMaxImpactSpeed : ExpectationKind::kMaxContactForce;
+      x.value = speed ? p.Number(e, path, "value", 0.0, true, 0.0, 100.0)
+                      : p.Number(e, path, "value", 0.0, true, 0.0, 1e6);
+      if (!swing) p.Fail(Line(e["kind"]), path + ".kind", kind, "only for swing doors");
+      CheckRigidObstacle(p, e, path, kind, s, x.obstacle);
     } else if (!kind.empty()) {
       p.Fail(Line(e["kind"]), path + ".kind", kind,
              "expected no_collision, min_clearance, final_angle, final_joints, latched, "
              "max_clamping_force, max_speed, max_angle, mode_sequence, latch_speed, "
-             "safe_state_within, opening_limit, reaches_speed, angle_drift or within_phi_obs");
+             "safe_state_within, opening_limit, reaches_speed, angle_drift, within_phi_obs, "
+             "max_impact_speed or max_contact_force");
     }
     s.expectations.push_back(x);
   }

@@ -1,5 +1,6 @@
 # Unit tests of the simulator: plant physics, actuators, sensors, user, scenarios.
 add_executable(sim_unit_tests
+  door_contact_test.cc
   door_geometry_test.cc
   door_model_test.cc
   lookup_table_test.cc

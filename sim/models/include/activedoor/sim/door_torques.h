@@ -14,11 +14,12 @@ struct DoorTorques {
   double friction = 0.0;     // tau_F applied: hinge + detent hysteresis + actuator dry friction
   double actuator = 0.0;     // tau_A (without its dry friction, which is in `friction`)
   double user = 0.0;         // tau_U
+  double contact = 0.0;      // obstacles the door touches (door_contact.h)
 
   double Internal() const {
     return detent + gravity + ventilation + packing + end_stop + friction + actuator;
   }
-  double Total() const { return Internal() + user; }
+  double Total() const { return Internal() + user + contact; }
 };
 
 }  // namespace activedoor::sim

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "activedoor/runtime/result.h"
 #include "activedoor/sim/door_actuator.h"
+#include "activedoor/sim/door_contact.h"
 #include "activedoor/sim/door_torques.h"
 #include "activedoor/sim/swing_door_model.h"
 
@@ -34,6 +37,9 @@ struct SwingDoorInput {
 // the stiffest element, the end stop (5000 N m/rad against 14.4 kg m^2, 19 rad/s) or the
 // packing near closed, is then resolved with omega h < 0.02, and stick/slip cannot chatter
 // because friction never reverses the motion within a sub-step.
+// Contacts with obstacles (door_contact.h) join tau_smooth: they are functions of (phi, phi_dot)
+// evaluated at every RK4 stage, and a door at rest against an obstacle is held there by the
+// same stick/slip rule as anywhere else.
 // The lock catches the door when it reaches the latch angle while closing.
 class SwingDoorPlant {
  public:
@@ -45,14 +51,18 @@ class SwingDoorPlant {
   // Opens the lock; the packing then pushes the door off the latch if it can overcome friction.
   void Unlatch() { state_.latched = false; }
 
-  // Advances by dt [s] with the input held constant.
-  void Step(double dt, const SwingDoorInput& input);
+  // Advances by dt [s] with the input held constant. `contacts`: the obstacles the door may
+  // touch during the step (door_contact.h); their torque is evaluated at every RK4 stage, so
+  // stiff contact is integrated like the end stop.
+  void Step(double dt, const SwingDoorInput& input, std::span<const DoorContact> contacts = {});
 
   const SwingDoorState& state() const { return state_; }
   double acceleration() const { return acceleration_; }  // [rad/s^2] mean over the last Step
   bool sticking() const { return sticking_; }
   // The torque terms at the end of the last sub-step.
   const DoorTorques& torques() const { return torques_; }
+  // [N] per contact of the last Step's input: the largest normal force over its sub-steps.
+  const std::vector<double>& contact_forces() const { return contact_forces_; }
   double Inertia() const;          // [kg m^2] M(phi) at the current angle
   double KineticEnergy() const;    // [J]
   double PotentialEnergy() const;  // [J]
@@ -63,10 +73,12 @@ class SwingDoorPlant {
 
  private:
   SwingDoorPlant(SwingDoorModel model, std::unique_ptr<DoorActuator> actuator);
-  void SubStep(double h, double user_torque);
+  void SubStep(double h, double user_torque, std::span<const DoorContact> contacts);
+  double ContactTorque(std::span<const DoorContact> contacts, double phi, double v) const;
   double Inertia(double phi) const;
   double InertiaSlope(double phi) const;
-  void Record(const ActuatorEffect& effect, double friction, double user_torque);
+  void Record(const ActuatorEffect& effect, double friction, double user_torque,
+              std::span<const DoorContact> contacts);
 
   SwingDoorModel model_;
   std::unique_ptr<DoorActuator> actuator_;
@@ -74,6 +86,7 @@ class SwingDoorPlant {
   bool sticking_ = true;
   double acceleration_ = 0.0;
   DoorTorques torques_;
+  std::vector<double> contact_forces_;
 };
 
 }  // namespace activedoor::sim

@@ -113,6 +113,9 @@ class DoorEcuSimulator {
 
   // The user's hand on the door from the next Step on.
   void SetUserContact(const UserContact& contact) { user_ = contact; }
+  // The obstacles the door may touch in the next Step (their forces afterwards:
+  // plant().contact_forces(), in this order).
+  void SetObstacleContacts(std::vector<DoorContact> contacts) { contacts_ = std::move(contacts); }
   // Silences or corrupts the sensor node from the next Step on (kNone: back to normal; the
   // alive counter ran on meanwhile, so the receiver sees a counter jump, as after a restart).
   void SetSensorNodeFault(SensorNodeFault fault) { sensor_fault_ = fault; }
@@ -196,6 +199,7 @@ class DoorEcuSimulator {
   std::optional<std::int64_t> last_slow_ns_;
   DriveOutput drive_;
   UserContact user_;
+  std::vector<DoorContact> contacts_;
   SensorNodeFault sensor_fault_ = SensorNodeFault::kNone;
   std::uint64_t rejected_commands_ = 0;
 };

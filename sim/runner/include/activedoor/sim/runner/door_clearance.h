@@ -1,14 +1,16 @@
 // Ground-truth distance between a swing door and the scenario's obstacles: the simulator's
 // stand-in for the collision component (which will check the door hull against the obstacles
-// the cameras see). It samples the door's two skins — the outline and a grid inside it — and
-// takes the signed distance of every sample to every obstacle primitive, so a pillar or a
-// sphere touching the middle of the door panel is found as well as one at the edge.
+// the cameras see), and the gaps the plant's contact model integrates (door_contact.h). It
+// samples the door's two skins — the outline and a grid inside it — and takes the signed
+// distance of every sample to every obstacle primitive, so a pillar or a sphere touching the
+// middle of the door panel is found as well as one at the edge.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
 
+#include "activedoor/sim/door_contact.h"
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/scenarios/scenario.h"
 #include "activedoor/sim/swing_door_params.h"
@@ -22,12 +24,21 @@ struct Clearance {
   Eigen::Vector3d door_point = Eigen::Vector3d::Zero();  // [m] car frame
 };
 
+// The gap to one obstacle, linearised about the angle it was measured at.
+struct ObstacleGap {
+  int obstacle = -1;  // index into the obstacle list
+  ContactGap gap;
+};
+
 class SwingDoorClearance {
  public:
   // `spacing` [m]: distance between samples on the door skins.
   SwingDoorClearance(const DoorGeometry& geometry, const SwingDoorParams& door,
                      std::vector<Obstacle> obstacles, double spacing = 0.03);
 
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  // [m] the largest distance of a door point from the hinge axis.
+  double max_lever() const { return max_lever_; }
   // Whether any obstacle moves (then phi_obs changes over time and nothing is tabulated).
   bool has_moving_obstacles() const { return moving_; }
   // Obstacles moved to where they are at time t [s] (their velocity).
@@ -35,14 +46,21 @@ class SwingDoorClearance {
   // The closest obstacle at door angle phi; `only_compliant`: only obstacles with a stiffness
   // (body parts), `skip_compliant`: all others.
   Clearance At(double phi, bool only_compliant = false, bool skip_compliant = false) const;
+  // The closest point of each obstacle at door angle phi, in obstacle order (from the table's
+  // nearest entry inside it).
+  std::vector<Clearance> Each(double phi) const;
+  // The gaps of the obstacles closer than `reach` [m] at door angle phi, with their slope
+  // dg/dphi: from the table's neighbouring entries (linear between them, so the contact's
+  // potential is continuous in phi), else from a second sweep 1 mrad further.
+  std::vector<ObstacleGap> GapsWithin(double phi, double reach) const;
   // The first angle in [from, to] (stepping by `step` [rad]) at which the door comes closer
   // than `margin` [m] to a rigid obstacle, or `to` if it never does (phi_obs).
   double FirstContact(double from, double to, double margin = 0.0, double step = 0.002) const;
 
-  // Tabulates At() over [lo, hi] every `step` [rad] for static obstacles, so the per-step
-  // queries of a real-time run cost a lookup instead of a sweep over every sample; At() and
-  // FirstContact() then answer from the table inside it (nearest entry). No effect with moving
-  // obstacles.
+  // Tabulates the clearance of each obstacle over [lo, hi] every `step` [rad] for static
+  // obstacles, so the per-step queries of a run cost a lookup instead of a sweep over every
+  // sample; At() and FirstContact() then answer from the table inside it (nearest entry),
+  // GapsWithin() by linear interpolation. No effect with moving obstacles.
   void Tabulate(double lo, double hi, double step = 0.001);
 
  private:
@@ -51,14 +69,22 @@ class SwingDoorClearance {
   std::vector<Obstacle> obstacles_;
   std::vector<Eigen::Vector3d> samples_;  // door frame
   bool moving_ = false;
+  double max_lever_ = 0.0;
   struct Table {
     double lo = 0.0;
     double step = 0.0;
-    std::vector<Clearance> rigid, compliant, all;
+    std::size_t angles = 0;
+    std::vector<Clearance> each;  // [angle * obstacles + obstacle]
   };
   std::optional<Table> table_;
 
-  Clearance Sweep(double phi, bool only_compliant, bool skip_compliant) const;
+  // Index of the table entry at or below phi, if phi lies inside the table.
+  std::optional<std::size_t> Entry(double phi) const;
+  std::optional<std::size_t> NearestEntry(double phi) const;
+  std::vector<Clearance> Sweep(double phi) const;
+  Clearance Closest(const std::vector<Clearance>& each, bool only_compliant,
+                    bool skip_compliant) const;
+  Clearance ClosestAt(std::size_t entry, bool only_compliant, bool skip_compliant) const;
 };
 
 // Signed distance of a point to an obstacle primitive [m], < 0 inside.

@@ -8,6 +8,11 @@
 // profile goes out on user_command. It records the run (RunTrace) and, on deactivation, checks the
 // scenario's expectations and writes the run folder when `run_dir` is set.
 //
+// Obstacles are solid: every step, each obstacle the door can reach within the step becomes a
+// contact of the plant (door_contact.h), its gap linearised about the door's angle — rigid
+// ones with the contact_stiffness / contact_dissipation material, body parts as springs of
+// their stiffness. The trace records every obstacle's gap and force and each contact's start.
+//
 // The ultrasonic array (Ultrasonic_Distance, via the simulator, every 20 ms from the first
 // cycle): each channel's distance is the Euclidean distance from its mount point (the hal's
 // default mounts, devices/ultrasonic_array.h, placed with SwingDoorPose at the true angle) to
@@ -78,6 +83,8 @@ class ScenarioWorld final : public runtime::Component {
   void PublishObstacles(double t, double angle, double velocity);
   void ExchangeFrames(std::int64_t now);
   void MeasureUltrasonic(double t, double angle);
+  void SetContacts(double dt, double angle, double velocity);
+  void MeasureContacts(double t, double velocity_before);
   void Record(double t, const ecus::DriveOutput& drive);
 
   hal::CanBusParameters can_bus_{*this};
@@ -138,6 +145,24 @@ class ScenarioWorld final : public runtime::Component {
        .max = 0.02,
        .description = "period of the simulated door ECUs (plant step and frames); 0: the "
                       "scenario's step. Real-time rigs too slow for 1 kHz run the door slower"}};
+  runtime::Parameter<double> contact_stiffness_{
+      *this,
+      {.name = "contact_stiffness",
+       .unit = "N/m",
+       .default_value = 1e6,
+       .min = 1e3,
+       .max = kMaxContactStiffness,
+       .description = "stiffness k of the door's contact with a rigid obstacle (Hunt-Crossley, "
+                      "door_contact.h); 1e6: a door edge on a post stops from 2 m/s within 1 cm"}};
+  runtime::Parameter<double> contact_dissipation_{
+      *this,
+      {.name = "contact_dissipation",
+       .unit = "s/m",
+       .default_value = 0.5,
+       .min = 0.0,
+       .max = 10.0,
+       .description = "Hunt-Crossley damping alpha of rigid contact; restitution about "
+                      "1 - 2/3 alpha v at an impact speed v (0.5: 0.5 at 1.5 m/s)"}};
   runtime::Parameter<double> touch_force_{
       *this,
       {.name = "touch_force",
@@ -183,6 +208,10 @@ class ScenarioWorld final : public runtime::Component {
   double last_obstacles_t_ = -1.0;
   double next_obstacles_t_ = 0.0;
   double next_ultrasonic_t_ = -1e9;
+  std::vector<ObstacleGap> contact_gaps_;  // of each contact given to the plant this step
+  std::vector<double> obstacle_forces_;    // [N] per obstacle, this step
+  std::vector<double> obstacle_gaps_;      // [m] per obstacle, after this step
+  double obstacle_force_ = 0.0;
   double clamping_force_ = 0.0;
   double obstacle_torque_ = 0.0;
   double hand_force_ = 0.0;

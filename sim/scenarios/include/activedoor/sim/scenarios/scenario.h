@@ -84,6 +84,8 @@ enum class ExpectationKind {
   kReachesSpeed,      // |phi_dot| reaches value [rad/s] at some time (the scene did what it says)
   kAngleDrift,        // from `by` on the angle stays within value [rad] of its angle at `by`
   kWithinPhiObs,      // the angle never exceeds the smallest phi_obs published by more than value
+  kMaxImpactSpeed,    // |phi_dot| when the door touches a rigid obstacle stays <= value [rad/s]
+  kMaxContactForce,   // the normal force of a rigid obstacle on the door stays <= value [N]
 };
 
 struct Expectation {
@@ -93,8 +95,8 @@ struct Expectation {
   double max = 0.0;
   Eigen::Vector2d min_joints = Eigen::Vector2d::Zero();
   Eigen::Vector2d max_joints = Eigen::Vector2d::Zero();
-  double by = 0.0;       // [s]
-  std::string obstacle;  // optional: restrict to one obstacle
+  double by = 0.0;                 // [s]
+  std::string obstacle;            // optional: restrict to one obstacle
   std::vector<std::string> modes;  // kModeSequence: DoorModeState names without MODE_
 };
 

@@ -105,6 +105,17 @@ TEST(DoorContact, HuntCrossleyDampingOnlyTakesEnergy) {
   }
 }
 
+// Restitution of the linear Hunt-Crossley law depends on alpha v only: m x'' = -k x (1 + alpha
+// x') becomes y'' = -y (1 + alpha v y') in y = x / (v sqrt(m / k)), s = t sqrt(k / m); its
+// rebound speed at alpha v = 1 is 0.594 of the impact speed (integrated once, finely, apart
+// from this code). The door's detent adds or takes < 0.5 % over the 5 mrad of contact.
+TEST(DoorContact, RestitutionAtAlphaTimesSpeedOneIsAboutSixTenths) {
+  const double speed = 2.0;                    // [rad/s], 2 m/s at the 1 m lever
+  const Bounce b = Fling(speed, 1.0 / speed);  // alpha v = 1
+  const double restitution = std::sqrt(b.energy_after / b.energy_before);
+  EXPECT_NEAR(restitution, 0.594, 0.01);
+}
+
 // About the hinge the contact is a spring of k slope^2; at the deepest point all kinetic energy
 // is in it: I w^2 / 2 = k slope^2 dphi^2 / 2, so delta = |slope| dphi = w sqrt(I / k),
 // whatever the lever. The detent's few N m over the 8 mrad of contact change that by < 1 %.

@@ -13,7 +13,9 @@
 // work F dg). The spring part is the gradient of V = k delta^2 / 2, so it stores and returns
 // energy exactly; the damping part k alpha delta delta_dot^2 >= 0 only dissipates, vanishes
 // at first touch (no force step, unlike a spring-damper) and the clip keeps F from pulling.
-// Effective restitution is therefore <= 1 for every alpha >= 0; for alpha = 0 it is 1.
+// Effective restitution is therefore <= 1 for every alpha >= 0; for alpha = 0 it is 1. It
+// depends on alpha v alone (v the speed into the obstacle at first touch; scale time by
+// sqrt(m / k)): 0.75, 0.59, 0.41, 0.31 at alpha v = 0.5, 1, 2, 3.
 //
 // Stiffness and time step: against the door inertia I the contact is a spring of
 // k slope^2 about the hinge, omega = |slope| sqrt(k / I); with k = 1e6 N/m, a 1.3 m lever

@@ -158,11 +158,11 @@ class ScenarioWorld final : public runtime::Component {
       *this,
       {.name = "contact_dissipation",
        .unit = "s/m",
-       .default_value = 0.5,
+       .default_value = 1.0,
        .min = 0.0,
        .max = 10.0,
-       .description = "Hunt-Crossley damping alpha of rigid contact; restitution about "
-                      "1 - 2/3 alpha v at an impact speed v (0.5: 0.5 at 1.5 m/s)"}};
+       .description = "Hunt-Crossley damping alpha of rigid contact; the restitution depends on "
+                      "alpha v only: 0.75, 0.59, 0.41, 0.31 at alpha v = 0.5, 1, 2, 3"}};
   runtime::Parameter<double> touch_force_{
       *this,
       {.name = "touch_force",

@@ -218,4 +218,27 @@ double SwingDoorClearance::FirstContact(double from, double to, double margin, d
   return to;
 }
 
+std::optional<BodyOverlap> FindBodyOverlap(const DoorGeometry& geometry,
+                                           const SwingDoorParams& door, double lo, double hi,
+                                           double step) {
+  std::vector<Obstacle> boxes;
+  for (const OrientedBox& b : geometry.body()) {
+    Obstacle o;
+    o.name = b.name;
+    o.shape = ObstacleShape::kBox;
+    o.center = b.center;
+    o.size = 2.0 * b.half_extents;
+    o.rotation = b.rotation;
+    boxes.push_back(o);
+  }
+  const SwingDoorClearance body(geometry, door, std::move(boxes), 0.05);
+  for (double phi = lo; phi <= hi + 0.5 * step; phi += step) {
+    const Clearance c = body.At(phi);
+    if (c.obstacle >= 0 && c.distance < 0) {
+      return BodyOverlap{geometry.body()[static_cast<std::size_t>(c.obstacle)].name, phi};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace activedoor::sim

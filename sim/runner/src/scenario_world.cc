@@ -62,13 +62,26 @@ runtime::Status ScenarioWorld::OnConfigure() {
   }
   obstacle_gaps_.assign(scenario_->obstacles.size(), std::numeric_limits<double>::infinity());
   obstacle_forces_.assign(scenario_->obstacles.size(), 0.0);
+  std::optional<DoorGeometry> geometry;
+  if (!scenario_->door.geometry_path.empty()) {
+    auto loaded = DoorGeometry::Load(scenario_->door.geometry_path);
+    if (!loaded) return runtime::Error{"scenario door.geometry: " + loaded.message()};
+    geometry.emplace(std::move(*loaded));
+    // The body is rigid and the door swings past it: a hull that passes into a body box on the
+    // way from the latch to the end stop is a wrong geometry or hinge, not a scene to simulate.
+    if (const auto overlap =
+            FindBodyOverlap(*geometry, *door_, door_->latch.angle, door_->end_stop.max_angle)) {
+      return runtime::Error{"scenario door.geometry: " + scenario_->door.geometry_path +
+                            ": the door passes into body box '" + overlap->box + "' at " +
+                            std::to_string(overlap->angle) + " rad (with door.params " +
+                            scenario_->door.params_path + ")"};
+    }
+  }
   if (!scenario_->obstacles.empty()) {
-    if (scenario_->door.geometry_path.empty()) {
+    if (!geometry) {
       return runtime::Error{"parameter scenario: " + scenario_->file +
                             ": obstacles need door.geometry (the door hull)"};
     }
-    auto geometry = DoorGeometry::Load(scenario_->door.geometry_path);
-    if (!geometry) return runtime::Error{"scenario door.geometry: " + geometry.message()};
     clearance_.emplace(*geometry, *door_, scenario_->obstacles);
     // The door never leaves [-0.05, max_opening + 0.1] rad (packing and end stop). The table
     // also serves the sweep for phi_obs, so the door is checked once per angle.

@@ -5,6 +5,7 @@ add_executable(sim_unit_tests
   door_model_test.cc
   lookup_table_test.cc
   param_reader_test.cc
+  scenario_contact_schema_test.cc
   scenario_loader_test.cc
   semi_active_damper_test.cc
   sensors_test.cc

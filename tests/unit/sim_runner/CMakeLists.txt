@@ -1,6 +1,7 @@
 # The scenario runner's pieces: ground-truth clearance, expectation checks, and the world's
 # ultrasonic array with the hal in lock-step.
-add_executable(sim_runner_unit_tests door_clearance_test.cc door_contact_world_test.cc
+add_executable(sim_runner_unit_tests contact_expectations_test.cc door_clearance_test.cc
+               door_contact_world_test.cc
                expectations_test.cc run_trace_test.cc
                ultrasonic_world_test.cc)
 target_include_directories(sim_runner_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

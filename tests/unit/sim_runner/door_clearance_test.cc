@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+#include <string>
+
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/swing_door_params.h"
 
@@ -94,6 +98,55 @@ TEST_F(ShippedDoor, TabulatedClearanceMatchesTheSweep) {
     // Nearest entry of a 1 mrad table: the door moves at most 0.5 mrad * 1.2 m = 0.6 mm.
     EXPECT_NEAR(table.At(phi).distance, swept.At(phi).distance, 1e-3) << phi;
   }
+}
+
+// The gap's slope is what the contact's hinge torque uses: it must be dg/dphi of the swept
+// clearance, from the table as from a moving obstacle's two sweeps.
+TEST_F(ShippedDoor, GapSlopeIsTheDerivativeOfTheClearance) {
+  const Obstacle post = PillarLamppost();
+  SwingDoorClearance table(*geometry_, door_, {post});
+  table.Tabulate(0.0, 1.2);
+  Obstacle walking = post;
+  walking.velocity = {0.0, -0.1, 0.0};  // moving: never tabulated
+  SwingDoorClearance moving(*geometry_, door_, {walking});
+  moving.Tabulate(0.0, 1.2);
+  for (double phi : {0.3, 0.5, 0.57}) {
+    const double h = 0.01;
+    const double slope = (table.At(phi + h).distance - table.At(phi - h).distance) / (2 * h);
+    for (const SwingDoorClearance* c : {&table, &moving}) {
+      const std::vector<ObstacleGap> gaps = c->GapsWithin(phi, 10.0);
+      ASSERT_EQ(gaps.size(), 1U);
+      EXPECT_NEAR(gaps[0].gap.gap, c->At(phi).distance, 1.5e-3) << phi;
+      // Nearest entries 1 mrad apart: 1 mm over 10 mrad of the central difference, 0.1 m/rad.
+      EXPECT_NEAR(gaps[0].gap.slope, slope, 0.1) << phi;
+      EXPECT_LT(gaps[0].gap.slope, 0.0) << "opening closes the gap";
+    }
+  }
+  EXPECT_TRUE(table.GapsWithin(0.3, 0.01).empty()) << "far from the post at 0.3 rad";
+}
+
+TEST_F(ShippedDoor, BodyOfTheShippedGeometryIsClearOfTheSwing) {
+  EXPECT_FALSE(FindBodyOverlap(*geometry_, door_, 0.0, door_.end_stop.max_angle));
+}
+
+TEST_F(ShippedDoor, BodyBoxInTheDoorsWayIsFound) {
+  // The shipped geometry with its sill raised by 10 cm, into the closed door's lower edge.
+  std::ifstream in(ACTIVEDOOR_PARAMS_DIR "/door_geometry_bmw6.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string sill = "[1.37, -0.68, -0.29]";
+  const auto at = yaml.find(sill);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, sill.size(), "[1.37, -0.68, -0.19]");
+  const std::string path = ::testing::TempDir() + "/raised_sill.yaml";
+  std::ofstream(path) << yaml;
+  auto raised = DoorGeometry::Load(path);
+  ASSERT_TRUE(raised) << raised.message();
+  const auto overlap = FindBodyOverlap(*raised, door_, 0.0, door_.end_stop.max_angle);
+  ASSERT_TRUE(overlap);
+  EXPECT_EQ(overlap->box, "sill");
+  EXPECT_EQ(overlap->angle, 0.0);
 }
 
 }  // namespace

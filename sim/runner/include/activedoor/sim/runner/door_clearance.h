@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "activedoor/sim/door_contact.h"
@@ -86,6 +87,17 @@ class SwingDoorClearance {
                     bool skip_compliant) const;
   Clearance ClosestAt(std::size_t entry, bool only_compliant, bool skip_compliant) const;
 };
+
+// Where the door's hull would pass into a box of the car body (geometry.body()) while it swings
+// over [lo, hi] [rad], checked every `step`: the box's name and the first angle; nullopt when
+// the body is clear of the swing, as it must be (the body is rigid).
+struct BodyOverlap {
+  std::string box;
+  double angle = 0.0;  // [rad]
+};
+std::optional<BodyOverlap> FindBodyOverlap(const DoorGeometry& geometry,
+                                           const SwingDoorParams& door, double lo, double hi,
+                                           double step = 0.01);
 
 // Signed distance of a point to an obstacle primitive [m], < 0 inside.
 double SignedDistance(const Obstacle& obstacle, const Eigen::Vector3d& point);

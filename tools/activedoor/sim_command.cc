@@ -111,9 +111,10 @@ int Report(runtime::Expected<ScenarioRun> run, const std::string& run_dir, std::
     err << "activedoor sim: " << run.message() << "\n";
     return 2;
   }
-  out << sim::FormatResults(run->results) << (run->passed() ? "PASS" : "FAIL") << ": "
-      << run->scenario_name << ", " << run->simulated_s << " s simulated in " << run->wall_s
-      << " s (" << (run->wall_s > 0 ? run->simulated_s / run->wall_s : 0.0)
+  out << sim::FormatContacts(run->trace) << sim::FormatResults(run->results)
+      << (run->passed() ? "PASS" : "FAIL") << ": " << run->scenario_name << ", " << run->simulated_s
+      << " s simulated in " << run->wall_s << " s ("
+      << (run->wall_s > 0 ? run->simulated_s / run->wall_s : 0.0)
       << "x real time)\nreport: " << run_dir << "/summary.md\n";
   return run->passed() ? 0 : 1;
 }

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 namespace activedoor::sim {
 namespace {
@@ -141,6 +143,30 @@ std::string FormatResults(const std::vector<ExpectationResult>& results) {
   return out;
 }
 
+std::string FormatContacts(const RunTrace& trace) {
+  std::string out;
+  for (const Impact& i : trace.impacts) {
+    const auto k = static_cast<std::size_t>(i.obstacle);
+    double peak = 0.0;
+    if (trace.PerObstacle()) {
+      // From the sample of the touch until the force is gone again.
+      for (std::size_t s = 0; s < trace.samples.size(); ++s) {
+        if (trace.samples[s].t < i.t - 1e-9) continue;
+        if (trace.Force(s, k) <= 0.0) break;
+        peak = std::max(peak, trace.Force(s, k));
+      }
+    }
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "contact: '%s' (%s) at t = %.3f s, door %.3f rad/s (%.3f m/s into it), "
+                  "peak %.0f N\n",
+                  trace.obstacles[k].name.c_str(), trace.obstacles[k].rigid ? "rigid" : "compliant",
+                  i.t, i.speed, i.normal_speed, peak);
+    out += line;
+  }
+  return out;
+}
+
 runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
                                const RunTrace& trace, const std::vector<ExpectationResult>& results,
                                const RunFigures& figures) {
@@ -169,12 +195,10 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
          << " |\n";
     }
     md << "\ncontacts with obstacles:\n\n";
-    if (trace.impacts.empty()) md << "- none\n";
-    for (const Impact& i : trace.impacts) {
-      const TracedObstacle& o = trace.obstacles[static_cast<std::size_t>(i.obstacle)];
-      md << "- " << i.t << " s: '" << o.name << "' (" << (o.rigid ? "rigid" : "compliant")
-         << ") touched at " << i.speed << " rad/s (" << i.normal_speed << " m/s into it)\n";
-    }
+    std::istringstream contacts(FormatContacts(trace));
+    bool any = false;
+    for (std::string line; std::getline(contacts, line); any = true) md << "- " << line << "\n";
+    if (!any) md << "- none\n";
     md << "\nmode changes:\n\n";
     for (const ModeChange& c : trace.modes) {
       md << "- " << c.t << " s: " << ModeName(c.from) << " -> " << ModeName(c.to) << "\n";

@@ -25,5 +25,8 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
 
 // One line per expectation: "PASS|FAIL  expectation: measured".
 std::string FormatResults(const std::vector<ExpectationResult>& results);
+// One line per contact that began in the run: obstacle, time, the door's speed and the contact
+// point's speed into the obstacle, and the largest force until the door left it; "" if none.
+std::string FormatContacts(const RunTrace& trace);
 
 }  // namespace activedoor::sim

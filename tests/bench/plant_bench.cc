@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "activedoor/sim/door_geometry.h"
+#include "activedoor/sim/runner/door_clearance.h"
 #include "activedoor/sim/spindle_actuator.h"
 #include "activedoor/sim/swing_door_plant.h"
 #include "activedoor/sim/two_dof_door_plant.h"
@@ -87,6 +89,39 @@ Figures SwingDoor(const std::string& dir, int steps, bool spindle) {
   });
 }
 
+// The hand pushes the door towards 0.7 and back to 0.2 rad with the wall of d2_1_wall.yaml in the
+// way (first touch near 0.46 rad): every step measures the gap to the wall (the world's clearance
+// table) and the plant integrates the contact when the door can reach it, as sim.scenario does.
+Figures SwingDoorAgainstWall(const std::string& dir, int steps, int& contact_steps) {
+  auto params = LoadSwingDoorParams(dir + "/swing_door_bmw3_like.yaml");
+  auto geometry = activedoor::sim::DoorGeometry::Load(dir + "/door_geometry_bmw6.yaml");
+  if (!params || !geometry) std::exit(1);
+  activedoor::sim::Obstacle wall;
+  wall.name = "wall";
+  wall.center = {1.5, -1.583, 0.9};
+  wall.size = {5.0, 0.2, 2.5};
+  activedoor::sim::SwingDoorClearance clearance(*geometry, *params, {wall});
+  clearance.Tabulate(-0.05, 1.3);
+  auto plant = SwingDoorPlant::Create(*params);
+  auto hand = VirtualHand::Create({});
+  if (!plant || !hand) std::exit(1);
+  plant->Reset({0.2, 0.0, false});
+  std::vector<activedoor::sim::DoorContact> contacts;
+  return Time(steps, [&](int i) {
+    // The wall stops the door short of 0.7 rad, so the hand gets a new target every 2 s.
+    if (i % 2000 == 0) hand->MoveTo((i / 2000) % 2 == 0 ? 0.7 : 0.2);
+    const auto& st = plant->state();
+    const HandOutput out = hand->Update(kDt, st.angle, st.velocity);
+    contacts.clear();
+    const double reach = clearance.max_lever() * std::abs(st.velocity) * kDt + 0.005;
+    for (const auto& g : clearance.GapsWithin(st.angle, reach)) {
+      contacts.push_back({.gap = g.gap, .material = {.stiffness = 1e6, .dissipation = 1.0}});
+    }
+    if (!contacts.empty()) ++contact_steps;
+    plant->Step(kDt, {out.torque, 0.0}, contacts);
+  });
+}
+
 Figures TwoDof(const std::string& file, int steps) {
   auto params = LoadTwoDofDoorParams(file);
   if (!params) {
@@ -114,7 +149,13 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--params") == 0) dir = argv[i + 1];
   }
   std::printf("plant step cost, %d steps of %.0f ms each, one thread\n", steps, kDt * 1e3);
-  Print("1-DOF door (passive, hand-driven)", SwingDoor(dir, steps, false));
+  const Figures passive = SwingDoor(dir, steps, false);
+  Print("1-DOF door (passive, hand-driven)", passive);
+  int contact_steps = 0;
+  const Figures wall = SwingDoorAgainstWall(dir, steps, contact_steps);
+  Print("1-DOF door + contact with a wall", wall);
+  std::printf("%-34s %.0f %% of the steps near or in contact; mean step %.2fx the passive door's\n",
+              "", 100.0 * contact_steps / steps, wall.mean_ns / passive.mean_ns);
   Print("1-DOF door + spindle actuator", SwingDoor(dir, steps, true));
   Print("two-link door (tld_reference)", TwoDof(dir + "/tld_reference.yaml", steps));
   Print("pivotable sliding door", TwoDof(dir + "/psd_reference.yaml", steps));

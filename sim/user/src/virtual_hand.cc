@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace activedoor::sim {
 
@@ -17,19 +18,36 @@ runtime::Expected<VirtualHand> VirtualHand::Create(const VirtualHandParams& p) {
   if (!(p.stiffness >= 0 && p.damping >= 0 && p.max_speed > 0)) {
     return runtime::Error{"virtual hand: stiffness, damping >= 0 and max_speed > 0 required"};
   }
+  if (!(p.settle_timeout > 0)) return runtime::Error{"virtual hand: settle_timeout must be > 0"};
   return VirtualHand(p);
 }
 
-void VirtualHand::MoveTo(double target_angle) {
-  target_ = target_angle;
-  reference_set_ = false;
-  mode_ = Mode::kGuiding;
+namespace {
+
+runtime::Status CheckLever(double lever) {
+  if (lever > 0 && std::isfinite(lever)) return {};
+  return runtime::Error{"virtual hand: lever " + std::to_string(lever) + " m: must be > 0"};
 }
 
-void VirtualHand::Push(double force, double release_angle) {
+}  // namespace
+
+runtime::Status VirtualHand::MoveTo(double target_angle, double lever) {
+  if (runtime::Status s = CheckLever(lever); !s) return s;
+  lever_ = lever;
+  target_ = target_angle;
+  reference_set_ = false;
+  settling_ = 0.0;
+  mode_ = Mode::kGuiding;
+  return {};
+}
+
+runtime::Status VirtualHand::Push(double force, double release_angle, double lever) {
+  if (runtime::Status s = CheckLever(lever); !s) return s;
+  lever_ = lever;
   push_force_ = std::clamp(force, -params_.max_force, params_.max_force);
   release_angle_ = release_angle;
   mode_ = Mode::kPushing;
+  return {};
 }
 
 void VirtualHand::Release() {
@@ -37,6 +55,7 @@ void VirtualHand::Release() {
 }
 
 HandOutput VirtualHand::Update(double dt, double angle, double velocity) {
+  HandOutput out;
   double wanted = 0.0;
   switch (mode_) {
     case Mode::kGuiding: {
@@ -45,13 +64,19 @@ HandOutput VirtualHand::Update(double dt, double angle, double velocity) {
         reference_set_ = true;
       }
       const double step = params_.max_speed * dt;
-      reference_ += std::clamp(target_ - reference_, -step, step);
-      const double r = params_.lever;
+      // The reference arrives (or is already) at the target this step: settling time counts.
+      const bool arrived = std::abs(target_ - reference_) <= step;
+      reference_ = arrived ? target_ : reference_ + std::copysign(step, target_ - reference_);
+      const double r = lever_;
       wanted = params_.stiffness * r * (reference_ - angle) - params_.damping * r * velocity;
       if (std::abs(target_ - angle) < params_.position_tolerance &&
           std::abs(velocity) < params_.speed_tolerance) {
         mode_ = Mode::kLettingGo;
         wanted = 0.0;
+      } else if (arrived && (settling_ += dt) >= params_.settle_timeout) {
+        mode_ = Mode::kLettingGo;
+        wanted = 0.0;
+        out.gave_up = true;
       }
       break;
     }
@@ -74,10 +99,9 @@ HandOutput VirtualHand::Update(double dt, double angle, double velocity) {
     mode_ = Mode::kIdle;
     force_ = 0.0;
   }
-  HandOutput out;
   out.in_contact = mode_ != Mode::kIdle;
   out.force = out.in_contact ? force_ : 0.0;
-  out.torque = out.force * params_.lever;
+  out.torque = out.force * lever_;
   return out;
 }
 

@@ -105,3 +105,47 @@ TEST(VirtualHandTest, ClosingPushFromValidationStartLatchesTheDoor) {
 
 }  // namespace
 }  // namespace activedoor::sim
+
+namespace activedoor::sim {
+namespace {
+
+// A door the hand cannot move (held at 0.3 rad, e.g. by an obstacle or a door stop) keeps it
+// guiding forever unless it gives up: the reference reaches 0.6 rad after 0.3 / 1.5 = 0.2 s,
+// then the hand waits settle_timeout (4 s) and lets go; its force falls below contact_force
+// within a few of its 32 ms time constants.
+TEST(VirtualHandTest, GuidingADoorThatSettlesShortOfTheTargetEndsAfterTheTimeOut) {
+  auto hand = VirtualHand::Create({});
+  ASSERT_TRUE(hand);
+  hand->MoveTo(0.6);
+  double gave_up_at = -1.0;
+  int gave_up = 0;
+  for (int i = 1; i <= 6000; ++i) {
+    const HandOutput out = hand->Update(1e-3, 0.3, 0.0);
+    if (out.gave_up) {
+      ++gave_up;
+      gave_up_at = i * 1e-3;
+    }
+  }
+  EXPECT_EQ(hand->mode(), VirtualHand::Mode::kIdle) << "the hand must let go";
+  EXPECT_EQ(gave_up, 1);
+  EXPECT_NEAR(gave_up_at, 0.2 + hand->params().settle_timeout, 2e-3);
+}
+
+// The hand acts at the lever its action names: the torque is F r.
+TEST(VirtualHandTest, PushAndGuideActAtTheLeverOfTheAction) {
+  auto hand = VirtualHand::Create({});
+  ASSERT_TRUE(hand);
+  ASSERT_TRUE(hand->Push(50.0, 2.0, 0.7));
+  HandOutput out;
+  for (int i = 0; i < 200; ++i) out = hand->Update(1e-3, 0.5, 0.0);
+  EXPECT_GT(out.force, 49.0);
+  EXPECT_DOUBLE_EQ(out.torque, 0.7 * out.force);
+  ASSERT_TRUE(hand->MoveTo(0.9, 0.9));
+  out = hand->Update(1e-3, 0.5, 0.0);
+  EXPECT_DOUBLE_EQ(out.torque, 0.9 * out.force);
+  EXPECT_FALSE(hand->Push(50.0, 2.0, 0.0)) << "a lever must be > 0";
+  EXPECT_EQ(hand->lever(), 0.9) << "a refused push changes nothing";
+}
+
+}  // namespace
+}  // namespace activedoor::sim

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -178,18 +179,49 @@ class Parser {
   int line_ = 1;
 };
 
-void ParseDoor(Parser& p, const YAML::Node& n, Scenario& s) {
+// How far from the hinge axis a hand can grip a swing door, and what says so.
+struct LeverLimit {
+  double max = kInf;  // [m]
+  std::string basis;  // for the message
+};
+
+// The farthest hull vertex from the hinge axis (door frame: origin on the axis, axes those of
+// the car with the door closed) or, without a geometry, the outer handle lever of the parameter
+// set: r_max of thesis 4.2.1.1, the largest hinge-to-hand distance it assumes.
+LeverLimit SwingLeverLimit(const SwingDoorParams& door, const std::optional<DoorGeometry>& hull) {
+  std::ostringstream basis;
+  if (!hull) {
+    basis << "without door.geometry the door reaches as far as its outer handle, "
+          << door.outer_handle_lever << " m (door.params)";
+    return {door.outer_handle_lever, basis.str()};
+  }
+  const Eigen::Vector3d axis = (door.hinge_upper - door.hinge_lower).normalized();
+  double reach = 0.0;
+  for (const Eigen::Vector3d& v : hull->hull()) {
+    reach = std::max(reach, (v - v.dot(axis) * axis).norm());
+  }
+  basis << "the door hull's farthest point is " << reach
+        << " m from the hinge axis (door.geometry)";
+  return {reach, basis.str()};
+}
+
+LeverLimit ParseDoor(Parser& p, const YAML::Node& n, Scenario& s) {
   const std::string path = "door";
-  if (!p.Map(n, path, {"type", "params", "actuator", "geometry", "initial"})) return;
+  if (!p.Map(n, path, {"type", "params", "actuator", "geometry", "initial"})) return {};
   ScenarioDoor& d = s.door;
+  std::optional<SwingDoorParams> swing;
+  std::optional<DoorGeometry> geometry;
   const std::string type = p.Text(n, path, "type", true);
   if (type == "swing") {
     d.kind = DoorKind::kSwing;
-    d.params_path = p.ParamFile(n, path, "params", true, [](const std::string& f) {
-      return LoadSwingDoorParams(f).status();
+    d.params_path = p.ParamFile(n, path, "params", true, [&swing](const std::string& f) {
+      auto params = LoadSwingDoorParams(f);
+      if (params) swing = *params;
+      return params.status();
     });
-    const YAML::Node actuator = n["actuator"];
-    if (actuator.IsDefined() && actuator.IsScalar() && actuator.Scalar() != "none") {
+    const std::string actuator = p.Text(n, path, "actuator", false);
+    d.passive = actuator == "none";
+    if (!actuator.empty() && !d.passive) {
       d.actuator_path = p.ParamFile(n, path, "actuator", false, [](const std::string& f) {
         auto spindle = LoadSpindleParams(f);
         if (spindle) return runtime::Status::Ok();
@@ -217,8 +249,10 @@ void ParseDoor(Parser& p, const YAML::Node& n, Scenario& s) {
   } else if (!type.empty()) {
     p.Fail(Line(n["type"]), "door.type", type, "expected swing, two_link or pivotable_sliding");
   }
-  d.geometry_path = p.ParamFile(n, path, "geometry", false, [](const std::string& f) {
-    return DoorGeometry::Load(f).status();
+  d.geometry_path = p.ParamFile(n, path, "geometry", false, [&geometry](const std::string& f) {
+    auto loaded = DoorGeometry::Load(f);
+    if (loaded) geometry = *loaded;
+    return loaded.status();
   });
   const YAML::Node initial = n["initial"];
   if (initial.IsDefined()) {
@@ -235,6 +269,7 @@ void ParseDoor(Parser& p, const YAML::Node& n, Scenario& s) {
       if (q.size() == 2) d.initial_joints = {q[0], q[1]};
     }
   }
+  return swing ? SwingLeverLimit(*swing, geometry) : LeverLimit{};
 }
 
 void ParseVehicle(Parser& p, const YAML::Node& n, Scenario& s) {
@@ -294,7 +329,7 @@ void ParseObstacles(Parser& p, const YAML::Node& n, Scenario& s) {
   }
 }
 
-void ParseUser(Parser& p, const YAML::Node& n, Scenario& s) {
+void ParseUser(Parser& p, const YAML::Node& n, const LeverLimit& reach, Scenario& s) {
   if (!n.IsDefined()) return;
   if (!n.IsSequence()) {
     p.Fail(Line(n), "user", Show(n), "expected a list");
@@ -310,12 +345,24 @@ void ParseUser(Parser& p, const YAML::Node& n, Scenario& s) {
     }
     UserAction a;
     a.at = p.Number(u, path, "at", 0.0, true, 0.0, s.duration);
-    a.lever = p.Number(u, path, "lever", 1.1, false, 0.05, 2.0);
+    a.lever = p.Number(u, path, "lever", UserAction{}.lever, false, 0.05, 2.0);
     const std::string action = p.Text(u, path, "action", true);
     const bool swing_only = action == "push" || action == "move_to";
     if (swing_only && !swing) {
       p.Fail(Line(u["action"]), path + ".action", action,
              "push and move_to drive the virtual hand of a swing door; use a profile");
+    }
+    // The hand grips the door somewhere on it: not beyond the farthest point from the hinge.
+    const bool gripped = swing && (swing_only || action == "profile");
+    const YAML::Node lever = u["lever"];
+    if (lever.IsDefined() && !gripped && !action.empty()) {
+      p.Fail(Line(lever), path + ".lever", Show(lever),
+             "only push, move_to and a swing door's profile act at a lever");
+    } else if (gripped && a.lever > reach.max) {
+      std::ostringstream value;
+      value << a.lever << (lever.IsDefined() ? "" : " (default)");
+      p.Fail(lever.IsDefined() ? Line(lever) : Line(u), path + ".lever", value.str(),
+             "longer than the door: " + reach.basis);
     }
     if (action == "push") {
       a.kind = UserActionKind::kPush;
@@ -611,10 +658,10 @@ runtime::Expected<Scenario> Parse(const YAML::Node& root, Parser& p) {
     s.step = p.Number(sim, "simulation", "step", 1e-3, false, 1e-5, 1e-2);
     s.seed = static_cast<std::uint64_t>(p.Number(sim, "simulation", "seed", 1.0, false, 0.0, 1e15));
   }
-  ParseDoor(p, root["door"], s);
+  const LeverLimit reach = ParseDoor(p, root["door"], s);
   ParseVehicle(p, root["vehicle"], s);
   ParseObstacles(p, root["obstacles"], s);
-  ParseUser(p, root["user"], s);
+  ParseUser(p, root["user"], reach, s);
   ParseCommands(p, root["commands"], s);
   ParseFaults(p, root["faults"], s);
   s.profile = p.Text(root, "", "profile", false);

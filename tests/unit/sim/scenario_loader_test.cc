@@ -139,6 +139,84 @@ TEST(ScenarioLoaderTest, HeldButtonsNeedADuration) {
       << s.message();
 }
 
+// The hand grips the door: a lever farther from the hinge axis than any point of the door is
+// refused. The shipped hull's farthest point is its rear edge, 1.36 m behind the hinge and up
+// to 0.15 m inboard: about 1.37 m from the axis.
+TEST(ScenarioLoaderTest, LeverLongerThanTheDoorHullIsRefused) {
+  auto s = Parse(R"(schema: activedoor.scenario/1
+name: t
+door: {type: swing, params: swing_door_bmw3_like.yaml, geometry: door_geometry_bmw6.yaml}
+simulation: {duration: 2.0}
+user:
+  - {at: 0.1, action: push, force: 40, release_angle: 0.9, lever: 1.3}
+  - {at: 0.5, action: push, force: 40, release_angle: 0.9, lever: 1.5}
+  - {at: 1.0, action: profile, lever: 1.9, keys: [[0, 0], [0.2, 10]]}
+)");
+  ASSERT_FALSE(s);
+  const std::string& m = s.message();
+  EXPECT_EQ(m.find("user[0].lever"), std::string::npos) << "1.3 m lies on the door: " << m;
+  EXPECT_NE(m.find("s.yaml:7: user[1].lever: 1.5: longer than the door: the door hull's "
+                   "farthest point is 1.3"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("s.yaml:8: user[2].lever: 1.9: longer than the door"), std::string::npos) << m;
+}
+
+// Without a hull the door reaches as far as the parameter set's outer handle (1.1 m, r_max of
+// thesis 4.2.1.1), and a lever means nothing for a release.
+TEST(ScenarioLoaderTest, WithoutGeometryTheOuterHandleBoundsTheLever) {
+  auto s = Parse(std::string(kMinimal) + R"(user:
+  - {at: 0.1, action: move_to, target: 0.5, lever: 1.2}
+  - {at: 0.5, action: push, force: -40, release_angle: 0.2, lever: 1.1}
+  - {at: 0.9, action: release, lever: 0.7}
+)");
+  ASSERT_FALSE(s);
+  const std::string& m = s.message();
+  EXPECT_NE(m.find("s.yaml:6: user[0].lever: 1.2: longer than the door: without door.geometry "
+                   "the door reaches as far as its outer handle, 1.1 m"),
+            std::string::npos)
+      << m;
+  EXPECT_EQ(m.find("user[1].lever"), std::string::npos) << m;
+  EXPECT_NE(m.find("s.yaml:8: user[2].lever: 0.7: only push, move_to and a swing door's "
+                   "profile act at a lever"),
+            std::string::npos)
+      << m;
+}
+
+TEST(ScenarioLoaderTest, ActuatorNoneIsAPassiveDoor) {
+  auto passive = Parse(R"(schema: activedoor.scenario/1
+name: t
+door: {type: swing, params: swing_door_bmw3_like.yaml, actuator: none}
+simulation: {duration: 2.0}
+)");
+  ASSERT_TRUE(passive) << passive.message();
+  EXPECT_TRUE(passive->door.passive);
+  EXPECT_TRUE(passive->door.actuator_path.empty());
+  auto driven = Parse(kMinimal);
+  ASSERT_TRUE(driven) << driven.message();
+  EXPECT_FALSE(driven->door.passive) << "no actuator key: the simulated drive";
+  auto bad = Parse(R"(schema: activedoor.scenario/1
+name: t
+door: {type: swing, params: swing_door_bmw3_like.yaml, actuator: [none]}
+simulation: {duration: 2.0}
+)");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("s.yaml:3: door.actuator: [1 entries]: expected text"),
+            std::string::npos)
+      << bad.message();
+}
+
+TEST(ScenarioLoaderTest, FinalJointsOnASwingDoorIsRefusedByName) {
+  auto s = Parse(std::string(kMinimal) + R"(expect:
+  - {kind: final_joints, min: [0, 0], max: [1, 1]}
+)");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("s.yaml:6: expect[0].kind: final_joints: a swing door has "
+                             "final_angle"),
+            std::string::npos)
+      << s.message();
+}
+
 // Plan-view check of the shipped door footprint (hull extent in x and y of the door frame)
 // against a sphere or a vertical cylinder: the distance from the centre to the footprint
 // rectangle. Adequate here because every obstacle spans the door's height.

@@ -16,8 +16,11 @@ enum class DoorKind { kSwing, kTwoLink, kPivotableSliding };
 
 struct ScenarioDoor {
   DoorKind kind = DoorKind::kSwing;
-  std::string params_path;     // resolved against the parameter directory
-  std::string actuator_path;   // swing door only; empty: no actuator
+  std::string params_path;    // resolved against the parameter directory
+  std::string actuator_path;  // swing door only: the spindle or damper file named; empty: none
+  // door.actuator: none — a passive door without any drive (swing door only): the door moves
+  // under the user, gravity and obstacles alone (see sim/scenarios/README.md).
+  bool passive = false;
   std::string geometry_path;   // door hull and body boxes
   double initial_angle = 0.0;  // [rad] swing door
   bool initially_latched = false;
@@ -44,7 +47,9 @@ enum class UserActionKind { kPush, kMoveTo, kRelease, kProfile, kTouch };
 struct UserAction {
   double at = 0.0;  // [s]
   UserActionKind kind = UserActionKind::kRelease;
-  double lever = 1.1;          // [m] interaction point, hinge to hand (swing door)
+  // [m] interaction point, hinge to hand: push, move_to and a swing door's profile. Never
+  // farther from the hinge axis than the door reaches (the loader checks it).
+  double lever = 1.1;
   double force = 0.0;          // [N] push: tangential, opening positive
   double release_angle = 0.0;  // [rad] push: let go when passed
   double target = 0.0;         // [rad] move_to (swing door)
@@ -93,8 +98,8 @@ struct Expectation {
   double max = 0.0;
   Eigen::Vector2d min_joints = Eigen::Vector2d::Zero();
   Eigen::Vector2d max_joints = Eigen::Vector2d::Zero();
-  double by = 0.0;       // [s]
-  std::string obstacle;  // optional: restrict to one obstacle
+  double by = 0.0;                 // [s]
+  std::string obstacle;            // optional: restrict to one obstacle
   std::vector<std::string> modes;  // kModeSequence: DoorModeState names without MODE_
 };
 

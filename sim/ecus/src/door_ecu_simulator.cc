@@ -177,7 +177,8 @@ runtime::Expected<std::vector<can::Frame>> DoorEcuSimulator::Step(
     drive_.torque = std::clamp(command_->torque, -config_.max_torque, config_.max_torque);
   }
   drive_.brake_released = fresh && command_->brake_release;
-  drive_model_->SetBrake(!drive_.brake_released);
+  if (!config_.drive_fitted) drive_ = {};  // a passive door: nothing drives, nothing brakes
+  drive_model_->SetBrake(config_.drive_fitted && !drive_.brake_released);
 
   const double dt = static_cast<double>(config_.step_ns) * 1e-9;
   const double closing_speed = -plant_.state().velocity;  // before the step: see DoorLockModel
@@ -229,7 +230,7 @@ runtime::Status DoorEcuSimulator::Send(std::int64_t now_ns, const SwingDoorReadi
       .fault_code = 0};
   auto fb_frame = feedback_.Encode(fb);
   if (!fb_frame) return fb_frame.status();
-  out.push_back(*fb_frame);
+  if (config_.drive_fitted) out.push_back(*fb_frame);
 
   if (!last_slow_ns_ || now_ns - *last_slow_ns_ >= config_.slow_period_ns) {
     last_slow_ns_ = now_ns;

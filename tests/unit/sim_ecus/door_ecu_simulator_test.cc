@@ -108,6 +108,44 @@ TEST(DoorEcuSimulator, CorruptedCommandsAreRejectedAndNeverApplied) {
   EXPECT_EQ(sim.drive().torque, 0.0);
 }
 
+// A passive door (drive_fitted = false) has no drive ECU: valid commands do nothing, no
+// Drive1_Feedback goes out, and no holding brake resists. Near the rest position 0.35 rad a
+// user torque of 20 N m moves it: more than the hinge's and detent's 6.5 N m of breakaway plus
+// the few N m of detent and gravity there, less than that plus the 40 N m of an engaged brake,
+// which holds the fitted door.
+TEST(DoorEcuSimulator, PassiveDoorHasNoDriveNoFeedbackAndNoBrake) {
+  for (const bool fitted : {true, false}) {
+    DoorEcuConfig c = DefaultConfig();
+    c.initial_angle = 0.35;
+    c.drive_fitted = fitted;
+    DoorEcuSimulator sim = Make(c);
+    auto fb = devices::DriveFeedbackDecoder::Create(sim.database(), 1);
+    ASSERT_TRUE(fb);
+    CommandSender hal;
+    int feedback_frames = 0;
+    for (std::int64_t t = 0; t < 20; ++t) {  // a released command: enabled, 12 N m
+      const can::Frame cmd = hal.Encode(12.0);
+      auto frames = sim.Step(t * kMs, {&cmd, 1});
+      ASSERT_TRUE(frames) << frames.message();
+      for (const can::Frame& f : *frames) feedback_frames += f.id == fb->message().id ? 1 : 0;
+    }
+    EXPECT_EQ(sim.drive().enabled, fitted);
+    EXPECT_EQ(sim.drive().torque, fitted ? 12.0 : 0.0);
+    EXPECT_EQ(feedback_frames, fitted ? 20 : 0);
+    // No more commands: the fitted drive times out and brakes; then the user pushes.
+    for (std::int64_t t = 20; t < 40; ++t) ASSERT_TRUE(sim.Step(t * kMs, {}));  // comes to rest
+    const double start = sim.plant().state().angle;
+    sim.SetUserContact({.torque = 20.0, .contact_force = 18.0});
+    for (std::int64_t t = 40; t < 540; ++t) ASSERT_TRUE(sim.Step(t * kMs, {}));
+    const double moved = sim.plant().state().angle - start;
+    if (fitted) {
+      EXPECT_NEAR(moved, 0.0, 1e-6) << "held by the brake";
+    } else {
+      EXPECT_GT(moved, 0.01) << "nothing brakes a passive door";
+    }
+  }
+}
+
 TEST(DoorEcuSimulator, FramesPassTheE2eCheckAndDecode) {
   DoorEcuSimulator sim = Make(DefaultConfig());
   const can::Database& db = sim.database();

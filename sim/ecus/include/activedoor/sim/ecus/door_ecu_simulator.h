@@ -76,6 +76,9 @@ struct DoorEcuConfig {
   double spindle_la = 0.400;  // [m] hinge to the spindle's door joint (force sensor reading)
   double spindle_lc = 0.076;  // [m] hinge to the spindle's body joint
   double spindle_lm = 0.360;  // [m] spindle length with the door closed
+  // false: a passive door without a drive ECU: no Drive1_Feedback on the bus, Drive1_Command
+  // has no effect, no torque and no holding brake (the door moves under user and gravity).
+  bool drive_fitted = true;
 };
 
 // What the simulated user does to the door, held until changed.

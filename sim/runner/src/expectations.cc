@@ -137,36 +137,124 @@ ExpectationResult SafeStateWithin(const RunTrace& trace, const Expectation& x) {
   return r;
 }
 
-// The limit of an automatic opening: the smaller of the last target of AUTO_OPEN and the
-// smallest phi_obs published while opening.
+// The run's step [s]: the mean spacing of its samples (0 with fewer than two).
+double Step(const RunTrace& trace) {
+  const std::size_t n = trace.samples.size();
+  return n < 2 ? 0.0
+               : (trace.samples.back().t - trace.samples.front().t) / static_cast<double>(n - 1);
+}
+
+// kPhiObsReactionDelay, plus what a run's control cycle (its step) takes beyond 1 ms.
+double ReactionDelay(const RunTrace& trace) {
+  return kPhiObsReactionDelay + std::max(0.0, Step(trace) - kControlCycle);
+}
+
+// The phi_obs in force at each sample as the stack may still be acting on it: the largest
+// (`upper`) and smallest (`lower`) phi_obs the trace holds within [t - delay, t]. A sample's
+// phi_obs <= 0 means none was published yet; a window without one gives +inf for both.
+struct PhiObsInForce {
+  std::vector<double> upper;
+  std::vector<double> lower;
+};
+
+PhiObsInForce PhiObsWindow(const RunTrace& trace, double delay) {
+  const std::vector<TraceSample>& v = trace.samples;
+  PhiObsInForce w{std::vector<double>(v.size(), kInf), std::vector<double>(v.size(), kInf)};
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    while (v[first].t < v[i].t - delay - 1e-9) ++first;
+    double upper = -kInf;
+    for (std::size_t j = first; j <= i; ++j) {
+      if (v[j].phi_obs <= 0) continue;
+      upper = std::max(upper, v[j].phi_obs);
+      w.lower[i] = std::min(w.lower[i], v[j].phi_obs);
+    }
+    if (std::isfinite(upper)) w.upper[i] = upper;
+  }
+  return w;
+}
+
+// The door stays below the phi_obs in force (+ value) at every step.
+ExpectationResult WithinPhiObs(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  const double delay = ReactionDelay(trace);
+  r.expectation =
+      Format("angle <= phi_obs in force (%.3f s reaction delay) + %.4f rad", delay, x.value);
+  if (trace.samples.empty()) {
+    r.measured = "no samples";
+    return r;
+  }
+  const PhiObsInForce in_force = PhiObsWindow(trace, delay);
+  double worst = -kInf;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < trace.samples.size(); ++i) {
+    const double excess = trace.samples[i].angle - in_force.upper[i];
+    if (excess > worst) {
+      worst = excess;
+      at = i;
+    }
+  }
+  if (!std::isfinite(worst)) {
+    r.measured = "no phi_obs published";
+    r.passed = true;
+    return r;
+  }
+  const TraceSample& s = trace.samples[at];
+  r.measured = Format(
+      "closest to or beyond phi_obs by %.4f rad at t = %.3f s (phi = %.4f rad, phi_obs in "
+      "force %.4f rad)",
+      worst, s.t, s.angle, in_force.upper[at]);
+  r.passed = worst <= x.value;
+  return r;
+}
+
+// An automatic opening stops at the limit in force: the smaller of the last AUTO_OPEN target
+// and phi_obs. From the first AUTO_OPEN sample on the door never passes it by more than
+// `value`; at the end it lies no more than 1 deg short of the limit the opening ended with.
+// A change of phi_obs counts only after the reaction delay, in the direction that leaves the
+// stack time to follow it (upper bound for overshoot, lower bound for falling short).
 ExpectationResult OpeningLimit(const RunTrace& trace, const Expectation& x) {
   ExpectationResult r;
   constexpr double kShort = 0.01745;  // [rad] 1 deg
+  const double delay = ReactionDelay(trace);
   r.expectation = Format(
-      "automatic opening stops at min(target, phi_obs), overshoot <= %.4f rad, "
-      "at most 1 deg short",
-      x.value);
+      "automatic opening stops at min(target, phi_obs in force, %.3f s reaction delay), "
+      "overshoot <= %.4f rad, at most 1 deg short",
+      delay, x.value);
   const int auto_open = ModeFromName("AUTO_OPEN");
-  double limit = kInf;
+  const PhiObsInForce in_force = PhiObsWindow(trace, delay);
   double target = kInf;
-  for (const TraceSample& s : trace.samples) {
-    if (s.mode != auto_open) continue;
-    if (std::isfinite(s.target)) target = s.target;
-    if (s.phi_obs > 0) limit = std::min(limit, s.phi_obs);
+  double worst = -kInf;  // largest angle - limit
+  std::size_t worst_at = 0;
+  double end_limit = kInf;  // the limit when the opening ended (its last AUTO_OPEN sample)
+  bool opened = false;
+  for (std::size_t i = 0; i < trace.samples.size(); ++i) {
+    const TraceSample& s = trace.samples[i];
+    if (s.mode == auto_open) {
+      opened = true;
+      if (std::isfinite(s.target)) target = s.target;
+      end_limit = std::min(target, in_force.lower[i]);
+    }
+    if (!opened) continue;
+    const double limit = std::min(target, in_force.upper[i]);
+    if (s.angle - limit > worst) {
+      worst = s.angle - limit;
+      worst_at = i;
+    }
   }
-  if (!std::isfinite(target) && !std::isfinite(limit)) {
-    r.measured = "the door never was in AUTO_OPEN";
+  if (!opened || !std::isfinite(worst) || !std::isfinite(end_limit)) {
+    r.measured =
+        opened ? "neither a target nor phi_obs while opening" : "the door never was in AUTO_OPEN";
     return r;
   }
-  limit = std::min(limit, target);
-  const TraceSample* peak = Extreme(trace, [](const TraceSample& v) { return v.angle; });
+  const TraceSample& peak = trace.samples[worst_at];
   const double final_angle = trace.samples.back().angle;
-  const double overshoot = peak->angle - limit;
-  r.passed = overshoot <= x.value && final_angle >= limit - kShort;
+  r.passed = worst <= x.value && final_angle >= end_limit - kShort;
   r.measured = Format(
-      "limit %.4f rad (target %.4f), peak %.4f rad (overshoot %.4f rad = %.2f deg), "
-      "final %.4f rad",
-      limit, target, peak->angle, overshoot, overshoot * 57.29578, final_angle);
+      "largest overshoot %.4f rad = %.2f deg at t = %.3f s (phi = %.4f rad, limit %.4f rad); "
+      "final %.4f rad, limit at the end of the opening %.4f rad (target %.4f)",
+      worst, worst * 57.29578, peak.t, peak.angle, peak.angle - worst, final_angle, end_limit,
+      target);
   return r;
 }
 
@@ -207,7 +295,13 @@ bool LatchingSpeed(const RunTrace& trace, double& speed, double& t) {
   return false;
 }
 
-std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace& trace) {
+runtime::Expected<std::vector<ExpectationResult>> Evaluate(const Scenario& scenario,
+                                                           const RunTrace& trace) {
+  if (scenario.door.kind != DoorKind::kSwing) {
+    return runtime::Error{scenario.file + ": door type " + ToString(scenario.door.kind) +
+                          ": the run's trace holds a swing door; this runner cannot judge "
+                          "its expectations (final_joints needs the two-DOF joints)"};
+  }
   std::vector<ExpectationResult> results;
   const TraceSample last = trace.samples.empty() ? TraceSample{} : trace.samples.back();
   for (const Expectation& x : scenario.expectations) {
@@ -225,9 +319,9 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
         r.passed = !trace.samples.empty() && last.angle >= x.min && last.angle <= x.max;
         break;
       case ExpectationKind::kFinalJoints:
-        r.expectation = "final joints in the box";
-        r.measured = "two-DOF doors are not simulated by this runner";
-        break;
+        // The loader gives final_joints to two-DOF doors only, refused above.
+        return runtime::Error{scenario.file +
+                              ": final_joints: a two-DOF expectation on a swing door"};
       case ExpectationKind::kLatched:
         r = Latched(trace, x);
         break;
@@ -292,18 +386,9 @@ std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace
       case ExpectationKind::kAngleDrift:
         r = AngleDrift(trace, x);
         break;
-      case ExpectationKind::kWithinPhiObs: {
-        r.expectation = Format("angle <= smallest phi_obs + %.4f rad", x.value);
-        double limit = kInf;
-        for (const TraceSample& v : trace.samples) {
-          if (v.phi_obs > 0) limit = std::min(limit, v.phi_obs);
-        }
-        const TraceSample* s = Extreme(trace, [](const TraceSample& v) { return v.angle; });
-        r.measured = Format("phi_obs %.4f rad, peak angle %.4f rad at t = %.3f s", limit,
-                            s ? s->angle : 0.0, s ? s->t : 0.0);
-        r.passed = s != nullptr && s->angle <= limit + x.value;
+      case ExpectationKind::kWithinPhiObs:
+        r = WithinPhiObs(trace, x);
         break;
-      }
     }
     results.push_back(std::move(r));
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -81,6 +82,7 @@ runtime::Status ScenarioWorld::OnConfigure() {
   config.inclination = scenario_->vehicle;
   config.initial_angle = scenario_->door.initial_angle;
   config.initially_latched = scenario_->door.initially_latched;
+  config.drive_fitted = !scenario_->door.passive;
   config.seed = scenario_->seed;
   if (step_.value() > 0) scenario_->step = step_.value();
   config.step_ns = static_cast<std::int64_t>(std::llround(scenario_->step * 1e9));
@@ -149,10 +151,10 @@ void ScenarioWorld::ApplyScript(double t) {
     const UserAction& a = actions[next_action_];
     switch (a.kind) {
       case UserActionKind::kPush:
-        hand_->Push(a.force, a.release_angle);
+        (void)hand_->Push(a.force, a.release_angle, a.lever);  // the loader checked the lever
         break;
       case UserActionKind::kMoveTo:
-        hand_->MoveTo(a.target);
+        (void)hand_->MoveTo(a.target, a.lever);
         break;
       case UserActionKind::kRelease:
         hand_->Release();
@@ -265,6 +267,14 @@ void ScenarioWorld::Cycle() {
 
   // The user's hand, scripted forces and touches.
   const HandOutput hand = hand_->Update(dt, door.angle, door.velocity);
+  if (hand.gave_up) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "t = %.3f s: move_to %.4f rad timed out: the door settled at %.4f rad, the "
+                  "hand lets go",
+                  t, hand_->target(), door.angle);
+    logger().Warn(line);
+  }
   hand_force_ = std::abs(hand.force) + scripted_.ContactForce(t) +
                 (t < touch_until_ ? touch_force_.value() : 0.0);
   user_torque_ = hand.torque + scripted_.Torque(t);
@@ -331,7 +341,9 @@ void ScenarioWorld::Record(double t, const ecus::DriveOutput& drive) {
 
 runtime::Status ScenarioWorld::OnDeactivate() {
   if (!scenario_) return {};
-  results_ = Evaluate(*scenario_, trace_);
+  auto results = Evaluate(*scenario_, trace_);
+  if (!results) return results.status();
+  results_ = std::move(*results);
   if (run_dir_.value().empty()) return {};
   const double simulated = trace_.samples.empty() ? 0.0 : trace_.samples.back().t;
   return WriteRunReport(run_dir_.value(), *scenario_, trace_, results_,

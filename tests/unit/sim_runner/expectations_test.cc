@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace activedoor::sim {
 namespace {
 
@@ -31,7 +33,9 @@ Expectation Expect(ExpectationKind kind, double value = 0.0) {
 ExpectationResult Check(const RunTrace& trace, const Expectation& x) {
   Scenario scenario;
   scenario.expectations = {x};
-  return Evaluate(scenario, trace).at(0);
+  auto results = Evaluate(scenario, trace);
+  EXPECT_TRUE(results) << results.message();
+  return results ? results->at(0) : ExpectationResult{};
 }
 
 TEST(OpeningLimit, IsTheSmallerOfTargetAndPhiObsWithTheOvershootTolerance) {
@@ -135,6 +139,75 @@ TEST(AngleDrift, IsMeasuredFromTheAngleAtItsStartTime) {
   EXPECT_TRUE(Check(trace, x).passed);
   trace.samples.back().angle = 0.62;
   EXPECT_FALSE(Check(trace, x).passed);
+}
+
+// An obstacle moving away: the world's phi_obs steps from 0.5 to 0.9 rad at t = 1 s (one of
+// its 100 ms refreshes), and the door, in AUTO_OPEN towards 1.15 rad, follows it: up to 0.5 rad
+// by 1 s, then on to 0.9 rad by 2 s. The door never passes the phi_obs in force, though it
+// ends far beyond the smallest phi_obs ever published. `stop` < 0.9: the door stops there.
+RunTrace ObstacleMovingAway(double stop = 0.9) {
+  RunTrace trace;
+  for (int i = 0; i <= 3000; ++i) {
+    TraceSample s;
+    s.t = 0.001 * i;
+    s.phi_obs = s.t < 1.0 ? 0.5 : 0.9;
+    s.angle = std::min(s.t < 1.0 ? 0.5 * s.t : 0.5 + 0.4 * std::min(s.t - 1.0, 1.0), stop);
+    s.mode = ModeFromName("AUTO_OPEN");
+    s.target = 1.15;
+    trace.samples.push_back(s);
+  }
+  return trace;
+}
+
+TEST(WithinPhiObs, ComparesWithThePhiObsInForceNotTheSmallestEver) {
+  const ExpectationResult r = Check(ObstacleMovingAway(), Expect(ExpectationKind::kWithinPhiObs));
+  EXPECT_TRUE(r.passed) << r.measured;
+}
+
+TEST(OpeningLimit, FollowsAPhiObsThatGrowsAndEndsAtTheLimitInForce) {
+  const Expectation x = Expect(ExpectationKind::kOpeningLimit, 0.0087);
+  const ExpectationResult followed = Check(ObstacleMovingAway(), x);
+  EXPECT_TRUE(followed.passed) << followed.measured;
+  const ExpectationResult stuck = Check(ObstacleMovingAway(0.5), x);
+  EXPECT_FALSE(stuck.passed) << "stopped 0.4 rad short of the limit in force: " << stuck.measured;
+}
+
+// An obstacle coming closer: phi_obs drops from 0.9 to 0.5 rad at t = 1 s while the door stands
+// at 0.6 rad; it is back at 0.5 rad `after` seconds later. The stack may act on the old value
+// for kPhiObsReactionDelay (100 ms refresh + 10 ms collision_state period + 1 ms control cycle),
+// so the door may stay beyond the new value that long, and no longer.
+RunTrace ObstacleComingCloser(double after) {
+  RunTrace trace;
+  for (int i = 0; i <= 2000; ++i) {
+    TraceSample s;
+    s.t = 0.001 * i;
+    s.phi_obs = s.t < 1.0 ? 0.9 : 0.5;
+    s.angle = s.t < 1.0 + after ? 0.6 : 0.5;
+    trace.samples.push_back(s);
+  }
+  return trace;
+}
+
+TEST(WithinPhiObs, AllowsTheReactionDelayAfterPhiObsDropsAndNoMore) {
+  const Expectation x = Expect(ExpectationKind::kWithinPhiObs);
+  ASSERT_NEAR(kPhiObsReactionDelay, 0.111, 1e-12);
+  const ExpectationResult in_time = Check(ObstacleComingCloser(kPhiObsReactionDelay - 0.002), x);
+  EXPECT_TRUE(in_time.passed) << in_time.measured;
+  const ExpectationResult late = Check(ObstacleComingCloser(kPhiObsReactionDelay + 0.002), x);
+  EXPECT_FALSE(late.passed) << late.measured;
+}
+
+// A runner judges only what its trace describes: a two-DOF scene is an error, not a failed
+// final_joints.
+TEST(Evaluate, ATwoDofSceneIsAnErrorNotAFailedExpectation) {
+  Scenario scenario;
+  scenario.file = "tld.yaml";
+  scenario.door.kind = DoorKind::kTwoLink;
+  scenario.expectations = {Expect(ExpectationKind::kFinalJoints)};
+  auto results = Evaluate(scenario, Opening(0.5, 0.5, 1.2, 1.15));
+  ASSERT_FALSE(results) << "got " << results->size() << " results";
+  EXPECT_NE(results.message().find("tld.yaml: door type two_link"), std::string::npos)
+      << results.message();
 }
 
 }  // namespace

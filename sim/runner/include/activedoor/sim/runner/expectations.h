@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "activedoor/runtime/result.h"
 #include "activedoor/sim/runner/run_trace.h"
 #include "activedoor/sim/scenarios/scenario.h"
 
@@ -15,7 +16,24 @@ struct ExpectationResult {
   bool passed = false;
 };
 
-std::vector<ExpectationResult> Evaluate(const Scenario& scenario, const RunTrace& trace);
+// How long after the world changes phi_obs the door may still move on the value before [s]:
+// the chain from an obstacle to the command. The world recomputes a moving obstacle's phi_obs
+// 100 ms after its last refresh (kPhiObsRefresh), at a publication of collision_state, which
+// goes out every 10 ms (kCollisionStatePeriod) — so a refresh may come one period late — and
+// the stack acts on it in its next control cycle (kControlCycle: one estimate, one command per
+// 1 ms step in lock-step; a slower run adds the difference of its step). Static obstacles never
+// change phi_obs, so the delay matters only for moving ones. The values are those of
+// sim.scenario (scenario_world.cc) and of the lock-step deployment.
+inline constexpr double kPhiObsRefresh = 0.100;
+inline constexpr double kCollisionStatePeriod = 0.010;
+inline constexpr double kControlCycle = 0.001;
+inline constexpr double kPhiObsReactionDelay =
+    kPhiObsRefresh + kCollisionStatePeriod + kControlCycle;  // 0.111 s
+
+// Errors: a door type whose run this trace cannot describe (it holds one swing-door angle per
+// step; two-DOF doors and their final_joints are not simulated by this runner).
+runtime::Expected<std::vector<ExpectationResult>> Evaluate(const Scenario& scenario,
+                                                           const RunTrace& trace);
 
 // The closing speed [rad/s, > 0] of the first latching, if the door latched while closing.
 bool LatchingSpeed(const RunTrace& trace, double& speed, double& t);

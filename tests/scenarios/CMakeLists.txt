@@ -3,7 +3,7 @@
 # stack (world, hal on an in-process CAN bus, estimator, state machine, controllers) and each
 # of its expectations must hold. Run folders land in the build tree (scenario-runs/).
 add_executable(scenario_tests scenario_test.cc)
-target_link_libraries(scenario_tests PRIVATE activedoor_sim_run activedoor_all_components
+target_link_libraries(scenario_tests PRIVATE activedoor_sim_run activedoor_all_components yaml-cpp
                       GTest::gtest_main)
 target_compile_definitions(scenario_tests PRIVATE
   ACTIVEDOOR_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -2,10 +2,12 @@
 // shows): each runs in lock-step through the whole stack and fails with the expectation that
 // did not hold and the value the run measured.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -16,21 +18,26 @@
 namespace activedoor::tools {
 namespace {
 
-// The scenario tests here and the shipped swing-door scenes of sim/scenarios (the two-DOF
-// doors are not simulated by this stack yet).
-std::vector<std::string> ScenarioFiles() {
+// The scenes of `dirs` this stack runs: every *.yaml but those that load and name a door type
+// other than the swing door (two-DOF doors are not simulated by this stack yet). A file that
+// does not load stays in: its run fails with the loader's message instead of vanishing.
+std::vector<std::string> ScenarioFiles(const std::vector<std::string>& dirs) {
   std::vector<std::string> files;
-  for (const char* dir : {ACTIVEDOOR_SCENARIO_DIR, ACTIVEDOOR_SHIPPED_SCENARIO_DIR}) {
+  for (const std::string& dir : dirs) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (entry.path().extension() != ".yaml") continue;
       auto scenario = sim::LoadScenario(entry.path().string(), ACTIVEDOOR_PARAMS_DIR);
-      if (scenario && scenario->door.kind == sim::DoorKind::kSwing) {
-        files.push_back(entry.path().string());
-      }
+      if (scenario && scenario->door.kind != sim::DoorKind::kSwing) continue;
+      files.push_back(entry.path().string());
     }
   }
   std::sort(files.begin(), files.end());
   return files;
+}
+
+// The scenario tests here and the shipped scenes of sim/scenarios.
+std::vector<std::string> ScenarioFiles() {
+  return ScenarioFiles({ACTIVEDOOR_SCENARIO_DIR, ACTIVEDOOR_SHIPPED_SCENARIO_DIR});
 }
 
 std::string Stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
@@ -57,7 +64,30 @@ TEST_P(Scenario, EveryExpectationHolds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OneDofDoor, Scenario, ::testing::ValuesIn(ScenarioFiles()),
-                         [](const auto& info) { return Stem(info.param); });
+                         [](const auto& scene) { return Stem(scene.param); });
+
+// A broken file is run (and fails with the loader's message); only a scene that loads and
+// names a two-DOF door is left out.
+TEST(ScenarioFilesTest, ABrokenFileIsRunOnlyALoadedTwoDofSceneIsLeftOut) {
+  const std::filesystem::path dir =
+      std::filesystem::path(ACTIVEDOOR_SCENARIO_RUNS) / "selection-probe";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto copy = [&](const char* from, const char* name) {
+    std::filesystem::copy_file(from, dir / name);
+    return (dir / name).string();
+  };
+  const std::string swing = copy(ACTIVEDOOR_SHIPPED_SCENARIO_DIR "/d2_1_wall.yaml", "a.yaml");
+  copy(ACTIVEDOOR_SHIPPED_SCENARIO_DIR "/tld_s4_four_spheres.yaml", "b.yaml");
+  const std::string broken = (dir / "c.yaml").string();
+  std::ofstream(broken) << "schema: activedoor.scenario/1\nname: c\n"
+                           "door: {type: swing, params: swing_door_bmw3_like.yaml}\n"
+                           "simulation: {duration: 1.0}\nexpect:\n  - {kind: max_sped}\n";
+  EXPECT_EQ(ScenarioFiles({dir.string()}), (std::vector<std::string>{swing, broken}));
+  auto run = RunScenario(broken);
+  ASSERT_FALSE(run);
+  EXPECT_NE(run.message().find("expect[0].kind: max_sped"), std::string::npos) << run.message();
+}
 
 // Mean |x(t) - x'(t)| over the run, the two runs sampled at the same times.
 double MeanDifference(const ScenarioRun& a, const ScenarioRun& b, double sim::TraceSample::*field) {
@@ -118,6 +148,194 @@ TEST(UserProfile, SelectedAtRunTimeTheLightDoorSwingsFasterThanTheHeavyOne) {
   EXPECT_GT(PeakSpeed(*light), 1.15 * PeakSpeed(*heavy))
       << "light " << PeakSpeed(*light) << " rad/s, heavy " << PeakSpeed(*heavy) << " rad/s";
 }
+
+}  // namespace
+}  // namespace activedoor::tools
+
+namespace activedoor::tools {
+namespace {
+
+// A scene written for one test (not a file of this folder, so not run on its own).
+std::string WriteScene(const std::string& name, const std::string& yaml) {
+  const std::filesystem::path dir = std::filesystem::path(ACTIVEDOOR_SCENARIO_RUNS) / "scenes";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / (name + ".yaml")).string();
+  std::ofstream(file) << yaml;
+  return file;
+}
+
+runtime::Expected<ScenarioRun> RunWith(const std::string& file,
+                                       const std::string& deployment = kSimLockstepDeployment) {
+  runtime::ComponentRegistry registry;
+  RegisterAllComponents(registry);
+  LockstepRunOptions options;
+  options.scenario = file;
+  options.deployment = deployment;
+  options.record_topics = false;
+  return RunScenarioLockstep(options, registry);
+}
+
+// The lock-step deployment with the state machine's clamping_warning input remapped to a topic
+// nobody publishes: the stack never hears of a body part in the gap (clamping protection off),
+// everything else as deployed. Data only, no code path of the stack changes.
+// `name` keeps the files of tests that ctest runs in parallel apart.
+std::string DeploymentWithoutClampingProtection(const std::string& name) {
+  YAML::Node d = YAML::LoadFile(kSimLockstepDeployment);
+  const std::filesystem::path source = std::filesystem::path(kSimLockstepDeployment).parent_path();
+  d["qos_profiles"] = (source / d["qos_profiles"].as<std::string>()).string();
+  bool found = false;
+  for (YAML::Node c : d["components"]) {
+    if (c["type"].as<std::string>() != "door.state_machine") continue;
+    c["remap"]["clamping_warning"] = "clamping_warning_unplugged";
+    found = true;
+  }
+  EXPECT_TRUE(found) << kSimLockstepDeployment << ": no door.state_machine";
+  const std::filesystem::path dir = std::filesystem::path(ACTIVEDOOR_SCENARIO_RUNS) / "scenes";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / ("without_clamping_protection_" + name + ".yaml")).string();
+  std::ofstream(file) << d;
+  return file;
+}
+
+const sim::ExpectationResult* ResultOf(const ScenarioRun& run, const std::string& prefix) {
+  for (const sim::ExpectationResult& r : run.results) {
+    if (r.expectation.rfind(prefix, 0) == 0) return &r;
+  }
+  return nullptr;
+}
+
+// The push acts at the lever the action names: once the hand's force has risen, the torque
+// about the hinge is F r with r the action's lever. The inner handle (0.7 m) gives 0.7 F, not
+// the outer handle's 1.1 F. Both torque and force are recorded from the same step, so the ratio
+// is exact up to rounding.
+TEST(UserAction, PushActsAtTheLeverTheActionNames) {
+  const std::string file = WriteScene("push_inner_handle", R"(schema: activedoor.scenario/1
+name: push_inner_handle
+door:
+  type: swing
+  params: swing_door_bmw3_like.yaml
+  geometry: door_geometry_bmw6.yaml
+  initial: {angle: 0.35, latched: false}
+simulation: {duration: 1.0, step: 0.001, seed: 3}
+user:
+  - {at: 0.1, action: push, force: 40, release_angle: 0.9, lever: 0.7}
+expect:
+  - {kind: max_speed, value: 10}
+)");
+  auto run = RunWith(file);
+  ASSERT_TRUE(run) << run.message();
+  int pushing = 0;
+  for (const sim::TraceSample& s : run->trace.samples) {
+    if (s.contact_force < 10.0) continue;  // the hand's force rising or falling
+    ++pushing;
+    EXPECT_NEAR(s.user_torque / s.contact_force, 0.7, 1e-9) << "t = " << s.t;
+  }
+  EXPECT_GT(pushing, 100) << "the hand must have pushed";
+}
+
+// A passive door (door.actuator: none) has no drive at all: no torque, no holding brake, the
+// drive never enabled; it moves under the user's hand and gravity only. The car is rolled by
+// 20 deg, so gravity pulls the door off its rest position at 0.72 rad with
+// m g l_CG sin(20 deg) sin(phi) = 26 * 9.81 * 0.65 * 0.34 * 0.66 ~ 37 N m, far more than the
+// detent's 12 N m peak plus 4.5 N m of hinge friction; a holding brake (40 N m) would keep it.
+TEST(PassiveDoor, NoDriveActsAndGravityAloneMovesTheDoor) {
+  const std::string file = WriteScene("passive_door_rolled", R"(schema: activedoor.scenario/1
+name: passive_door_rolled
+door:
+  type: swing
+  params: swing_door_bmw3_like.yaml
+  actuator: none
+  initial: {angle: 0.72, latched: false}
+vehicle: {roll_deg: 20}
+simulation: {duration: 2.0, step: 0.001, seed: 4}
+expect:
+  - {kind: max_speed, value: 10}
+)");
+  auto run = RunWith(file);
+  ASSERT_TRUE(run) << run.message();
+  double travel = 0.0;
+  for (const sim::TraceSample& s : run->trace.samples) {
+    EXPECT_EQ(s.drive_torque, 0.0) << "t = " << s.t;
+    EXPECT_FALSE(s.drive_enabled) << "t = " << s.t;
+    EXPECT_EQ(s.user_torque, 0.0);
+    travel = std::max(travel, std::abs(s.angle - 0.72));
+  }
+  EXPECT_GT(travel, 0.1) << "gravity must move the unbraked door";
+}
+
+// The validation push of 4.2.1.10 on the passive door: the user alone closes it.
+TEST(PassiveDoor, ClosingPushValidationSceneHasNoDriveTorque) {
+  auto run = RunWith(ACTIVEDOOR_SHIPPED_SCENARIO_DIR "/closing_push_validation.yaml");
+  ASSERT_TRUE(run) << run.message();
+  for (const sim::TraceSample& s : run->trace.samples) {
+    ASSERT_EQ(s.drive_torque, 0.0) << "t = " << s.t;
+    ASSERT_FALSE(s.drive_enabled) << "t = " << s.t;
+  }
+  EXPECT_TRUE(run->passed());
+}
+
+// The reaction delay the phi_obs expectations allow (kPhiObsReactionDelay) is derived from the
+// world's refresh of a moving obstacle's phi_obs: the trace must show it changing every
+// kPhiObsRefresh, or one collision_state period later (the refresh is due at a publication, on
+// the 10 ms grid), never more often or later. The post moves away from the door at 0.2 m/s, so
+// phi_obs grows at every refresh.
+TEST(PhiObsInForce, AMovingObstaclesPhiObsChangesEveryRefreshPeriod) {
+  const std::string file = WriteScene("moving_post", R"(schema: activedoor.scenario/1
+name: moving_post
+door:
+  type: swing
+  params: swing_door_bmw3_like.yaml
+  geometry: door_geometry_bmw6.yaml
+  initial: {angle: 0.0, latched: true}
+simulation: {duration: 1.0, step: 0.001, seed: 5}
+obstacles:
+  - {name: post, type: cylinder, center: [0.99, -1.50, -0.35], radius: 0.08, height: 4.0,
+     velocity: [0, -0.2, 0]}
+expect:
+  - {kind: within_phi_obs}
+)");
+  auto run = RunWith(file);
+  ASSERT_TRUE(run) << run.message();
+  std::vector<double> changes;
+  for (std::size_t i = 1; i < run->trace.samples.size(); ++i) {
+    if (run->trace.samples[i].phi_obs != run->trace.samples[i - 1].phi_obs) {
+      changes.push_back(run->trace.samples[i].t);
+    }
+  }
+  ASSERT_GE(changes.size(), 5u) << "the moving post must change phi_obs";
+  for (std::size_t i = 1; i < changes.size(); ++i) {
+    const double gap = changes[i] - changes[i - 1];
+    EXPECT_GE(gap, sim::kPhiObsRefresh - 0.0015) << "refreshed at " << changes[i] << " s";
+    EXPECT_LE(gap, sim::kPhiObsRefresh + sim::kCollisionStatePeriod + 0.0015)
+        << "refreshed at " << changes[i] << " s";
+  }
+  EXPECT_TRUE(run->passed());
+}
+
+// The clamping scenes can fail: with the clamping protection switched off (the state machine
+// deaf to clamping_warning) the same automatic closing presses the body part beyond the
+// scene's force limit, where the protected run stays below it.
+class ClampingScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClampingScene, WithoutClampingProtectionTheForceLimitIsExceeded) {
+  auto protected_run = RunWith(GetParam());
+  auto unprotected = RunWith(GetParam(), DeploymentWithoutClampingProtection(Stem(GetParam())));
+  ASSERT_TRUE(protected_run) << protected_run.message();
+  ASSERT_TRUE(unprotected) << unprotected.message();
+  const sim::ExpectationResult* with = ResultOf(*protected_run, "clamping force <=");
+  const sim::ExpectationResult* without = ResultOf(*unprotected, "clamping force <=");
+  ASSERT_NE(with, nullptr) << "the scene must limit the clamping force";
+  ASSERT_NE(without, nullptr);
+  EXPECT_TRUE(with->passed) << with->expectation << ": " << with->measured;
+  EXPECT_FALSE(without->passed) << without->expectation << ": " << without->measured;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shipped, ClampingScene,
+    ::testing::Values(ACTIVEDOOR_SHIPPED_SCENARIO_DIR "/d2_5_clamped_hand_outside.yaml",
+                      ACTIVEDOOR_SHIPPED_SCENARIO_DIR "/d2_6_clamped_foot_inside.yaml",
+                      ACTIVEDOOR_SCENARIO_DIR "/clamping_stop_and_reverse.yaml"),
+    [](const auto& scene) { return Stem(scene.param); });
 
 }  // namespace
 }  // namespace activedoor::tools

@@ -35,7 +35,9 @@ ExpectationResult Check(const RunTrace& trace, ExpectationKind kind, double valu
   x.value = value;
   x.obstacle = obstacle;
   scenario.expectations = {x};
-  return Evaluate(scenario, trace).at(0);
+  auto results = Evaluate(scenario, trace);
+  EXPECT_TRUE(results) << results.message();
+  return results ? results->at(0) : ExpectationResult{};
 }
 
 TEST(MaxImpactSpeed, IsTheFastestTouchOfARigidObstacle) {

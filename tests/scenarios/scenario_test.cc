@@ -337,5 +337,20 @@ INSTANTIATE_TEST_SUITE_P(
                       ACTIVEDOOR_SCENARIO_DIR "/clamping_stop_and_reverse.yaml"),
     [](const auto& scene) { return Stem(scene.param); });
 
+// A door guided into a post rests against it: the post holds it where it first touched, the
+// hand cannot settle at its target, lets go after its time-out, and the report says so.
+TEST(Contact, ADoorGuidedIntoAPostRestsThereAndTheHandsTimeOutIsReported) {
+  auto run = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/contact_guided_against_post.yaml");
+  ASSERT_TRUE(run) << run.message();
+  ASSERT_EQ(run->trace.notes.size(), 1U);
+  EXPECT_NE(run->trace.notes[0].find("move_to 1.0000 rad timed out"), std::string::npos)
+      << run->trace.notes[0];
+  ASSERT_FALSE(run->trace.impacts.empty());
+  const sim::TraceSample& last = run->trace.samples.back();
+  EXPECT_EQ(last.velocity, 0.0);
+  // At rest against the post (the gap at most its contact spring's 0.1 mm), not bounced away.
+  EXPECT_LT(std::abs(last.clearance), 1e-3) << "gap " << last.clearance << " m";
+}
+
 }  // namespace
 }  // namespace activedoor::tools

@@ -111,6 +111,7 @@ int Report(runtime::Expected<ScenarioRun> run, const std::string& run_dir, std::
     err << "activedoor sim: " << run.message() << "\n";
     return 2;
   }
+  for (const std::string& note : run->trace.notes) out << "note: " << note << "\n";
   out << sim::FormatContacts(run->trace) << sim::FormatResults(run->results)
       << (run->passed() ? "PASS" : "FAIL") << ": " << run->scenario_name << ", " << run->simulated_s
       << " s simulated in " << run->wall_s << " s ("

@@ -199,6 +199,8 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
     bool any = false;
     for (std::string line; std::getline(contacts, line); any = true) md << "- " << line << "\n";
     if (!any) md << "- none\n";
+    if (!trace.notes.empty()) md << "\nnotes:\n\n";
+    for (const std::string& note : trace.notes) md << "- " << note << "\n";
     md << "\nmode changes:\n\n";
     for (const ModeChange& c : trace.modes) {
       md << "- " << c.t << " s: " << ModeName(c.from) << " -> " << ModeName(c.to) << "\n";

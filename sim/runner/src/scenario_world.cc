@@ -293,6 +293,7 @@ void ScenarioWorld::Cycle() {
                   "hand lets go",
                   t, hand_->target(), door.angle);
     logger().Warn(line);
+    trace_.notes.emplace_back(line);
   }
   hand_force_ = std::abs(hand.force) + scripted_.ContactForce(t) +
                 (t < touch_until_ ? touch_force_.value() : 0.0);

@@ -70,6 +70,9 @@ struct RunTrace {
   std::vector<double> obstacle_gaps;
   std::vector<double> obstacle_forces;
   std::vector<Impact> impacts;
+  // What the world had to decide during the run that the report must say (e.g. a move_to
+  // that timed out), one line each.
+  std::vector<std::string> notes;
   // The world and the hal share a clock (the in-process bus of a lock-step run). On a real bus
   // the hal runs on its own cycle: the world sees each of its reactions up to one step late.
   bool hal_in_step = true;

@@ -35,6 +35,8 @@ runtime::Status ImpedanceControlComponent::OnConfigure() {
   p.impedance.stop.margin = stop_margin_;
   p.impedance.stop.wall_stiffness = stop_wall_stiffness_;
   p.impedance.stop.retract_speed = stop_retract_speed_;
+  p.impedance.stop.wall_damping = stop_wall_damping_;
+  p.impedance.stop.return_speed = stop_return_speed_;
   p.impedance.lock.speed_min = lock_speed_min_;
   p.impedance.lock.speed_max = lock_speed_max_;
   p.impedance.lock.seal_energy = lock_seal_energy_;

@@ -55,9 +55,14 @@ std::string CheckImpedanceControllerParams(const ImpedanceControllerParams& p) {
   }
   const VariableDoorStopParams& s = p.impedance.stop;
   if (!(s.margin >= 0 && s.wall_stiffness > 0 && s.standstill_speed > 0 && s.hold_zone > 0 &&
-        s.retract_speed > 0 && s.rearm_distance > 0)) {
+        s.retract_speed > 0 && s.rearm_distance > 0 && s.wall_damping > 0 && s.return_range > 0 &&
+        s.rebound_time > 0 && s.settle_time > 0 && s.brake_dead_time >= 0)) {
     return Bad("stop_wall_stiffness", s.wall_stiffness,
-               "and the other stop parameters must be > 0 (margin >= 0)");
+               "and the other stop parameters must be > 0 (margin, brake_dead_time >= 0)");
+  }
+  if (!(s.return_speed > 0 && s.return_speed <= s.retract_speed)) {
+    return Bad("stop_return_speed", s.return_speed,
+               "must lie in (0, stop_retract_speed]: a return must not pass for a user's reversal");
   }
   const LockingSupportParams& l = p.impedance.lock;
   if (!(l.speed_min > 0 && l.speed_max > l.speed_min)) {
@@ -90,7 +95,8 @@ ImpedanceController::ImpedanceController(const door_model::SwingDoorModel& model
       params_(params),
       profile_(profile),
       feed_forward_(model, params.feed_forward),
-      impedance_(params.impedance, model.inertia(), params.feed_forward.inertia_compensation),
+      impedance_(params.impedance, model.inertia(), params.feed_forward.inertia_compensation,
+                 params.torque_limit),
       actuator_(params.actuator) {}
 
 void ImpedanceController::Reset() {
@@ -99,7 +105,6 @@ void ImpedanceController::Reset() {
   error_rate_ = 0.0;
   have_reference_ = false;
   last_command_ = 0.0;
-  last_stop_ = 0.0;
 }
 
 void ImpedanceController::SetScheme(Scheme scheme) {
@@ -162,31 +167,42 @@ ControllerOutput ImpedanceController::Step(const ControllerInput& in) {
   out.desired_torque = out.impedance.Total() + out.feed_forward.Total();
 
   double command = out.desired_torque;
-  switch (params_.scheme) {
-    case Scheme::kOpenLoopForce:
-      break;
-    case Scheme::kForceFeedbackPd:
-      command = ForceFeedback(out.desired_torque, in);
-      break;
-    case Scheme::kPositionBasedForceFeedback: {
-      // tau_a = tau_c holds for the ideal torque drive when no force sensor is fitted. The
-      // stop's own share of the command is taken out of tau_a: it is added directly below.
-      const double measured = in.measured_actuator_torque.value_or(last_command_) - last_stop_;
-      command = PositionBased(out.desired_torque - measured, in, true) + out.impedance.stop;
-      break;
-    }
-    case Scheme::kPositionBasedForceObserver: {
-      const double imp = out.impedance.Total() - out.impedance.mass;
-      command = PositionBased(imp + in.external_torque, in, false) + out.impedance.stop;
-      break;
+  // While the door stop acts, the position-based schemes leave the door to it as the torque
+  // schemes do (tau_c = tau_r): fed through the admittance as well, the stop's torque came
+  // out about twice over and its rebound brake drove the reference into a limit cycle. The
+  // admittance restarts from the door's own state once the stop has let go.
+  const bool position_based = params_.scheme == Scheme::kPositionBasedForceFeedback ||
+                              params_.scheme == Scheme::kPositionBasedForceObserver;
+  if (position_based && out.impedance.stop != 0.0) {
+    have_reference_ = false;
+  } else {
+    switch (params_.scheme) {
+      case Scheme::kOpenLoopForce:
+        break;
+      case Scheme::kForceFeedbackPd:
+        command = ForceFeedback(out.desired_torque, in);
+        break;
+      case Scheme::kPositionBasedForceFeedback: {
+        // tau_a = tau_c holds for the ideal torque drive when no force sensor is fitted.
+        const double measured = in.measured_actuator_torque.value_or(last_command_);
+        command = PositionBased(out.desired_torque - measured, in, true);
+        break;
+      }
+      case Scheme::kPositionBasedForceObserver: {
+        const double imp = out.impedance.Total() - out.impedance.mass;
+        command = PositionBased(imp + in.external_torque, in, false);
+        break;
+      }
     }
   }
   out.reference_position = have_reference_ ? reference_position_ : in.state.position;
   const double limit = params_.torque_limit;
+  // The door stop's full brake wins over every other share of the command (5.2.4.3).
+  out.full_brake = impedance_.stop().full_brake();
+  if (out.full_brake) command = -limit;
   out.torque = std::clamp(command, -limit, limit);
-  out.saturated = out.torque != command;
+  out.saturated = out.full_brake || out.torque != command;
   last_command_ = out.torque;
-  last_stop_ = out.impedance.stop;
   out.expected_current = actuator_.Current(out.torque, in.state.position, in.state.velocity);
   return out;
 }

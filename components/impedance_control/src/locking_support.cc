@@ -10,12 +10,13 @@ double LockingSupport::ReferenceSpeed() const {
   return -std::sqrt(mid * mid + 2.0 * params_.seal_energy / door_inertia_);
 }
 
-double LockingSupport::Step(const DoorState& s) {
+double LockingSupport::Step(const DoorState& s, bool permitted) {
   const LockingSupportParams& p = params_;
-  // Off outside the zone, when reopening, at the latch (the lock holds the door) and when
-  // the door has come to rest short of it (pulling it in is the cinch's job, not ours).
+  // Off outside the zone, when reopening, at the latch (the lock holds the door), when the
+  // door has come to rest short of it (pulling it in is the cinch's job, not ours) and while
+  // the door moves by another module's doing rather than the user's.
   const bool at_rest = std::abs(s.velocity) < 0.5 * p.engage_speed;
-  if (s.position >= p.zone || s.velocity > 0.0 || s.position <= p.latch_tolerance ||
+  if (!permitted || s.position >= p.zone || s.velocity > 0.0 || s.position <= p.latch_tolerance ||
       (engaged_ && at_rest)) {
     engaged_ = false;
     weight_ = 0.0;

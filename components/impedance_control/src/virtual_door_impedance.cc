@@ -5,8 +5,9 @@
 namespace activedoor::impedance_control {
 
 VirtualDoorImpedance::VirtualDoorImpedance(const VirtualDoorImpedanceParams& params,
-                                           double door_inertia, double inertia_compensation)
-    : stop_(params.stop, door_inertia),
+                                           double door_inertia, double inertia_compensation,
+                                           double brake_torque)
+    : stop_(params.stop, door_inertia, brake_torque),
       damping_(params.damping),
       notch_(params.notch),
       lock_(params.lock, door_inertia),
@@ -29,7 +30,7 @@ ImpedanceTorques VirtualDoorImpedance::Step(const DoorState& s, double phi_obs,
                        .release_time = profile.release_time},
                       dt);
   t.damping = damping_.Torque(s.velocity, profile.damping);
-  t.lock = lock_.Step(s);
+  t.lock = lock_.Step(s, !stop_.correcting());
   t.notch = notch_.Step(s, profile.door_notch && !lock_.engaged(), dt);
   // Where the locking support has taken over, the seal's large deceleration must not be
   // amplified by acceleration feedback: the net feedback fades to zero with its weight. While

@@ -7,6 +7,7 @@ add_executable(impedance_control_unit_tests
   impedance_control_component_test.cc
   impedance_terms_test.cc
   inverse_actuator_model_test.cc
+  overpowered_stop_test.cc
 )
 target_include_directories(impedance_control_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(impedance_control_unit_tests PRIVATE

@@ -71,7 +71,7 @@ TEST(VariableDoorStop, CurveFollowsTheConstantDecelerationTrajectory) {
 }
 
 TEST(VariableDoorStop, FreeBelowTheCurveBrakesBeyondItAndNeverPushes) {
-  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
   const DoorStopSettings set{};
   const double limit = 1.0;
   const double phi_stop = limit - stop.params().margin;
@@ -85,7 +85,7 @@ TEST(VariableDoorStop, FreeBelowTheCurveBrakesBeyondItAndNeverPushes) {
 }
 
 TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
-  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
   const DoorStopSettings set{.max_deceleration = 1.75, .stop_damping = 150, .release_time = 0.5};
   const double limit = 1.0;
   const double phi_stop = limit - stop.params().margin;
@@ -104,7 +104,7 @@ TEST(VariableDoorStop, HoldsForTheReleaseTimeThenReleasesToPureDamping) {
 }
 
 TEST(VariableDoorStop, RetractsWhenTheUserReversesDuringTheHold) {
-  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
   const DoorStopSettings set{};
   const double phi_stop = 1.0 - stop.params().margin;
   (void)stop.Step(At(phi_stop - 0.01, 0.0), 1.0, set, kDt);
@@ -114,10 +114,125 @@ TEST(VariableDoorStop, RetractsWhenTheUserReversesDuringTheHold) {
 }
 
 TEST(VariableDoorStop, DoorAlreadyBeyondANewObstacleIsDampedNotPushedShut) {
-  VariableDoorStop stop{VariableDoorStopParams{}, 14.38};
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
   EXPECT_DOUBLE_EQ(stop.Step(At(0.9, 0.0), 0.6, {}, kDt), 0.0);
   EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
   EXPECT_LT(stop.Step(At(0.9, 0.1), 0.6, {}, kDt), 0.0);
+}
+
+// Beyond phi_stop the wall is -K_w x - K_v v near the line, and its spring part is limited to
+// K_v v_ret: it holds a push of up to 50 Nm, and pushes a door back no faster than v_ret.
+TEST(VariableDoorStop, WallHoldsAPushButReturnsTheDoorNoFasterThanTheReturnSpeed) {
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
+  const VariableDoorStopParams& p = stop.params();
+  const DoorStopSettings set{};
+  const double limit = 1.0;
+  const double phi_stop = limit - p.margin;
+  (void)stop.Step(At(phi_stop - 0.2, 0.5), limit, set, kDt);
+  (void)stop.Step(At(phi_stop + 0.001, 0.5), limit, set, kDt);  // pushed through
+  ASSERT_TRUE(stop.correcting());
+  const double x = 0.004;  // below the spring's limit v_ret K_v / K_w = 0.0167 rad
+  EXPECT_NEAR(stop.Step(At(phi_stop + x, 0.0), limit, set, kDt), -p.wall_stiffness * x, 1e-9);
+  EXPECT_NEAR(stop.Step(At(phi_stop + 0.1, 0.0), limit, set, kDt), -p.wall_damping * p.return_speed,
+              1e-9);
+  // Returning at v_ret: no more push; faster (a rebound): braked.
+  EXPECT_NEAR(stop.Step(At(phi_stop + 0.1, -p.return_speed), limit, set, kDt), 0.0, 1e-9);
+  EXPECT_GT(stop.Step(At(phi_stop + 0.1, -0.5), limit, set, kDt), 0.0);
+}
+
+// The "new obstacle" rule (a door beyond phi_stop that is closing gets no wall) must not take
+// a door the user pushed through: turning back, it is returned, not released and re-armed
+// into a wall that throws it shut.
+TEST(VariableDoorStop, DoorPushedThroughAndTurningBackIsReturnedNotThrownShut) {
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
+  const DoorStopSettings set{};
+  const double limit = 1.0;
+  const double phi_stop = limit - stop.params().margin;
+  for (double phi = phi_stop - 0.2; phi < phi_stop + 0.1; phi += 0.002) {
+    (void)stop.Step(At(phi, 1.0), limit, set, kDt);
+  }
+  for (int i = 0; i < 100; ++i) {
+    const double torque = stop.Step(At(phi_stop + 0.1, -0.3), limit, set, kDt);
+    EXPECT_NE(stop.phase(), VariableDoorStop::Phase::kReleased);
+    EXPECT_GT(torque, 0.0) << "closing at 0.3 rad/s, faster than the return: braked";
+  }
+  // A door at rest this far out is pushed back with at most K_v v_ret.
+  EXPECT_GE(stop.Step(At(phi_stop + 0.1, 0.0), limit, set, kDt),
+            -stop.params().wall_damping * stop.params().return_speed - 1e-9);
+}
+
+// An obstacle closing in on a door at rest (phi_obs sinks below it a millimetre a cycle, as a
+// moving obstacle would make it): the stop never pushes the door away towards closed and never
+// brakes a user pulling it closed; it only brakes an opening.
+TEST(VariableDoorStop, ObstacleMovingOntoADoorAtRestDoesNotPushItShut) {
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
+  const double phi = 0.9;
+  for (double limit = 1.0; limit > phi + stop.params().margin - 0.04; limit -= 0.001) {
+    EXPECT_DOUBLE_EQ(stop.Step(At(phi, 0.0), limit, {}, kDt), 0.0) << "limit " << limit;
+    EXPECT_FALSE(stop.correcting());
+  }
+  const double limit = phi + stop.params().margin - 0.04;  // 0.04 rad beyond phi_stop
+  EXPECT_DOUBLE_EQ(stop.Step(At(phi, -0.2), limit, {}, kDt), 0.0);
+  EXPECT_LT(stop.Step(At(phi, 0.2), limit, {}, kDt), 0.0);
+}
+
+// Pushed farther than return_range beyond phi_stop, the door is left where it rests.
+TEST(VariableDoorStop, DoorPushedFartherThanTheReturnRangeIsLeftWhereItRests) {
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
+  const VariableDoorStopParams& p = stop.params();
+  const double limit = 1.0;
+  const double phi_stop = limit - p.margin;
+  for (double phi = phi_stop - 0.1; phi < phi_stop + p.return_range + 0.05; phi += 0.002) {
+    (void)stop.Step(At(phi, 1.0), limit, {}, kDt);
+  }
+  EXPECT_DOUBLE_EQ(stop.Step(At(phi_stop + p.return_range + 0.05, 0.0), limit, {}, kDt), 0.0);
+  EXPECT_EQ(stop.phase(), VariableDoorStop::Phase::kReleased);
+}
+
+// After the door went through phi_stop, a closing motion is braked inside phi_stop too, until
+// the door has rested settle_time; then a closing (the user's) is free again.
+TEST(VariableDoorStop, ReboundGuardBrakesClosingUntilTheDoorRests) {
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
+  const VariableDoorStopParams& p = stop.params();
+  const double limit = 1.0;
+  const double phi_stop = limit - p.margin;
+  (void)stop.Step(At(phi_stop - 0.01, 0.5), limit, {}, kDt);
+  (void)stop.Step(At(phi_stop + 0.01, 0.5), limit, {}, kDt);
+  EXPECT_NEAR(stop.Step(At(phi_stop - 0.05, -0.4), limit, {}, kDt), p.wall_damping * 0.4, 1e-9);
+  EXPECT_TRUE(stop.rebound_guard());
+  EXPECT_TRUE(stop.correcting());
+  const int settle = static_cast<int>(std::ceil(p.settle_time / kDt)) + 1;
+  for (int i = 0; i < settle; ++i) (void)stop.Step(At(phi_stop - 0.05, 0.0), limit, {}, kDt);
+  EXPECT_FALSE(stop.rebound_guard());
+  EXPECT_DOUBLE_EQ(stop.Step(At(phi_stop - 0.06, -0.4), limit, {}, kDt), 0.0);
+}
+
+// Full brake from the first cycle in which the drive's own stopping distance, v t_d + v^2 /
+// (2 tau_lim / J), reaches the free angle to phi_limit (not to phi_stop).
+TEST(VariableDoorStop, AsksForTheFullBrakeWhenTheDrivesStoppingDistanceReachesPhiObs) {
+  VariableDoorStop stop{VariableDoorStopParams{}, 14.38, 50.0};
+  const double v = 2.0;
+  const double distance = v * stop.params().brake_dead_time + v * v / (2.0 * 50.0 / 14.38);
+  EXPECT_NEAR(stop.FullBrakeDistance(v), distance, 1e-12);
+  const double limit = 1.0;
+  const DoorStopSettings hard{.max_deceleration = 10.0, .stop_damping = 150, .release_time = 0.5};
+  (void)stop.Step(At(limit - distance - 0.01, v), limit, hard, kDt);
+  EXPECT_FALSE(stop.full_brake());
+  (void)stop.Step(At(limit - distance + 0.001, v), limit, hard, kDt);
+  EXPECT_TRUE(stop.full_brake());
+  // The controller then commands the limit, whatever the other terms say.
+  const door_model::SwingDoorModel model;
+  UserProfile profile = *FindUserProfile("default");
+  profile.max_deceleration = 10.0;
+  ImpedanceController c(model, {}, profile);
+  ControllerInput in;
+  in.obstacle_position = limit;
+  in.state = At(limit - distance - 0.2, v);
+  EXPECT_FALSE(c.Step(in).full_brake);
+  in.state = At(limit - distance + 0.001, v);
+  const ControllerOutput out = c.Step(in);
+  EXPECT_TRUE(out.full_brake);
+  EXPECT_DOUBLE_EQ(out.torque, -c.params().torque_limit);
 }
 
 TEST(DoorNotch, EngagesAtStandstillWhereverTheDoorStopsAndFadesOutBeyondBreakaway) {
@@ -153,6 +268,15 @@ TEST(LockingSupport, ReferenceSpeedCarriesTheSealEnergyToTheWindowMiddle) {
   EXPECT_DOUBLE_EQ(lock.Step(At(0.1, 0.2)), 0.0);
   EXPECT_LT(lock.Step(At(0.05, -0.1)), 0.0);
   EXPECT_GT(lock.Step(At(0.05, -1.5)), 0.0) << "brakes a slammed door";
+}
+
+TEST(LockingSupport, NotPermittedItNeitherEngagesNorActs) {
+  LockingSupport lock(LockingSupportParams{}, 14.38);
+  EXPECT_DOUBLE_EQ(lock.Step(At(0.05, -0.1), false), 0.0);
+  EXPECT_FALSE(lock.engaged());
+  EXPECT_LT(lock.Step(At(0.05, -0.1), true), 0.0);
+  EXPECT_DOUBLE_EQ(lock.Step(At(0.05, -0.1), false), 0.0) << "lets go when it loses permission";
+  EXPECT_FALSE(lock.engaged());
 }
 
 TEST(UserProfiles, NamedProfilesSpanTheStudyGridOfTable55) {
@@ -199,6 +323,9 @@ TEST(ImpedanceControllerParams, SchemesParseByNameAndBadParametersAreNamed) {
   p = {};
   p.impedance.lock.speed_max = 0.05;
   EXPECT_NE(CheckImpedanceControllerParams(p).find("lock_speed_max"), std::string::npos);
+  p = {};
+  p.impedance.stop.return_speed = 2.0 * p.impedance.stop.retract_speed;
+  EXPECT_NE(CheckImpedanceControllerParams(p).find("stop_return_speed = 0.2"), std::string::npos);
 }
 
 TEST(ImpedanceController, ForceFeedbackClosesOnTheMeasuredActuatorTorque) {

@@ -56,6 +56,8 @@ class ImpedanceControlComponent final : public runtime::Component {
   double ObstaclePosition() const;
   void PublishDisabled(const msg::DoorEstimate& estimate);
 
+  // The parameter table keeps its compact layout (one schema entry per block).
+  // clang-format off
   runtime::Parameter<std::string> scheme_{*this, {.name = "scheme",
       .default_value = std::string("force_feedback_pd"),
       .description = "open_loop_force | force_feedback_pd | position_based_force_feedback | "
@@ -97,6 +99,13 @@ class ImpedanceControlComponent final : public runtime::Component {
   runtime::Parameter<double> stop_wall_stiffness_{*this, {.name = "stop_wall_stiffness",
       .unit = "N m/rad", .default_value = VariableDoorStopParams{}.wall_stiffness, .min = 1.0,
       .max = 1e6, .description = "stiff virtual wall at the stop position"}};
+  runtime::Parameter<double> stop_wall_damping_{*this, {.name = "stop_wall_damping",
+      .unit = "N m s/rad", .default_value = VariableDoorStopParams{}.wall_damping, .min = 1.0,
+      .max = 1e5, .description = "damping of the wall; brakes a rebound off the stop"}};
+  runtime::Parameter<double> stop_return_speed_{*this, {.name = "stop_return_speed",
+      .unit = "rad/s", .default_value = VariableDoorStopParams{}.return_speed, .min = 1e-3,
+      .max = 0.5, .description = "fastest the stop returns a door pushed through it "
+                                 "(<= stop_retract_speed)"}};
   runtime::Parameter<double> stop_retract_speed_{*this, {.name = "stop_retract_speed",
       .unit = "rad/s", .default_value = VariableDoorStopParams{}.retract_speed, .min = 1e-3,
       .max = 2.0, .description = "closing faster than this retracts a holding/released stop"}};
@@ -127,6 +136,7 @@ class ImpedanceControlComponent final : public runtime::Component {
   runtime::Parameter<double> max_gap_{*this, {.name = "max_gap", .unit = "s",
       .default_value = 0.02, .min = 0.002, .max = 1.0,
       .description = "a longer gap between estimates restarts the law's states"}};
+  // clang-format on
 
   runtime::Input<msg::DoorEstimate> estimates_{
       *this, "door_estimate", "control", [this](const msg::DoorEstimate& e) { OnEstimate(e); }};

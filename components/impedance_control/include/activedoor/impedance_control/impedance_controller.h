@@ -17,11 +17,14 @@
 //                              gravity linearisation, no acceleration feed-forward. The
 //                              admittance renders the mass, so tau_mass and the inertia
 //                              feed-forward are left out of tau_imp here.
-// In both position-based schemes the variable door stop's torque drives the admittance (the
-// reference decelerates) and also goes to the drive directly, as in the torque schemes:
-// collision avoidance must not depend on how well the motion controller tracks the reference.
+// In both position-based schemes the variable door stop takes over while it acts: tau_c =
+// tau_r as in the torque schemes, and the admittance restarts from the door's state once the
+// stop has let go. Collision avoidance must not depend on how well the motion controller
+// tracks a reference, and the stop's torque must not reach the drive twice (directly and
+// through the admittance), which made its rebound brake ring.
 // Motion controller gains follow (5.11)-(5.12): K_p = omega^2, K_d = 2 omega (= 2 sqrt(K_p)),
-// scaled by the door inertia J. tau_c is limited to +-torque_limit; the expected motor
+// scaled by the door inertia J. While the door stop asks for its full brake, tau_c is
+// -torque_limit in every scheme. tau_c is limited to +-torque_limit; the expected motor
 // current of the spindle for tau_c follows from the inverse actuator model (5.10).
 #pragma once
 
@@ -87,6 +90,7 @@ struct ControllerOutput {
   double torque = 0.0;          // [N m] tau_c after the limit
   double desired_torque = 0.0;  // [N m] tau_r
   bool saturated = false;
+  bool full_brake = false;  // the door stop asked for the drive's full brake against opening
   FeedForwardTorques feed_forward;
   ImpedanceTorques impedance;
   double reference_position = 0.0;  // [rad] admittance phi_r (position-based schemes)
@@ -130,7 +134,6 @@ class ImpedanceController {
   double reference_position_ = 0.0;
   double reference_velocity_ = 0.0;
   double last_command_ = 0.0;
-  double last_stop_ = 0.0;  // the door stop's share of last_command_
 };
 
 }  // namespace activedoor::impedance_control

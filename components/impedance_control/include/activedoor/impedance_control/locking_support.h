@@ -9,7 +9,9 @@
 // (v_mid at the latch if the seal takes E_seal). g ramps from 0 at the zone's edge to 1 over
 // ramp_distance so the torque appears continuously. It engages only while closing
 // (phi_dot < -engage_speed) and only within the zone; it lets go when the door reopens,
-// reaches the latch, or comes to rest short of it (below engage_speed / 2).
+// reaches the latch, or comes to rest short of it (below engage_speed / 2). It completes a
+// closing the user started, never one that another module caused: while `permitted` is false
+// (the door stop returns the door or brakes its rebound) it neither engages nor acts.
 #pragma once
 
 #include "activedoor/impedance_control/door_state.h"
@@ -32,7 +34,7 @@ class LockingSupport {
   LockingSupport(const LockingSupportParams& params, double door_inertia)
       : params_(params), door_inertia_(door_inertia) {}
 
-  double Step(const DoorState& state);
+  double Step(const DoorState& state, bool permitted = true);
   void Reset() {
     engaged_ = false;
     weight_ = 0.0;

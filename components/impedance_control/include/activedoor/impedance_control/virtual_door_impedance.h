@@ -8,6 +8,10 @@
 // w is the locking support's weight (0 outside its zone), or 1 while the door stop acts: near
 // the lock and at the stop the net acceleration feedback is zero, so neither the seal's hard
 // deceleration nor the stop's braking is amplified or fought by the rendered mass.
+// No module closes a door on its own: the stop's correction is bounded (its header), and while
+// it corrects the locking support, the only module that drives the door towards the latch,
+// is held off, so a door pushed back from the stop or rebounding off it comes to rest instead
+// of being carried into the lock.
 #pragma once
 
 #include "activedoor/impedance_control/door_notch.h"
@@ -37,9 +41,10 @@ struct ImpedanceTorques {  // [N m] each
 
 class VirtualDoorImpedance {
  public:
-  // door_inertia J [kg m^2]; inertia_compensation c of the model feed-forward.
+  // door_inertia J [kg m^2]; inertia_compensation c of the model feed-forward; brake_torque
+  // [N m] the most the drive brakes with (the command's limit).
   VirtualDoorImpedance(const VirtualDoorImpedanceParams& params, double door_inertia,
-                       double inertia_compensation);
+                       double inertia_compensation, double brake_torque);
 
   // phi_obs [rad] from the collision check (+inf: none); dt [s].
   ImpedanceTorques Step(const DoorState& state, double phi_obs, const UserProfile& profile,

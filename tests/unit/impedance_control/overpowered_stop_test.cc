@@ -136,10 +136,11 @@ TEST(OverpoweredDoorStop, ReboundOffTheEndStopIsBrakedToRestNearTheStop) {
 }
 
 // A profile may ask for a late, hard stop (max_deceleration up to 10 rad/s^2) that the drive
-// cannot give: 50 Nm brake the BMW door at only 3.5 rad/s^2. The stop's full brake starts
-// from the drive's own stopping distance: from 2 rad/s that is 2 * 0.015 + 2^2 / (2 * 3.48) =
-// 0.605 rad, so a door let go at 0.1 rad is braked at the limit from 0.195 rad at the latest
-// and, with the hinge friction on top, stops before phi_obs = 0.8 rad.
+// cannot give: 50 Nm brake the BMW door at only a_lim = 3.48 rad/s^2. The stop's full brake
+// begins in the cycle in which the drive's own stopping distance v t_d + v^2 / (2 a_lim)
+// reaches the free angle phi_obs - phi (from 2 rad/s: 0.03 + 0.575 = 0.605 rad); from then the
+// drive brakes at its limit plus the hinge's 4 Nm, more than a_lim, and t_d = 15 ms covers the
+// gate's ramp (50 Nm at 2000 Nm/s, 12.5 ms on average): the door stops before phi_obs = 0.8.
 TEST(OverpoweredDoorStop, StopBrakesAtTheDrivesLimitWhenTheProfileAsksForMoreThanItCanGive) {
   UserProfile hard = Profile("default");
   hard.max_deceleration = 6.0;

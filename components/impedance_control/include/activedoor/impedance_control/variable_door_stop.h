@@ -16,7 +16,7 @@
 // distance at that limit, v t_d + v^2 / (2 a_lim) (t_d: the gate's torque ramp and the
 // estimate's delay), reaches the free angle phi_limit - phi, the stop asks for the full brake
 // (full_brake()), whatever the profile's curve says. A user who pushes harder than the drive
-// can hold still carries the door on, but never faster than the drive allows.
+// can hold still carries the door on, against the full brake from then on.
 //
 // Wall: a door that went through phi_stop by its own motion (pushed by a user stronger than
 // the drive) meets a stiff PD wall whose spring part is limited,

@@ -348,8 +348,10 @@ TEST(Contact, ADoorGuidedIntoAPostRestsThereAndTheHandsTimeOutIsReported) {
   ASSERT_FALSE(run->trace.impacts.empty());
   const sim::TraceSample& last = run->trace.samples.back();
   EXPECT_EQ(last.velocity, 0.0);
-  // At rest against the post (the gap at most its contact spring's 0.1 mm), not bounced away.
-  EXPECT_LT(std::abs(last.clearance), 1e-3) << "gap " << last.clearance << " m";
+  // At rest against the post, not bounced away: the hand's 99 N m are gone, so only gravity,
+  // detent and friction (< 20 N m) press on it, delta < 20 / (1e6 * 1.28) = 0.02 mm; the
+  // interpolated gap is good to 0.1 mm (1 mrad table, curvature over it).
+  EXPECT_LT(std::abs(last.clearance), 1e-4) << "gap " << last.clearance << " m";
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ void SwingDoorPlant::Reset(const SwingDoorState& state) {
   }
   sticking_ = state_.velocity == 0.0;
   acceleration_ = 0.0;
+  contact_forces_.clear();
   torques_ = model_.Torques(state_.angle, state_.velocity);
 }
 
@@ -55,12 +56,12 @@ double SwingDoorPlant::PotentialEnergy() const { return model_.PotentialEnergy(s
 
 void SwingDoorPlant::Step(double dt, const SwingDoorInput& input,
                           std::span<const DoorContact> contacts) {
+  contact_forces_.assign(contacts.size(), 0.0);
   if (!(dt > 0)) return;
   if (actuator_) actuator_->SetCommand(input.actuator_command);
   const int n = std::max(1, static_cast<int>(std::ceil(dt / model_.params().max_substep - 1e-9)));
   const double h = dt / n;
   const double v0 = state_.velocity;
-  contact_forces_.assign(contacts.size(), 0.0);
   for (int i = 0; i < n; ++i) SubStep(h, input.user_torque, contacts);
   acceleration_ = (state_.velocity - v0) / dt;
 }
@@ -78,11 +79,10 @@ void SwingDoorPlant::Record(const ActuatorEffect& effect, double friction, doubl
   torques_.actuator = effect.torque - effect.damping * state_.velocity;
   torques_.friction = friction;
   torques_.user = user_torque;
-  torques_.contact = 0.0;
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
+  torques_.contact = ContactTorque(contacts, state_.angle, state_.velocity);
+  for (std::size_t i = 0; i < contacts.size() && i < contact_forces_.size(); ++i) {
     const double f = contacts[i].NormalForce(state_.angle, state_.velocity);
-    torques_.contact += f * contacts[i].gap.slope;
-    if (i < contact_forces_.size()) contact_forces_[i] = std::max(contact_forces_[i], f);
+    contact_forces_[i] = std::max(contact_forces_[i], f);
   }
 }
 

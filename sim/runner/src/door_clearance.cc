@@ -101,7 +101,7 @@ void SwingDoorClearance::MoveObstacles(double t) {
 
 void SwingDoorClearance::Tabulate(double lo, double hi, double step) {
   table_.reset();
-  if (moving_) return;
+  if (moving_ || !(step > 0) || !(hi > lo)) return;
   Table t;
   t.lo = lo;
   t.step = step;
@@ -114,7 +114,7 @@ void SwingDoorClearance::Tabulate(double lo, double hi, double step) {
 }
 
 std::optional<std::size_t> SwingDoorClearance::Entry(double phi) const {
-  if (!table_ || obstacles_.empty()) return std::nullopt;
+  if (!table_ || obstacles_.empty() || table_->angles < 2) return std::nullopt;
   const double x = (phi - table_->lo) / table_->step;
   if (!(x >= 0.0) || x > static_cast<double>(table_->angles - 1)) return std::nullopt;
   return static_cast<std::size_t>(x);
@@ -152,11 +152,20 @@ Clearance SwingDoorClearance::At(double phi, bool only_compliant, bool skip_comp
 }
 
 std::vector<Clearance> SwingDoorClearance::Each(double phi) const {
-  if (const auto k = NearestEntry(phi)) {
-    const auto first = table_->each.begin() + static_cast<std::ptrdiff_t>(*k * obstacles_.size());
-    return {first, first + static_cast<std::ptrdiff_t>(obstacles_.size())};
+  const auto i = Entry(phi);
+  if (!i || *i + 1 >= table_->angles) return Sweep(phi);
+  // Linear between the two entries, as GapsWithin gives the plant: a door resting on an
+  // obstacle penetrates it by a fraction of a millimetre, less than the table's 1 mrad steps.
+  const std::size_t n = obstacles_.size();
+  const double frac = (phi - (table_->lo + static_cast<double>(*i) * table_->step)) / table_->step;
+  std::vector<Clearance> each(table_->each.begin() + static_cast<std::ptrdiff_t>(*i * n),
+                              table_->each.begin() + static_cast<std::ptrdiff_t>((*i + 1) * n));
+  for (std::size_t k = 0; k < n; ++k) {
+    const Clearance& above = table_->each[(*i + 1) * n + k];
+    each[k].distance += frac * (above.distance - each[k].distance);
+    if (frac >= 0.5) each[k].door_point = above.door_point;
   }
-  return Sweep(phi);
+  return each;
 }
 
 std::vector<ObstacleGap> SwingDoorClearance::GapsWithin(double phi, double reach) const {
@@ -191,7 +200,6 @@ std::vector<ObstacleGap> SwingDoorClearance::GapsWithin(double phi, double reach
 std::vector<Clearance> SwingDoorClearance::Sweep(double phi) const {
   std::vector<Clearance> each(obstacles_.size());
   const DoorPose pose = SwingDoorPose(door_, phi);
-  const Eigen::Vector3d axis = (door_.hinge_upper - door_.hinge_lower).normalized();
   for (std::size_t k = 0; k < obstacles_.size(); ++k) {
     const Obstacle& o = obstacles_[k];
     Clearance& best = each[k];
@@ -205,8 +213,6 @@ std::vector<Clearance> SwingDoorClearance::Sweep(double phi) const {
         best.door_point = p;
       }
     }
-    const Eigen::Vector3d r = best.door_point - door_.hinge_lower;
-    best.lever = (r - r.dot(axis) * axis).norm();
   }
   return each;
 }

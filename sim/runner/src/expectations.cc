@@ -27,6 +27,22 @@ const TraceSample* Extreme(const RunTrace& trace, F value, double sign = 1.0) {
   return best;
 }
 
+// Whether obstacle k of the trace is judged: one of the trace's, rigid, and the named one if a
+// name is given.
+bool Judged(const RunTrace& trace, int k, const std::string& name) {
+  if (k < 0 || static_cast<std::size_t>(k) >= trace.obstacles.size()) return false;
+  const TracedObstacle& o = trace.obstacles[static_cast<std::size_t>(k)];
+  return o.rigid && (name.empty() || o.name == name);
+}
+
+// A trace that names obstacles without their per-step series cannot be judged per obstacle.
+bool MissingSeries(const RunTrace& trace, ExpectationResult& r) {
+  if (trace.obstacles.empty() || trace.PerObstacle()) return false;
+  r.passed = false;
+  r.measured = "the trace lacks the per-obstacle gaps and forces";
+  return true;
+}
+
 // The closest the door came to the rigid obstacles, or to the named obstacle.
 ExpectationResult Clearance(const RunTrace& trace, double limit, bool collision_only,
                             const std::string& name) {
@@ -34,6 +50,7 @@ ExpectationResult Clearance(const RunTrace& trace, double limit, bool collision_
   const std::string what = name.empty() ? std::string("rigid obstacles") : "'" + name + "'";
   r.expectation = collision_only ? "no contact with " + what
                                  : Format("clearance to %s >= %.3f m", what.c_str(), limit);
+  if (!name.empty() && MissingSeries(trace, r)) return r;
   std::optional<std::size_t> only;
   for (std::size_t k = 0; k < trace.obstacles.size() && trace.PerObstacle(); ++k) {
     if (trace.obstacles[k].name == name) only = k;
@@ -223,7 +240,8 @@ ExpectationResult WithinPhiObs(const RunTrace& trace, const Expectation& x) {
 
 // An automatic opening stops at the limit in force: the smaller of the last AUTO_OPEN target
 // and phi_obs. From the first AUTO_OPEN sample on the door never passes it by more than
-// `value`; at the end it lies no more than 1 deg short of the limit the opening ended with.
+// `value`; at the end of the run it lies no more than 1 deg short of the limit the opening
+// ended with.
 // A change of phi_obs counts only after the reaction delay, in the direction that leaves the
 // stack time to follow it (upper bound for overshoot, lower bound for falling short).
 ExpectationResult OpeningLimit(const RunTrace& trace, const Expectation& x) {
@@ -295,11 +313,6 @@ ExpectationResult AngleDrift(const RunTrace& trace, const Expectation& x) {
   return r;
 }
 
-// Whether obstacle k of the trace is judged: rigid, and the named one if a name is given.
-bool Judged(const RunTrace& trace, std::size_t k, const std::string& name) {
-  return trace.obstacles[k].rigid && (name.empty() || trace.obstacles[k].name == name);
-}
-
 std::string Named(const std::string& name) {
   return name.empty() ? std::string("a rigid obstacle") : "'" + name + "'";
 }
@@ -311,7 +324,7 @@ ExpectationResult MaxImpactSpeed(const RunTrace& trace, const Expectation& x) {
   const Impact* worst = nullptr;
   int count = 0;
   for (const Impact& i : trace.impacts) {
-    if (!Judged(trace, static_cast<std::size_t>(i.obstacle), x.obstacle)) continue;
+    if (!Judged(trace, i.obstacle, x.obstacle)) continue;
     ++count;
     if (worst == nullptr || i.speed > worst->speed) worst = &i;
   }
@@ -325,16 +338,44 @@ ExpectationResult MaxImpactSpeed(const RunTrace& trace, const Expectation& x) {
   return r;
 }
 
+// The force on the compliant obstacles (body parts), or on the named one.
+ExpectationResult MaxClampingForce(const RunTrace& trace, const Expectation& x) {
+  ExpectationResult r;
+  r.expectation = x.obstacle.empty()
+                      ? Format("clamping force <= %.1f N", x.value)
+                      : Format("clamping force <= %.1f N on '%s'", x.value, x.obstacle.c_str());
+  if (!x.obstacle.empty() && MissingSeries(trace, r)) return r;
+  double f = 0.0;
+  double at = 0.0;
+  for (std::size_t i = 0; i < trace.samples.size(); ++i) {
+    double here = trace.samples[i].clamping_force;
+    if (!x.obstacle.empty()) {
+      here = 0.0;
+      for (std::size_t k = 0; k < trace.obstacles.size(); ++k) {
+        if (trace.obstacles[k].name == x.obstacle) here = trace.Force(i, k);
+      }
+    }
+    if (here > f) {
+      f = here;
+      at = trace.samples[i].t;
+    }
+  }
+  r.measured = f > 0 ? Format("max %.1f N at t = %.3f s", f, at) : std::string("never clamped");
+  r.passed = f <= x.value;
+  return r;
+}
+
 ExpectationResult MaxContactForce(const RunTrace& trace, const Expectation& x) {
   ExpectationResult r;
   r.expectation = Format("contact force of %s <= %.1f N", Named(x.obstacle).c_str(), x.value);
+  if (MissingSeries(trace, r)) return r;
   const std::size_t n = trace.obstacles.size();
   double worst = 0.0;
   double at = 0.0;
   std::size_t which = 0;
-  for (std::size_t i = 0; i < trace.samples.size() && trace.PerObstacle(); ++i) {
+  for (std::size_t i = 0; i < trace.samples.size(); ++i) {
     for (std::size_t k = 0; k < n; ++k) {
-      if (Judged(trace, k, x.obstacle) && trace.Force(i, k) > worst) {
+      if (Judged(trace, static_cast<int>(k), x.obstacle) && trace.Force(i, k) > worst) {
         worst = trace.Force(i, k);
         at = trace.samples[i].t;
         which = k;
@@ -391,16 +432,9 @@ runtime::Expected<std::vector<ExpectationResult>> Evaluate(const Scenario& scena
       case ExpectationKind::kLatched:
         r = Latched(trace, x);
         break;
-      case ExpectationKind::kMaxClampingForce: {
-        r.expectation = Format("clamping force <= %.1f N", x.value);
-        const TraceSample* s =
-            Extreme(trace, [](const TraceSample& v) { return v.clamping_force; });
-        const double f = s ? s->clamping_force : 0.0;
-        r.measured =
-            f > 0 ? Format("max %.1f N at t = %.3f s", f, s->t) : std::string("never clamped");
-        r.passed = f <= x.value;
+      case ExpectationKind::kMaxClampingForce:
+        r = MaxClampingForce(trace, x);
         break;
-      }
       case ExpectationKind::kMaxSpeed: {
         r.expectation = Format("|speed| <= %.3f rad/s", x.value);
         const TraceSample* s =

@@ -146,6 +146,7 @@ std::string FormatResults(const std::vector<ExpectationResult>& results) {
 std::string FormatContacts(const RunTrace& trace) {
   std::string out;
   for (const Impact& i : trace.impacts) {
+    if (i.obstacle < 0 || static_cast<std::size_t>(i.obstacle) >= trace.obstacles.size()) continue;
     const auto k = static_cast<std::size_t>(i.obstacle);
     double peak = 0.0;
     if (trace.PerObstacle()) {

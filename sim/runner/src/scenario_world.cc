@@ -15,11 +15,13 @@
 namespace activedoor::sim {
 namespace {
 
-constexpr double kCollisionPeriod = 0.01;       // [s] collision_state and clamping_warning period
-constexpr double kMovingObstacleRefresh = 0.1;  // [s] phi_obs recomputed for moving obstacles
-constexpr double kClosing = -0.01;              // [rad/s] below this the door is closing
-constexpr double kPressTime = 0.1;              // [s] a brief press of a remote-key button
-constexpr double kUltrasonicPeriod = 0.02;      // [s] a new measurement per Ultrasonic_Distance
+// collision_state and clamping_warning go out every kCollisionStatePeriod; a moving obstacle's
+// phi_obs is recomputed every kPhiObsRefresh (expectations.h, whose phi_obs checks rely on them).
+constexpr double kCollisionPeriod = kCollisionStatePeriod;
+constexpr double kMovingObstacleRefresh = kPhiObsRefresh;
+constexpr double kClosing = -0.01;          // [rad/s] below this the door is closing
+constexpr double kPressTime = 0.1;          // [s] a brief press of a remote-key button
+constexpr double kUltrasonicPeriod = 0.02;  // [s] a new measurement per Ultrasonic_Distance
 
 double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -275,6 +277,7 @@ void ScenarioWorld::Cycle() {
   const SwingDoorState& door = simulator_->plant().state();
   if (t < 0.0) {  // before the scenario starts: the door ECUs run, nobody touches the door
     if (!buttons_sent_) PressButtons(-1.0);  // the remote control's receiver is on from the start
+    SetContacts(dt, door.angle, door.velocity);  // obstacles are solid from the first step
     MeasureUltrasonic(t, door.angle);
     ExchangeFrames(now);
     return;
@@ -339,9 +342,10 @@ void ScenarioWorld::MeasureContacts(double t, double velocity_before) {
   const std::size_t n = scenario_->obstacles.size();
   const std::vector<double> previous = obstacle_forces_;
   obstacle_forces_.assign(n, 0.0);
+  // The plant's forces are those of the contacts SetContacts gave it, in that order.
   const std::vector<double>& forces = simulator_->plant().contact_forces();
   std::vector<double> slopes(n, 0.0);
-  for (std::size_t i = 0; i < contact_gaps_.size() && i < forces.size(); ++i) {
+  for (std::size_t i = 0; i < contact_gaps_.size() && forces.size() == contact_gaps_.size(); ++i) {
     const auto k = static_cast<std::size_t>(contact_gaps_[i].obstacle);
     obstacle_forces_[k] = forces[i];
     slopes[k] = contact_gaps_[i].gap.slope;
@@ -361,7 +365,7 @@ void ScenarioWorld::MeasureContacts(double t, double velocity_before) {
     } else {
       clamping_force_ = std::max(clamping_force_, obstacle_forces_[k]);
     }
-    const bool began = obstacle_forces_[k] > 0 && (previous.size() != n || previous[k] == 0);
+    const bool began = obstacle_forces_[k] > 0 && previous[k] == 0;
     if (began) {
       trace_.impacts.push_back({.obstacle = static_cast<int>(k),
                                 .t = t + scenario_->step,

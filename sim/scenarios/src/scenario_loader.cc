@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "activedoor/sim/door_contact.h"
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/semi_active_damper.h"
 #include "activedoor/sim/spindle_params.h"
@@ -298,7 +299,8 @@ void ParseObstacles(Parser& p, const YAML::Node& n, Scenario& s) {
     const std::string type = p.Text(o, path, "type", true);
     ob.center = p.Vec3(o, path, "center", true);
     ob.velocity = p.Vec3(o, path, "velocity", false);
-    ob.stiffness = p.Number(o, path, "stiffness", 0.0, false, 0.0, 1e9);
+    // A body part is softer than the rigid contact, whose stiffness the plant resolves.
+    ob.stiffness = p.Number(o, path, "stiffness", 0.0, false, 0.0, kMaxContactStiffness);
     if (type == "box") {
       ob.shape = ObstacleShape::kBox;
       ob.size = p.Vec3(o, path, "size", true);

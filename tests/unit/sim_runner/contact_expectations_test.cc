@@ -2,6 +2,9 @@
 // (compliant) clamped; each expectation judges the obstacles it names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "activedoor/sim/runner/expectations.h"
 
 namespace activedoor::sim {
@@ -61,18 +64,64 @@ TEST(MaxContactForce, IsTheLargestForceOfARigidObstacle) {
   EXPECT_FALSE(Check(trace, ExpectationKind::kMaxContactForce, 1999.0).passed);
 }
 
-TEST(NoCollision, JudgesTheNamedObstacleByItsOwnGap) {
-  const RunTrace trace = TwoContacts();
-  EXPECT_FALSE(Check(trace, ExpectationKind::kNoCollision, 0.0).passed) << "the post was touched";
-  EXPECT_FALSE(Check(trace, ExpectationKind::kNoCollision, 0.0, "hand").passed);
-  RunTrace clear = trace;
-  for (std::size_t i = 0; i < clear.samples.size(); ++i) {
-    clear.obstacle_gaps[2 * i] = 0.01;  // the post never touched
-    clear.samples[i].clearance = 0.01;
+// Two rigid obstacles: the door touches only `a`; judged by name, `b` stays clear.
+RunTrace TouchesOnlyA() {
+  RunTrace trace;
+  trace.obstacles = {{.name = "a", .rigid = true}, {.name = "b", .rigid = true}};
+  for (int i = 0; i < 50; ++i) {
+    TraceSample s;
+    s.t = 0.001 * (i + 1);
+    const double a = i >= 20 && i < 30 ? -0.001 : 0.02;
+    const double b = 0.05 - 0.0005 * i;  // comes within 0.0255 m
+    s.clearance = std::min(a, b);
+    trace.samples.push_back(s);
+    trace.obstacle_gaps.insert(trace.obstacle_gaps.end(), {a, b});
+    trace.obstacle_forces.insert(trace.obstacle_forces.end(), {a < 0 ? 1000.0 : 0.0, 0.0});
   }
-  EXPECT_TRUE(Check(clear, ExpectationKind::kNoCollision, 0.0, "post").passed);
-  EXPECT_FALSE(Check(clear, ExpectationKind::kMinClearance, 0.02, "post").passed);
-  EXPECT_TRUE(Check(clear, ExpectationKind::kMinClearance, 0.01, "post").passed);
+  return trace;
+}
+
+TEST(NoCollision, JudgesTheNamedObstacleByItsOwnGap) {
+  const RunTrace trace = TouchesOnlyA();
+  EXPECT_FALSE(Check(trace, ExpectationKind::kNoCollision, 0.0).passed) << "a was touched";
+  EXPECT_FALSE(Check(trace, ExpectationKind::kNoCollision, 0.0, "a").passed);
+  EXPECT_TRUE(Check(trace, ExpectationKind::kNoCollision, 0.0, "b").passed);
+  EXPECT_TRUE(Check(trace, ExpectationKind::kMinClearance, 0.0255, "b").passed);
+  EXPECT_FALSE(Check(trace, ExpectationKind::kMinClearance, 0.026, "b").passed);
+  EXPECT_TRUE(Check(trace, ExpectationKind::kMaxContactForce, 0.0, "b").passed);
+  EXPECT_FALSE(Check(trace, ExpectationKind::kMaxContactForce, 999.0, "a").passed);
+}
+
+TEST(MaxClampingForce, JudgesTheNamedBodyPartByItsOwnForce) {
+  RunTrace trace = TwoContacts();
+  trace.obstacles.push_back({.name = "foot", .rigid = false});
+  std::vector<double> gaps, forces;
+  for (std::size_t i = 0; i < trace.samples.size(); ++i) {
+    gaps.insert(gaps.end(), {trace.Gap(i, 0), trace.Gap(i, 1), 0.1});
+    forces.insert(forces.end(), {trace.Force(i, 0), trace.Force(i, 1), 0.0});
+    trace.samples[i].clamping_force = trace.Force(i, 1);
+  }
+  trace.obstacle_gaps = gaps;
+  trace.obstacle_forces = forces;
+  EXPECT_FALSE(Check(trace, ExpectationKind::kMaxClampingForce, 50.0).passed) << "the hand: 80 N";
+  EXPECT_FALSE(Check(trace, ExpectationKind::kMaxClampingForce, 50.0, "hand").passed);
+  EXPECT_TRUE(Check(trace, ExpectationKind::kMaxClampingForce, 50.0, "foot").passed);
+}
+
+TEST(ContactExpectations, ATraceWithoutItsPerObstacleSeriesFails) {
+  RunTrace trace = TwoContacts();
+  trace.obstacle_forces.clear();
+  const ExpectationResult r = Check(trace, ExpectationKind::kMaxContactForce, 1e9);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.measured.find("lacks the per-obstacle"), std::string::npos) << r.measured;
+  EXPECT_FALSE(Check(trace, ExpectationKind::kNoCollision, 0.0, "post").passed);
+}
+
+TEST(MaxImpactSpeed, AnImpactOnAnUnknownObstacleIsNotJudged) {
+  RunTrace trace = TwoContacts();
+  trace.impacts.push_back({.obstacle = 7, .t = 0.09, .speed = 9.0, .normal_speed = 9.0});
+  trace.impacts.push_back({.obstacle = -1, .t = 0.09, .speed = 9.0, .normal_speed = 9.0});
+  EXPECT_TRUE(Check(trace, ExpectationKind::kMaxImpactSpeed, 1.2).passed);
 }
 
 }  // namespace

@@ -31,8 +31,9 @@ TEST(TraceCsv, EveryRowHasAValueUnderEachColumnOfTheHeader) {
     s.phi_obs = 1.07;
     s.clearance = 0.25;
     trace.samples.push_back(s);
-    trace.obstacle_gaps.insert(trace.obstacle_gaps.end(), {0.25, -0.002});
-    trace.obstacle_forces.insert(trace.obstacle_forces.end(), {0.0, 12.5});
+    // Different per sample and obstacle, so a transposed layout shows.
+    trace.obstacle_gaps.insert(trace.obstacle_gaps.end(), {0.25 + i, -0.002 * (i + 1)});
+    trace.obstacle_forces.insert(trace.obstacle_forces.end(), {10.0 * i, 12.5 + i});
   }
   std::stringstream csv;
   trace.WriteCsv(csv);
@@ -40,12 +41,14 @@ TEST(TraceCsv, EveryRowHasAValueUnderEachColumnOfTheHeader) {
   ASSERT_TRUE(std::getline(csv, line));
   const std::vector<std::string> header = Split(line);
   const auto column = [&](const std::string& name) {
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return i;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return header.size();
+    std::size_t i = 0;
+    while (i < header.size() && header[i] != name) ++i;
+    return i;
   };
+  for (const char* name : {"gate_blocked", "mode", "phi_obs_rad", "clearance_m", "gap_hand_m",
+                           "force_hand_N", "force_post_N", "gap_post_m"}) {
+    ASSERT_LT(column(name), header.size()) << "no column " << name;
+  }
   std::vector<std::vector<std::string>> rows;
   while (std::getline(csv, line)) rows.push_back(Split(line));
   ASSERT_EQ(rows.size(), 3U);
@@ -56,8 +59,10 @@ TEST(TraceCsv, EveryRowHasAValueUnderEachColumnOfTheHeader) {
   EXPECT_EQ(rows[2][column("phi_obs_rad")], "1.07");
   EXPECT_EQ(rows[2][column("clearance_m")], "0.25");
   EXPECT_EQ(rows[0][column("gap_hand_m")], "-0.002");
-  EXPECT_EQ(rows[0][column("force_hand_N")], "12.5");
-  EXPECT_EQ(rows[0][column("force_post_N")], "0");
+  EXPECT_EQ(rows[2][column("gap_hand_m")], "-0.006");
+  EXPECT_EQ(rows[1][column("force_hand_N")], "13.5");
+  EXPECT_EQ(rows[2][column("force_post_N")], "20");
+  EXPECT_EQ(rows[1][column("gap_post_m")], "1.25");
 }
 
 }  // namespace

@@ -20,7 +20,8 @@
 // Stiffness and time step: against the door inertia I the contact is a spring of
 // k slope^2 about the hinge, omega = |slope| sqrt(k / I); with k = 1e6 N/m, a 1.3 m lever
 // and 14.4 kg m^2, omega = 340 rad/s and the plant's 0.25 ms RK4 sub-steps resolve it with
-// omega h = 0.09. kMaxContactStiffness keeps omega h below 1 for any lever up to 2 m.
+// omega h = 0.09. kMaxContactStiffness gives omega h = 0.9 for that door at a 2 m lever,
+// inside RK4's stability limit of 2.8 (a door of a quarter of that inertia: 1.8).
 #pragma once
 
 namespace activedoor::sim {

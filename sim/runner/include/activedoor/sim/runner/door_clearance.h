@@ -21,7 +21,6 @@ namespace activedoor::sim {
 struct Clearance {
   double distance = 0.0;  // [m] smallest door-obstacle distance, < 0: penetration
   int obstacle = -1;      // index into the obstacle list, -1: no obstacle
-  double lever = 0.0;     // [m] distance of the closest door point from the hinge axis
   Eigen::Vector3d door_point = Eigen::Vector3d::Zero();  // [m] car frame
 };
 
@@ -47,8 +46,8 @@ class SwingDoorClearance {
   // The closest obstacle at door angle phi; `only_compliant`: only obstacles with a stiffness
   // (body parts), `skip_compliant`: all others.
   Clearance At(double phi, bool only_compliant = false, bool skip_compliant = false) const;
-  // The closest point of each obstacle at door angle phi, in obstacle order (from the table's
-  // nearest entry inside it).
+  // The closest point of each obstacle at door angle phi, in obstacle order (inside the table:
+  // the distance linear between its entries, as GapsWithin).
   std::vector<Clearance> Each(double phi) const;
   // The gaps of the obstacles closer than `reach` [m] at door angle phi, with their slope
   // dg/dphi: from the table's neighbouring entries (linear between them, so the contact's
@@ -58,9 +57,9 @@ class SwingDoorClearance {
   // than `margin` [m] to a rigid obstacle, or `to` if it never does (phi_obs).
   double FirstContact(double from, double to, double margin = 0.0, double step = 0.002) const;
 
-  // Tabulates the clearance of each obstacle over [lo, hi] every `step` [rad] for static
-  // obstacles, so the per-step queries of a run cost a lookup instead of a sweep over every
-  // sample; At() and FirstContact() then answer from the table inside it (nearest entry),
+  // Tabulates the clearance of each obstacle over [lo, hi] (hi > lo) every `step` (> 0) [rad]
+  // for static obstacles, so the per-step queries of a run cost a lookup instead of a sweep over
+  // every sample; At() and FirstContact() then answer from the table inside it (nearest entry),
   // GapsWithin() by linear interpolation. No effect with moving obstacles.
   void Tabulate(double lo, double hi, double step = 0.001);
 

@@ -88,7 +88,7 @@ enum class ExpectationKind {
                       // than value [rad], and ends no more than 1 deg short of it
   kReachesSpeed,      // |phi_dot| reaches value [rad/s] at some time (the scene did what it says)
   kAngleDrift,        // from `by` on the angle stays within value [rad] of its angle at `by`
-  kWithinPhiObs,      // the angle never exceeds the smallest phi_obs published by more than value
+  kWithinPhiObs,      // the angle never exceeds the phi_obs in force (expectations.h) + value
   kMaxImpactSpeed,    // |phi_dot| when the door touches a rigid obstacle stays <= value [rad/s]
   kMaxContactForce,   // the normal force of a rigid obstacle on the door stays <= value [N]
 };

@@ -4,6 +4,7 @@ add_library(activedoor_state_estimation STATIC
   src/door_ekf.cc
   src/external_torque_observer.cc
   src/inclination_filter.cc
+  src/startup_inclination.cc
 )
 target_include_directories(activedoor_state_estimation PUBLIC include)
 target_link_libraries(activedoor_state_estimation PUBLIC Eigen3::Eigen activedoor_door_model)

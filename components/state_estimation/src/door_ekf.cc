@@ -103,10 +103,9 @@ void DoorEkf::Initialise(std::int64_t stamp_ns, double potentiometer, const Door
   // phi_ddot = 0) with the uncertainty of the assumed acceleration.
   const double b0 = params_.initial_accelerometer_bias_stddev;
   P_(kBias, kBias) = b0 * b0;
+  accelerometer_seeded_ = false;
   if (auto y = Usable(z.accelerometer, true)) {
-    x_(kLowPass) = *y;
-    P_(kLowPass, kLowPass) = accelerometer_variance_ + b0 * b0;
-    P_(kLowPass, kBias) = P_(kBias, kLowPass) = -b0 * b0;
+    SeedAccelerometer(*y);
   } else {
     const double r = model_.params().accelerometer_lever;
     x_(kLowPass) = model_.AccelerometerReading(potentiometer, 0.0, z.inclination);
@@ -115,6 +114,17 @@ void DoorEkf::Initialise(std::int64_t stamp_ns, double potentiometer, const Door
   if (auto e = Usable(z.encoder, false)) UpdateEncoder(*e);
   last_stamp_ns_ = stamp_ns;
   initialised_ = true;
+}
+
+void DoorEkf::SeedAccelerometer(double reading) {
+  // s = y - b: its error is the reading's noise minus b's error, independent of the door's.
+  const double pb = P_(kBias, kBias);
+  P_.row(kLowPass).setZero();
+  P_.col(kLowPass).setZero();
+  x_(kLowPass) = reading - x_(kBias);
+  P_(kLowPass, kLowPass) = accelerometer_variance_ + pb;
+  P_(kLowPass, kBias) = P_(kBias, kLowPass) = -pb;
+  accelerometer_seeded_ = true;
 }
 
 void DoorEkf::Predict(double dt, const door_model::Inclination& inclination) {
@@ -202,7 +212,11 @@ StepOutcome DoorEkf::Step(std::int64_t stamp_ns, const DoorMeasurement& z) {
         ++counters_.skipped_encoder;
       }
       if (auto v = Usable(z.accelerometer, true)) {
-        Update(Vector5::Unit(kLowPass) + Vector5::Unit(kBias), *v, accelerometer_variance_);
+        if (accelerometer_seeded_) {
+          Update(Vector5::Unit(kLowPass) + Vector5::Unit(kBias), *v, accelerometer_variance_);
+        } else {
+          SeedAccelerometer(*v);
+        }
       } else {
         ++counters_.skipped_accelerometer;
       }

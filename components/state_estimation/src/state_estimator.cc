@@ -45,8 +45,18 @@ runtime::Status StateEstimator::OnConfigure() {
   if (std::string why = CheckParams(observer); !why.empty()) {
     return runtime::Error{name() + ": " + why};
   }
+  // The accelerometer's own low-pass settles to < 1 % in 5 time constants of standing still.
+  const double bandwidth = accelerometer_bandwidth_;
+  const StartupInclinationParams startup{
+      .settle = bandwidth > 0.0 ? 5.0 / (2.0 * std::numbers::pi * bandwidth) : 0.0,
+      .window = startup_gravity_window_,
+      .rest_speed = startup_rest_speed_};
+  if (std::string why = CheckParams(startup); !why.empty()) {
+    return runtime::Error{name() + ": " + why};
+  }
   ekf_.emplace(ekf, model);
   inclination_.emplace(inclination_time_constant_);
+  startup_inclination_.emplace(startup, model);
   observer_.emplace(observer, model);
   out_.covariance(std::vector<double>(9, 0.0));
   return {};
@@ -56,6 +66,7 @@ runtime::Status StateEstimator::OnActivate() {
   ekf_->Reset();
   observer_->Reset();
   inclination_->Reset();
+  startup_inclination_->Reset();
   potentiometer_lost_since_ns_.reset();
   potentiometer_fault_ = false;
   silent_ = false;
@@ -81,9 +92,17 @@ DoorMeasurement StateEstimator::Measure(const msg::SensorFrame& frame, std::int6
     inclination_->Update(stamp_ns,
                          {.pitch = frame.inclination()[0], .roll = frame.inclination()[1]});
   }
-  z.inclination = inclination_->value();
-  if (!inclination_->has_value()) z.accelerometer.reset();
+  z.inclination = Inclination();
+  if (!GravityKnown()) z.accelerometer.reset();
   return z;
+}
+
+bool StateEstimator::GravityKnown() const {
+  return inclination_->has_value() || startup_inclination_->has_value();
+}
+
+door_model::Inclination StateEstimator::Inclination() const {
+  return inclination_->has_value() ? inclination_->value() : startup_inclination_->value();
 }
 
 void StateEstimator::WatchPotentiometer(bool valid, std::int64_t stamp_ns) {
@@ -122,20 +141,28 @@ void StateEstimator::OnFrame(const msg::SensorFrame& frame) {
     logger().WarnThrottled(Now(), std::chrono::seconds(1),
                            "sensor frame stamp did not advance; frame ignored");
   }
-  if (ekf_->initialised()) {
+  const bool converged =
+      ekf_->initialised() && std::sqrt(ekf_->covariance()(1, 1)) < valid_velocity_stddev_.value();
+  if (!inclination_->has_value()) {
+    // Until the fit exists Measure() keeps the accelerometer from the filter; it comes here.
+    const bool accelerometer =
+        Has(frame, msg::SENSOR_ACCELEROMETER) && !frame.acceleration().empty();
+    startup_inclination_->Update(
+        stamp_ns, ekf_->angle(), converged ? std::optional<double>(ekf_->velocity()) : std::nullopt,
+        accelerometer ? std::optional<double>(frame.acceleration()[0]) : std::nullopt);
+  }
+  if (ekf_->initialised() && GravityKnown()) {
     // No status, or a stale one: the hal is gone and the drive has switched its torque off.
     const msg::ActuatorStatus* status = actuator_status_.latest();
     const bool fresh = status && !status->applied_torque().empty() &&
                        runtime::ToSeconds(Now() - actuator_status_.received_at()) <=
                            actuator_status_timeout_.value();
     const double applied = fresh ? status->applied_torque()[0] : 0.0;
-    observer_->Update(stamp_ns, ekf_->state(), ekf_->covariance(), z.inclination, applied);
+    observer_->Update(stamp_ns, ekf_->state(), ekf_->covariance(), Inclination(), applied);
   } else {
-    observer_->Reset();
+    observer_->Reset();  // its first estimate comes with the first gravity model known
   }
-  const bool converged =
-      ekf_->initialised() && std::sqrt(ekf_->covariance()(1, 1)) < valid_velocity_stddev_.value();
-  Publish(converged && !potentiometer_fault_);
+  Publish(converged && GravityKnown() && !potentiometer_fault_);
 }
 
 void StateEstimator::Publish(bool valid) {
@@ -150,7 +177,8 @@ void StateEstimator::Publish(bool valid) {
   }
   out_.external_torque({observer_->estimate().torque});
   out_.external_torque_variance({observer_->estimate().variance});
-  out_.inclination({inclination_->value().pitch, inclination_->value().roll});
+  const door_model::Inclination inclination = Inclination();
+  out_.inclination({inclination.pitch, inclination.roll});
   out_.valid(valid);
   if (auto s = estimate_.Publish(out_); !s) {
     logger().WarnThrottled(Now(), std::chrono::seconds(1), s.message());

@@ -5,6 +5,7 @@ add_executable(state_estimation_unit_tests
   door_ekf_test.cc
   external_torque_observer_test.cc
   inclination_filter_test.cc
+  startup_inclination_test.cc
   state_estimator_test.cc
   state_estimator_hal_test.cc
   simulated_swing.cc

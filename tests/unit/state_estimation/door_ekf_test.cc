@@ -175,6 +175,36 @@ TEST(DoorEkf, InitialisesFromTheFirstPotentiometerReadingOnly) {
   EXPECT_EQ(ekf.velocity(), 0.0);
 }
 
+// The accelerometer joins late (the inclination became known only then): its sensor state s,
+// predicted meanwhile from h with a level car's g . t(phi), is 1.5 m/s^2 off on a car rolled by
+// 10 deg. Taken as a measurement of the door's motion, that would be 1.5 rad/s^2 of a door that
+// stands. Seeded from the first reading instead, the standing door stays standing: velocity
+// within the encoder's noise (its step 1.3e-4 rad over the 10 ms the filter averages, ~0.01
+// rad/s) and acceleration well below 0.1 rad/s^2.
+TEST(DoorEkf, AccelerometerThatJoinsLateDoesNotMoveAStandingDoor) {
+  const door_model::SwingDoorModel model;
+  DoorEkf ekf(MatchingEkfParams(), model);
+  const door_model::Inclination roll{.pitch = 0.0, .roll = 10.0 * kDeg};
+  constexpr double kPhi = 0.5;
+  DoorMeasurement z;
+  z.potentiometer = kPhi;
+  z.encoder = kPhi;
+  for (int ms = 1; ms <= 100; ++ms)
+    ASSERT_NE(ekf.Step(ms * 1'000'000LL, z), StepOutcome::kRejectedStamp);
+  z.accelerometer = model.AccelerometerReading(kPhi, 0.0, roll);
+  z.inclination = roll;
+  ASSERT_GT(std::abs(*z.accelerometer - model.AccelerometerReading(kPhi, 0.0, {})), 1.0);
+  double worst_velocity = 0.0;
+  double worst_acceleration = 0.0;
+  for (int ms = 101; ms <= 200; ++ms) {
+    ekf.Step(ms * 1'000'000LL, z);
+    worst_velocity = std::max(worst_velocity, std::abs(ekf.velocity()));
+    worst_acceleration = std::max(worst_acceleration, std::abs(ekf.acceleration()));
+  }
+  EXPECT_LT(worst_velocity, 0.01);
+  EXPECT_LT(worst_acceleration, 0.1);
+}
+
 TEST(DoorEkf, NonFiniteAndSaturatedReadingsAreSkippedAndCounted) {
   const auto record = SimulateSwing({});
   DoorEkf ekf(MatchingEkfParams(), door_model::SwingDoorModel{});

@@ -29,12 +29,14 @@ class FrameSource final : public runtime::Component {
   bool publishing = true;
   bool potentiometer_valid = true;
   bool status_publishing = true;
+  double speed = kSpeed;        // [rad/s] of the door
+  int inclination_from = 1;     // the first frame whose inclination bit is set
   double applied_torque = 0.0;  // [N m] reported in actuator_status
   door_model::Inclination inclination{.pitch = 0.0, .roll = 5.0 * std::numbers::pi / 180.0};
   int frames = 0;
   std::uint64_t last_stamp_ns = 0;
 
-  double TrueAngle() const { return kStartAngle + kSpeed * 1e-3 * frames; }
+  double TrueAngle() const { return kStartAngle + speed * 1e-3 * frames; }
 
  private:
   void Tick() {
@@ -48,8 +50,8 @@ class FrameSource final : public runtime::Component {
     f.encoder_count({static_cast<std::int32_t>(std::floor(phi / step))});
     f.acceleration({model.AccelerometerReading(phi, 0.0, inclination)});
     f.inclination({inclination.pitch, inclination.roll});
-    std::uint32_t mask =
-        Bit(msg::SENSOR_ENCODER) | Bit(msg::SENSOR_ACCELEROMETER) | Bit(msg::SENSOR_INCLINATION);
+    std::uint32_t mask = Bit(msg::SENSOR_ENCODER) | Bit(msg::SENSOR_ACCELEROMETER);
+    if (frames >= inclination_from) mask |= Bit(msg::SENSOR_INCLINATION);
     if (potentiometer_valid) mask |= Bit(msg::SENSOR_POTENTIOMETER);
     f.valid_mask(mask);
     (void)frames_.Publish(f);
@@ -158,6 +160,54 @@ TEST(StateEstimator, AppliedActuatorTorqueIsNotSeenAsExternal) {
   driven.w.loop.RunFor(100ms);
   EXPECT_NEAR(quiet.probe.received.back().external_torque()[0],
               driven.probe.received.back().external_torque()[0], 0.1);
+}
+
+// At start-up the hal releases the inclination only with the fourth slow frame (10 Hz, E2E),
+// ~0.3 s after the fast frames. A door standing at 0.4 rad on a car rolled by 10 deg feels
+// tau_G = 23 N m of gravity; an estimate whose inclination is level would put it at -4.5 N m
+// (the hinge axis is tilted), and a law holding the door with that would let it fall open. So:
+// no estimate is valid before its gravity model is known, the first one comes from the standing
+// door's accelerometer (after 40 ms settling + 20 ms average, i.e. before the state machine's
+// 100 ms reset), and from then on its gravity torque at the door's angle is right to the
+// accelerometer's resolution (0.01 m/s^2 -> 0.17 N m; 0.5 N m allowed) and the observer,
+// started with it, attributes to the outside only what holds the door against gravity.
+TEST(StateEstimator, StartsWithTheStandingDoorsGravityBeforeTheFirstInclinationReading) {
+  World world;
+  world.source.speed = 0.0;
+  world.source.applied_torque = 0.0;  // braked: the brake, outside the model, holds the door
+  world.source.inclination = {.pitch = 0.0, .roll = 10.0 * std::numbers::pi / 180.0};
+  world.source.inclination_from = 300;
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(400ms);
+  const door_model::SwingDoorModel model;
+  const double gravity = model.GravityTorque(kStartAngle, world.source.inclination);
+  ASSERT_GT(gravity, 15.0) << "the scene must have a gravity torque worth holding";
+  int first_valid = -1;
+  for (std::size_t i = 0; i < world.probe.received.size(); ++i) {
+    const msg::DoorEstimate& e = world.probe.received[i];
+    if (!e.valid()) continue;
+    if (first_valid < 0) first_valid = static_cast<int>(i) + 1;
+    const door_model::Inclination used{.pitch = e.inclination()[0], .roll = e.inclination()[1]};
+    ASSERT_NEAR(model.GravityTorque(e.position()[0], used), gravity, 0.5) << "frame " << i + 1;
+    ASSERT_NEAR(e.external_torque()[0], -gravity, 0.5) << "frame " << i + 1;
+  }
+  ASSERT_GT(first_valid, 0) << "never valid";
+  EXPECT_GE(first_valid, 60) << "valid before the accelerometer could have settled";
+  EXPECT_LE(first_valid, 80) << "the start-up gravity must not wait for the inclination sensor";
+  EXPECT_NEAR(world.probe.received.back().inclination()[1], 10.0 * std::numbers::pi / 180.0, 1e-9)
+      << "the sensor's reading replaces the start-up fit";
+}
+
+// A door that moves gives no start-up gravity: the estimate stays invalid until the sensor's
+// reading comes, rather than guess.
+TEST(StateEstimator, MovingDoorWaitsForTheInclinationReading) {
+  World world;
+  world.source.inclination_from = 200;
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(199ms);
+  for (const msg::DoorEstimate& e : world.probe.received) ASSERT_FALSE(e.valid());
+  world.w.loop.RunFor(2ms);
+  EXPECT_TRUE(world.probe.received.back().valid());
 }
 
 TEST(StateEstimator, FramesThatStopGiveAFaultAndAnInvalidEstimateThenRecover) {

@@ -28,6 +28,11 @@
 // encoder corrects only slowly (a 1 deg or 10 mg error quadruples the velocity error on a
 // recorded swing); with it, b is learnt from the encoder within a few hundred milliseconds.
 //
+// The sensor state s is seeded from the first accelerometer reading the filter gets, at
+// initialisation or later (s = y - b): until a gravity model is known the caller leaves the
+// accelerometer out, and the s predicted meanwhile from h with a wrong g . t(phi) must not be
+// taken for a measurement of the door's acceleration.
+//
 // Life cycle: the first finite potentiometer reading initialises the filter (phi from it,
 // velocity and acceleration zero with wide variances); a gap between frames longer than
 // max_gap, or a call to Reset(), returns it to uninitialised. Non-finite readings and
@@ -131,6 +136,7 @@ class DoorEkf {
   void Initialise(std::int64_t stamp_ns, double potentiometer, const DoorMeasurement& z);
   void Predict(double dt, const door_model::Inclination& inclination);
   void UpdateEncoder(double encoder);
+  void SeedAccelerometer(double reading);
   // Scalar update z = h x + n, var(n) = variance (Joseph form keeps P symmetric PSD).
   void Update(const Vector5& h, double measured, double variance);
   // The reading if it is present and usable; counts the ones that are not.
@@ -142,6 +148,7 @@ class DoorEkf {
   double encoder_variance_;
   double accelerometer_variance_;
   bool initialised_ = false;
+  bool accelerometer_seeded_ = false;     // s has been taken from a reading since Initialise
   std::optional<double> encoder_offset_;  // [rad] added to encoder readings
   std::int64_t last_stamp_ns_ = 0;
   Vector5 x_ = Vector5::Zero();

@@ -4,17 +4,26 @@
 // the external torque with its variance and the (smoothed) inclination the estimate used.
 //
 // valid = false until the filter is initialised from a potentiometer reading and its velocity
-// standard deviation is below valid_velocity_stddev, and while a fault below holds.
+// standard deviation is below valid_velocity_stddev, until the gravity model is known (see
+// below), and while a fault below holds.
 // Faults (component_health):
 //   kFaultSensorSilent        sensor frames missed their deadline or the writer was lost; the
 //                             filter is reset and one estimate with valid = false goes out
 //   kFaultPotentiometerLost   the potentiometer bit of valid_mask stayed clear for longer than
 //                             potentiometer_timeout (the encoder is incremental and the
 //                             accelerometer blind to the angle, so no absolute angle remains)
-// Both clear once their cause is gone. The accelerometer is used only once an inclination
-// reading has come (the hal's slow frame, 10 Hz): without it g . t(phi) is unknown. The encoder angle is encoder_angle[0] when the frame
-// carries one, else (encoder_count[0] + 1/2) counts of 2 pi / (encoder_counts_per_rev *
-// gear_ratio): the drive floors its count, the half count centres the quantisation error.
+// Both clear once their cause is gone.
+//
+// Gravity at start-up: the inclination reading (the hal's slow frame, 10 Hz) arrives ~0.3 s
+// after start. Until then the published inclination is StartupInclination's fit to the handle
+// accelerometer of the standing door, and before that fit exists the estimate is invalid, so
+// that no law computes a gravity torque for a level car that is not level. The observer starts
+// with the first gravity model known, and so does the accelerometer's use in the EKF (without
+// it g . t(phi) is unknown; with the fit, the filter's offset state b takes up the fit's error
+// at other angles). The encoder angle is
+// encoder_angle[0] when the frame carries one, else (encoder_count[0] + 1/2) counts of
+// 2 pi / (encoder_counts_per_rev * gear_ratio): the drive floors its count, the half count
+// centres the quantisation error.
 #pragma once
 
 #include <optional>
@@ -26,6 +35,7 @@
 #include "activedoor/state_estimation/door_ekf.h"
 #include "activedoor/state_estimation/external_torque_observer.h"
 #include "activedoor/state_estimation/inclination_filter.h"
+#include "activedoor/state_estimation/startup_inclination.h"
 
 namespace activedoor::state_estimation {
 
@@ -45,6 +55,9 @@ class StateEstimator final : public runtime::Component {
   void OnFrame(const msg::SensorFrame& frame);
   void OnSensorSilent(const char* why);
   DoorMeasurement Measure(const msg::SensorFrame& frame, std::int64_t stamp_ns);
+  // Whether a gravity model is known: an inclination reading, or the start-up fit.
+  bool GravityKnown() const;
+  door_model::Inclination Inclination() const;
   void WatchPotentiometer(bool valid, std::int64_t stamp_ns);
   void Publish(bool valid);
 
@@ -100,6 +113,14 @@ class StateEstimator final : public runtime::Component {
   runtime::Parameter<double> inclination_time_constant_{*this, {
       .name = "inclination_time_constant", .unit = "s", .default_value = 0.5, .min = 0.0,
       .max = 60.0, .description = "low-pass on the inclination reading (the car stands still)"}};
+  runtime::Parameter<double> startup_rest_speed_{*this, {.name = "startup_rest_speed",
+      .unit = "rad/s", .default_value = StartupInclinationParams{}.rest_speed, .min = 1e-4,
+      .max = 0.1, .description = "before the first inclination reading: the door stands below "
+                                 "this speed, and its accelerometer then gives the gravity"}};
+  runtime::Parameter<double> startup_gravity_window_{*this, {.name = "startup_gravity_window",
+      .unit = "s", .default_value = StartupInclinationParams{}.window, .min = 0.001, .max = 1.0,
+      .description = "average of the standing door's accelerometer that gives the gravity "
+                     "before the first inclination reading"}};
   // External torque observer.
   runtime::Parameter<double> actuator_status_timeout_{*this, {.name = "actuator_status_timeout",
       .unit = "s", .default_value = 0.02, .min = 0.001, .max = 1.0,
@@ -124,6 +145,7 @@ class StateEstimator final : public runtime::Component {
   std::optional<ExternalTorqueObserver> observer_;
   double encoder_step_ = 0.0;  // [rad] hinge angle per count
   std::optional<InclinationFilter> inclination_;
+  std::optional<StartupInclination> startup_inclination_;
   std::optional<std::int64_t> potentiometer_lost_since_ns_;
   bool potentiometer_fault_ = false;
   bool silent_ = false;

@@ -1,6 +1,7 @@
 # motion_control: trajectory planning, the feedback-linearising PD law, the emergency bang-bang
 # stop and the tracking-error monitor of the automatic modes (thesis 5.2.3.2-5.2.3.4).
 add_library(activedoor_motion_control STATIC
+  src/bound_rate_estimator.cc
   src/emergency_stop.cc
   src/motion_controller.cc
   src/tracking_error_monitor.cc

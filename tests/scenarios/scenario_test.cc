@@ -121,3 +121,93 @@ TEST(UserProfile, SelectedAtRunTimeTheLightDoorSwingsFasterThanTheHeavyOne) {
 
 }  // namespace
 }  // namespace activedoor::tools
+
+namespace activedoor::tools {
+namespace {
+
+// What a reference within the automatic trajectory limits asks of the drive on the nominal
+// door: J a_max (14.38 kg m^2, Tab. B.3, at motion_control's 1 rad/s^2), the gravity the law
+// compensates (the largest the plant felt in the run), the hinge friction it compensates
+// (4 N m, 4.2.1.10) and the detent it leaves to the PD part (at most 14 N m, the largest entry
+// of the tables in swing_door_bmw3_like.yaml), plus 10 % of J a_max for the drive's current
+// loop lagging the reference's acceleration steps. A reference that brakes and speeds up
+// again at every new phi_obs asks for 2 J a_max steps on top, and the PD for the tracking
+// error those leave: 40-50 N m.
+double TorqueTheLimitsAllow(const ScenarioRun& run) {
+  constexpr double kInertia = 14.38;        // [kg m^2]
+  constexpr double kMaxAcceleration = 1.0;  // [rad/s^2]
+  constexpr double kHingeFriction = 4.0;    // [N m]
+  constexpr double kDetent = 14.0;          // [N m]
+  double gravity = 0.0;
+  for (const sim::TraceSample& s : run.trace.samples) {
+    gravity = std::max(gravity, std::abs(s.gravity_torque));
+  }
+  return 1.1 * kInertia * kMaxAcceleration + gravity + kHingeFriction + kDetent;
+}
+
+struct AutoOpenFigures {
+  double peak_torque = 0.0;    // [N m] |drive torque| in AUTO_OPEN
+  int stop_go = 0;             // dips of the door's speed in AUTO_OPEN
+  double worst_excess = -1e9;  // [rad] max of angle - phi_obs published at the time
+  double excess_at = 0.0;      // [s]
+};
+
+// A stop-go pulse: the door's speed falls by more than 0.02 rad/s (below which the stack
+// counts a door at rest) from a maximum and rises by as much again.
+AutoOpenFigures Figures(const ScenarioRun& run) {
+  constexpr double kDip = 0.02;  // [rad/s]
+  const int auto_open = sim::ModeFromName("AUTO_OPEN");
+  AutoOpenFigures f;
+  bool falling = false;
+  double high = -1e9;
+  double low = 0.0;
+  for (const sim::TraceSample& s : run.trace.samples) {
+    if (s.angle - s.phi_obs > f.worst_excess) {
+      f.worst_excess = s.angle - s.phi_obs;
+      f.excess_at = s.t;
+    }
+    if (s.mode != auto_open) continue;
+    f.peak_torque = std::max(f.peak_torque, std::abs(s.drive_torque));
+    if (!falling) {
+      high = std::max(high, s.velocity);
+      if (s.velocity < high - kDip) {
+        falling = true;
+        low = s.velocity;
+      }
+    } else {
+      low = std::min(low, s.velocity);
+      if (s.velocity > low + kDip) {
+        ++f.stop_go;
+        falling = false;
+        high = s.velocity;
+      }
+    }
+  }
+  return f;
+}
+
+// An automatic opening behind a person walking away (phi_obs grows every 100 ms) or towards
+// the door (it shrinks): the drive torque stays within what the trajectory limits allow, the
+// door's speed makes no stop-go pulses (at most two dips: the catch-up's slow-down to the
+// person's pace, and the pace changing as the geometry goes), and the door never passes the
+// phi_obs of the moment. (The scenarios' within_phi_obs compares with the smallest phi_obs of
+// the whole run, which a door following a receding obstacle must pass.)
+TEST(MovingObstacle, AutoOpenFollowsWithoutStopGoWithinTheTrajectoryLimits) {
+  for (const char* name :
+       {"auto_open_behind_receding_person", "auto_open_toward_approaching_person"}) {
+    auto run = RunScenario(std::string(ACTIVEDOOR_SCENARIO_DIR) + "/" + name + ".yaml");
+    ASSERT_TRUE(run) << run.message();
+    const AutoOpenFigures f = Figures(*run);
+    const double allowed = TorqueTheLimitsAllow(*run);
+    std::printf(
+        "%s: peak drive torque %.1f N m (allowed %.1f), stop-go pulses %d, angle - phi_obs "
+        "at most %.4f rad\n",
+        name, f.peak_torque, allowed, f.stop_go, f.worst_excess);
+    EXPECT_LE(f.peak_torque, allowed) << name;
+    EXPECT_LE(f.stop_go, 2) << name;
+    EXPECT_LE(f.worst_excess, 0.0) << name << " at t = " << f.excess_at << " s";
+  }
+}
+
+}  // namespace
+}  // namespace activedoor::tools

@@ -79,6 +79,7 @@ runtime::Status MotionControl::OnConfigure() {
   controller_ = MotionController(model_, control);
   emergency_ = EmergencyStop(emergency);
   monitor_ = TrackingErrorMonitor(monitor);
+  bound_rate_.Reset();
   EndSession();
   return {};
 }
@@ -110,6 +111,8 @@ void MotionControl::OnMode(const msg::DoorMode& mode) {
 }
 
 void MotionControl::OnEstimate(const msg::DoorEstimate& estimate) {
+  // Also while another law runs: an opening behind a walking person then knows its pace at once.
+  bound_rate_.Update(static_cast<double>(estimate.header().stamp_ns()) * 1e-9, Bound());
   const msg::DoorMode* mode = door_mode_.latest();
   if (mode == nullptr || !SelectsMotionControl(mode->active_law())) {
     EndSession();
@@ -156,7 +159,10 @@ void MotionControl::Cycle(const msg::DoorMode& mode, const DoorFeedback& door, d
     return;
   }
   const std::optional<PlanKey> key = MotionGoal(mode);
-  if (!have_reference_ || key->mode != plan_key_.mode ||
+  // A bound being followed is replanned on every new value: the plan cruises for one refresh
+  // only, a skipped update would brake it.
+  const bool following = bound_rate_.rate() > 0.0 && key->bound != plan_key_.bound;
+  if (!have_reference_ || key->mode != plan_key_.mode || following ||
       DiffersBeyond(key->goal, plan_key_.goal, replan_tolerance_) ||
       DiffersBeyond(key->bound, plan_key_.bound, replan_tolerance_)) {
     PlanMotion(*key, door, now);
@@ -221,13 +227,22 @@ double MotionControl::Bound() const {
 
 void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, double now) {
   MotionState from{door.position, door.velocity};
+  double from_acceleration = 0.0;
   if (have_reference_) {
     const ReferenceState running = trajectory_.Sample(now);
     from = {running.position, running.velocity};
+    from_acceleration = running.acceleration;
   }
   const bool push = key.mode == msg::MODE_AUTO_PUSH_OPEN || key.mode == msg::MODE_AUTO_PUSH_CLOSE;
-  const PlanRequest request{
-      .from = from, .start_time = now, .goal_position = key.goal, .upper_bound = key.bound};
+  // The next value of a moving bound may come a collision cycle late (100 or 110 ms in the
+  // simulator): half an interval more than the mean keeps the follow zone from running out.
+  const PlanRequest request{.from = from,
+                            .start_time = now,
+                            .goal_position = key.goal,
+                            .upper_bound = key.bound,
+                            .bound_rate = bound_rate_.rate(),
+                            .bound_refresh = 1.5 * bound_rate_.refresh_interval(),
+                            .from_acceleration = from_acceleration};
   const bool to_latch = IsClosing(key.mode) && key.goal <= latch_angle_;
   const auto plan_with = [&](const TrajectoryPlanner& planner) {
     return to_latch ? planner.PlanLatchApproach(request, closing_speed_) : planner.Plan(request);
@@ -238,7 +253,7 @@ void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, dou
     const TrajectoryPlanner braking(
         {.max_velocity = push ? push_speed_ : max_velocity_,
          .max_acceleration = std::max<double>(stop_deceleration_, max_acceleration_)});
-    plan = plan_with(braking);
+    plan = to_latch ? plan_with(braking) : braking.PlanBrake(request);
   }
   trajectory_ = plan.trajectory;
   have_reference_ = true;

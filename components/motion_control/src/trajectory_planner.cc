@@ -2,12 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 namespace activedoor::motion_control {
 
 namespace {
 // [rad] a reference this close to the bound counts as on it (rounding of the pieces).
 constexpr double kBoundTolerance = 1e-9;
+// [rad/s] a bound slower than this stands: the plan stops on it.
+constexpr double kStandingBound = 1e-3;
+// A door within this share of the follow speed counts as following.
+constexpr double kFollowBand = 0.5;
+// [rad/s] speeds this close are the same (no acceleration needed between them).
+constexpr double kSameSpeed = 1e-9;
+// Fixed-point steps for where an approaching bound will be when the door rests: the rest time
+// changes by |rate| / v of the bound's shift per step, a few percent at pedestrian speeds.
+constexpr int kAheadIterations = 4;
 
 double Sign(double x) { return x < 0.0 ? -1.0 : 1.0; }
 }  // namespace
@@ -30,10 +41,9 @@ double TrajectoryPlanner::BrakingDistance(double velocity) const {
   return velocity * std::abs(velocity) / (2.0 * limits_.max_acceleration);
 }
 
-void TrajectoryPlanner::AppendTransition(Trajectory& traj, double goal,
-                                         double goal_velocity) const {
+void TrajectoryPlanner::AppendTransition(Trajectory& traj, double goal, double goal_velocity,
+                                         double v_max) const {
   const double a = limits_.max_acceleration;
-  const double v_max = limits_.max_velocity;
   const MotionState from = traj.end_state();
   const double ve = std::clamp(goal_velocity, -v_max, v_max);
   const double dp = goal - from.position;
@@ -81,9 +91,80 @@ PlanResult TrajectoryPlanner::Plan(const PlanRequest& request) const {
     limited = true;
   }
   if (goal >= request.upper_bound - kBoundTolerance && goal_velocity > 0.0) goal_velocity = 0.0;
+  if (limited && request.bound_rate > kStandingBound) return PlanFollow(request);
+  if (request.bound_rate < -kStandingBound) {
+    if (std::optional<PlanResult> r = PlanAhead(request)) return *r;
+  }
   Trajectory traj = Trajectory::Hold(request.from, request.start_time);
-  AppendTransition(traj, goal, goal_velocity);
+  AppendTransition(traj, goal, goal_velocity, limits_.max_velocity);
   return Finish(traj, limited, request.upper_bound);
+}
+
+std::optional<PlanResult> TrajectoryPlanner::PlanAhead(const PlanRequest& request) const {
+  const MotionState& from = request.from;
+  const double stop_point = from.position + BrakingDistance(from.velocity);
+  // Past stopping before the bound as it is: for Plan() (and PlanBrake) to sort out.
+  if (stop_point > request.upper_bound) return std::nullopt;
+  PlanRequest ahead = request;
+  ahead.bound_rate = 0.0;
+  double to_rest = 0.0;  // [s] from the start until the plan is at rest
+  Trajectory traj;
+  for (int i = 0; i < kAheadIterations; ++i) {
+    ahead.upper_bound =
+        request.upper_bound + request.bound_rate * (to_rest + request.bound_refresh);
+    if (ahead.upper_bound >= request.goal_position) return std::nullopt;  // does not limit it
+    if (stop_point >= ahead.upper_bound) {
+      // Too late to rest short of where the bound will be: brake now at the limit, which
+      // rests short of the bound as it is.
+      return Finish(PlanStop(from, request.start_time), true, request.upper_bound);
+    }
+    traj = Plan(ahead).trajectory;
+    to_rest = traj.end_time() - request.start_time;
+  }
+  return Finish(traj, true, request.upper_bound);
+}
+
+PlanResult TrajectoryPlanner::PlanFollow(const PlanRequest& request) const {
+  const double a = limits_.max_acceleration;
+  const double bound = request.upper_bound;
+  const double vf = std::min(request.bound_rate, limits_.max_velocity);
+  const double p = request.from.position;
+  const double v = request.from.velocity;
+  // The follow zone [entry, bound]: entered at vf, cruised through for one refresh of the
+  // bound, braked at the limit to rest on the bound.
+  const double braking = vf * vf / (2.0 * a);
+  const double entry = bound - braking - vf * request.bound_refresh;
+  Trajectory traj = Trajectory::Hold(request.from, request.start_time);
+  const auto through_zone = [&] {
+    traj.Append(vf > 0.0 ? (bound - braking - entry) / vf : 0.0, 0.0);
+    traj.Append(vf / a, -a);
+  };
+  if (p < entry && v >= 0.0) {
+    const double room = entry - p;
+    // Close to the follow speed (and not speeding up at the limit through it, as a start
+    // does), or slowing down towards it: the gentlest constant acceleration that meets the
+    // entry at vf. A replan after the bound moved on thus never re-accelerates a door that is
+    // braking, nor brakes one that cruises behind the bound.
+    const bool speeding_up = request.from_acceleration >= a * (1.0 - kFollowBand);
+    const bool near = std::abs(v - vf) <= kFollowBand * vf && !speeding_up;
+    const bool slowing = v > vf && request.from_acceleration < 0.0;
+    const double gentle = (vf * vf - v * v) / (2.0 * room);
+    if ((near || slowing) && std::abs(gentle) <= a) {
+      traj.Append(std::abs(vf - v) > kSameSpeed ? (vf - v) / gentle : room / vf, gentle);
+      through_zone();
+      return Finish(traj, true, bound);
+    }
+    // Far from it (a start, a catch-up at the speed limit): time-optimal to the entry, as long
+    // as the entry can be met at vf without passing it.
+    if (room >= 0.5 * std::abs(vf * vf - v * v) / a) {
+      AppendTransition(traj, entry, vf, limits_.max_velocity);
+      through_zone();
+      return Finish(traj, true, bound);
+    }
+  }
+  // In the zone, or too fast to meet its entry at vf: to rest on the bound, no faster than vf.
+  AppendTransition(traj, bound, 0.0, vf);
+  return Finish(traj, true, bound);
 }
 
 PlanResult TrajectoryPlanner::PlanLatchApproach(const PlanRequest& request,
@@ -100,10 +181,29 @@ PlanResult TrajectoryPlanner::PlanLatchApproach(const PlanRequest& request,
   const double cruise = std::min(speed, limits_.max_velocity);
   // Where the final speed-up from the cruise to the closing speed has to begin.
   const double speed_up = (speed * speed - cruise * cruise) / (2.0 * a);
-  AppendTransition(traj, latch + speed_up, -cruise);
+  AppendTransition(traj, latch + speed_up, -cruise, limits_.max_velocity);
   traj.Append((speed - cruise) / a, -a);
   traj.Append(speed / a, a);
   return Finish(traj, limited, request.upper_bound);
+}
+
+PlanResult TrajectoryPlanner::PlanBrake(const PlanRequest& request) const {
+  const double a = limits_.max_acceleration;
+  const double bound = request.upper_bound;
+  const double p = request.from.position;
+  const double v = request.from.velocity;
+  if (!(v > 0.0) || !std::isfinite(bound)) return Plan(request);
+  Trajectory traj = Trajectory::Hold(request.from, request.start_time);
+  const double rest = std::min(request.goal_position, bound);
+  const double needed =
+      p < rest ? v * v / (2.0 * (rest - p)) : std::numeric_limits<double>::infinity();
+  if (needed <= a) {
+    traj.Append(v / needed, -needed);
+  } else {
+    traj.Append(v / a, -a);
+    AppendTransition(traj, rest, 0.0, limits_.max_velocity);  // back to the bound
+  }
+  return Finish(traj, true, bound);
 }
 
 Trajectory TrajectoryPlanner::PlanStop(const MotionState& from, double start_time) const {

@@ -5,6 +5,7 @@ add_executable(motion_control_unit_tests
   closed_loop_test.cc
   motion_control_component_test.cc
   motion_controller_test.cc
+  moving_bound_test.cc
   safety_test.cc
   trajectory_planner_test.cc
 )

@@ -7,8 +7,12 @@
 //                                 / the latch) at max_velocity, max_acceleration; the goal never
 //                                 beyond phi_obs - obstacle_margin; replanned from the running
 //                                 reference (continuous) when the goal or phi_obs changes; a
-//                                 phi_obs inside the braking distance brakes at
-//                                 stop_deceleration (and warns if even that is too late).
+//                                 phi_obs inside the braking distance brakes at once, at most
+//                                 at stop_deceleration (PlanBrake; warns if even that is too
+//                                 late). A phi_obs that moves on (a moving obstacle, rate from
+//                                 BoundRateEstimator) is followed without stopping on each of
+//                                 its values (PlanFollow, replanned on each change); one that
+//                                 comes closer is anticipated (PlanAhead).
 //   AUTO_PUSH_OPEN / _CLOSE       the same toward max_opening / the latch at push_speed.
 //   closing to the latch          the approach arrives with closing_speed (the push modes speed
 //                                 up to it just before the latch); once the estimate is at or
@@ -32,6 +36,7 @@
 #include <optional>
 
 #include "activedoor/door_model/swing_door_model.h"
+#include "activedoor/motion_control/bound_rate_estimator.h"
 #include "activedoor/motion_control/emergency_stop.h"
 #include "activedoor/motion_control/motion_controller.h"
 #include "activedoor/motion_control/tracking_error_monitor.h"
@@ -243,6 +248,7 @@ class MotionControl final : public runtime::Component {
   MotionController controller_{model_};
   EmergencyStop emergency_;
   TrackingErrorMonitor monitor_;
+  BoundRateEstimator bound_rate_;  // of phi_obs, fed every estimate whichever law runs
 
   // The session: from the first cycle the law selects this component until it no longer does.
   bool in_session_ = false;

@@ -29,6 +29,12 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 include(CTest)
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Test discovery runs every test binary once at build time. On a busy machine an ASan binary
+# takes longer than the default 5 s to list its tests (seen: sim_runner_unit_tests), which
+# failed the build; every discovery gets 120 s.
+function(gtest_discover_tests target)
+  _gtest_discover_tests(${target} ${ARGN} DISCOVERY_TIMEOUT 120)
+endfunction()
 include(cmake/ActiveDoorIdl.cmake)
 
 # Applies the project's warning set to a target of our own code.

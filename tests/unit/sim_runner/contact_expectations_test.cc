@@ -94,13 +94,13 @@ TEST(NoCollision, JudgesTheNamedObstacleByItsOwnGap) {
 
 TEST(MaxClampingForce, JudgesTheNamedBodyPartByItsOwnForce) {
   RunTrace trace = TwoContacts();
-  trace.obstacles.push_back({.name = "foot", .rigid = false});
-  std::vector<double> gaps, forces;
+  std::vector<double> gaps, forces;  // a third obstacle, a foot never touched
   for (std::size_t i = 0; i < trace.samples.size(); ++i) {
     gaps.insert(gaps.end(), {trace.Gap(i, 0), trace.Gap(i, 1), 0.1});
     forces.insert(forces.end(), {trace.Force(i, 0), trace.Force(i, 1), 0.0});
     trace.samples[i].clamping_force = trace.Force(i, 1);
   }
+  trace.obstacles.push_back({.name = "foot", .rigid = false});
   trace.obstacle_gaps = gaps;
   trace.obstacle_forces = forces;
   EXPECT_FALSE(Check(trace, ExpectationKind::kMaxClampingForce, 50.0).passed) << "the hand: 80 N";

@@ -39,7 +39,7 @@ class DoorAgainstWall : public ::testing::Test {
     door->latch.enabled = false;
     door_ = *door;
     clearance_.emplace(*geometry, door_, std::vector<Obstacle>{Wall()});
-    clearance_->Tabulate(-0.05, 1.3);
+    clearance_->Tabulate(0.3, 0.7);  // where the door moves in these tests
     auto plant = SwingDoorPlant::Create(door_);
     ASSERT_TRUE(plant) << plant.message();
     plant_.emplace(std::move(*plant));

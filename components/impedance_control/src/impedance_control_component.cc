@@ -37,6 +37,7 @@ runtime::Status ImpedanceControlComponent::OnConfigure() {
   p.impedance.stop.retract_speed = stop_retract_speed_;
   p.impedance.stop.wall_damping = stop_wall_damping_;
   p.impedance.stop.return_speed = stop_return_speed_;
+  p.impedance.stop.brake_dead_time = stop_brake_dead_time_;
   p.impedance.lock.speed_min = lock_speed_min_;
   p.impedance.lock.speed_max = lock_speed_max_;
   p.impedance.lock.seal_energy = lock_seal_energy_;

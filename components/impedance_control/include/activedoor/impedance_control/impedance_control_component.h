@@ -106,6 +106,11 @@ class ImpedanceControlComponent final : public runtime::Component {
       .unit = "rad/s", .default_value = VariableDoorStopParams{}.return_speed, .min = 1e-3,
       .max = 0.5, .description = "fastest the stop returns a door pushed through it "
                                  "(<= stop_retract_speed)"}};
+  runtime::Parameter<double> stop_brake_dead_time_{*this, {.name = "stop_brake_dead_time",
+      .unit = "s", .default_value = VariableDoorStopParams{}.brake_dead_time, .min = 0.0,
+      .max = 0.5, .description = "dead time of the chain from the door's motion to the drive's "
+                                 "full torque, for the full brake's stopping distance (a slower "
+                                 "control cycle lengthens it)"}};
   runtime::Parameter<double> stop_retract_speed_{*this, {.name = "stop_retract_speed",
       .unit = "rad/s", .default_value = VariableDoorStopParams{}.retract_speed, .min = 1e-3,
       .max = 2.0, .description = "closing faster than this retracts a holding/released stop"}};

@@ -92,8 +92,10 @@ std::optional<double> ImpedanceControlComponent::MeasuredActuatorTorque(double p
   return f->actuator_force()[0] * controller_->actuator_model().StrokeRate(phi);
 }
 
-void ImpedanceControlComponent::PublishDisabled(const msg::DoorEstimate& estimate) {
-  out_.mode(msg::ACTUATOR_MODE_DISABLED);
+void ImpedanceControlComponent::PublishBrake(const msg::DoorEstimate& estimate) {
+  // Without a valid estimate the law cannot act; the holding brake keeps a door on a slope
+  // where it is (DISABLED would release it).
+  out_.mode(msg::ACTUATOR_MODE_BRAKE);
   out_.source(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL);
   out_.torque({0.0});
   out_.torque_limit({torque_limit_.value()});
@@ -112,7 +114,7 @@ void ImpedanceControlComponent::OnEstimate(const msg::DoorEstimate& estimate) {
   if (!estimate.valid() || estimate.position().empty() || estimate.velocity().empty()) {
     controller_->Reset();
     running_ = false;
-    PublishDisabled(estimate);
+    PublishBrake(estimate);
     return;
   }
   const std::uint64_t stamp = estimate.header().stamp_ns();

@@ -120,13 +120,13 @@ TEST(ImpedanceControlComponent, OneCommandPerEstimateOnlyWhileItsLawIsActive) {
   EXPECT_EQ(world.recorder.commands.size(), at_stop) << "SAFE_STATE: silent";
 }
 
-TEST(ImpedanceControlComponent, InvalidEstimateGivesADisabledCommand) {
+TEST(ImpedanceControlComponent, InvalidEstimateGivesABrakeCommand) {
   World world;
   world.feeder.valid = false;
   ASSERT_TRUE(world.w.executor.ActivateAll());
   world.w.loop.RunFor(20ms);
   ASSERT_FALSE(world.recorder.commands.empty());
-  EXPECT_EQ(world.recorder.commands.back().mode(), msg::ACTUATOR_MODE_DISABLED);
+  EXPECT_EQ(world.recorder.commands.back().mode(), msg::ACTUATOR_MODE_BRAKE);
   EXPECT_EQ(world.recorder.commands.back().torque()[0], 0.0);
 }
 

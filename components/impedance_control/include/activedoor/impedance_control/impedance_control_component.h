@@ -17,7 +17,7 @@
 //   out  actuator_command (control) ACTUATOR_MODE_TORQUE, COMMAND_SOURCE_IMPEDANCE_CONTROL,
 //                                   torque[0] [N m] about the hinge, torque_limit[0],
 //                                   input_stamp_ns = the estimate's stamp; an invalid estimate
-//                                   gives ACTUATOR_MODE_DISABLED with zero torque.
+//                                   gives ACTUATOR_MODE_BRAKE with zero torque.
 // The spindle motor current the command needs (inverse actuator model, 5.10) is computed every
 // cycle and kept in last_output().expected_current: the drive ECU takes hinge torque and does
 // its own current control, and ActuatorCommand has no field for it, so it is not published.
@@ -54,7 +54,7 @@ class ImpedanceControlComponent final : public runtime::Component {
   bool Active() const;
   std::optional<double> MeasuredActuatorTorque(double phi) const;
   double ObstaclePosition() const;
-  void PublishDisabled(const msg::DoorEstimate& estimate);
+  void PublishBrake(const msg::DoorEstimate& estimate);
 
   // The parameter table keeps its compact layout (one schema entry per block).
   // clang-format off

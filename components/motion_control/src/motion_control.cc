@@ -236,13 +236,15 @@ void MotionControl::PlanMotion(const PlanKey& key, const DoorFeedback& door, dou
   const bool push = key.mode == msg::MODE_AUTO_PUSH_OPEN || key.mode == msg::MODE_AUTO_PUSH_CLOSE;
   // The next value of a moving bound may come a collision cycle late (100 or 110 ms in the
   // simulator): half an interval more than the mean keeps the follow zone from running out.
-  const PlanRequest request{.from = from,
-                            .start_time = now,
-                            .goal_position = key.goal,
-                            .upper_bound = key.bound,
-                            .bound_rate = bound_rate_.rate(),
-                            .bound_refresh = 1.5 * bound_rate_.refresh_interval(),
-                            .from_acceleration = from_acceleration};
+  const PlanRequest request{
+      .from = from,
+      .start_time = now,
+      .goal_position = key.goal,
+      .upper_bound = key.bound,
+      .bound_rate = bound_rate_.rate(),
+      .bound_refresh = 1.5 * bound_rate_.refresh_interval(),
+      .from_acceleration = from_acceleration,
+      .forward_only = key.mode == msg::MODE_AUTO_OPEN || key.mode == msg::MODE_AUTO_PUSH_OPEN};
   const bool to_latch = IsClosing(key.mode) && key.goal <= latch_angle_;
   const auto plan_with = [&](const TrajectoryPlanner& planner) {
     return to_latch ? planner.PlanLatchApproach(request, closing_speed_) : planner.Plan(request);

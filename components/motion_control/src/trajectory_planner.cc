@@ -91,6 +91,9 @@ PlanResult TrajectoryPlanner::Plan(const PlanRequest& request) const {
     limited = true;
   }
   if (goal >= request.upper_bound - kBoundTolerance && goal_velocity > 0.0) goal_velocity = 0.0;
+  if (request.forward_only && goal < request.from.position) {
+    return Finish(PlanStop(request.from, request.start_time), limited, request.upper_bound);
+  }
   if (limited && request.bound_rate > kStandingBound) return PlanFollow(request);
   if (request.bound_rate < -kStandingBound) {
     if (std::optional<PlanResult> r = PlanAhead(request)) return *r;
@@ -201,7 +204,8 @@ PlanResult TrajectoryPlanner::PlanBrake(const PlanRequest& request) const {
     traj.Append(v / needed, -needed);
   } else {
     traj.Append(v / a, -a);
-    AppendTransition(traj, rest, 0.0, limits_.max_velocity);  // back to the bound
+    // Back to the bound, unless an opening: that holds where it came to rest.
+    if (!request.forward_only) AppendTransition(traj, rest, 0.0, limits_.max_velocity);
   }
   return Finish(traj, true, bound);
 }

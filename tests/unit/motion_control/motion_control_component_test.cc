@@ -235,7 +235,8 @@ TEST(MotionControlComponent, PhiObsInsideEvenTheHardBrakingDistanceIsReportedAnd
   // Braking at 3 rad/s^2 from (about) where phi_obs appeared, plus the door's lag.
   EXPECT_LT(max_angle, at + v * v / (2.0 * 3.0) + 4e-3 * v + 0.5 * kDeg);
   EXPECT_GT(max_angle, at + 0.02) << "it could not be honoured";
-  EXPECT_NEAR(world.angle(), at + 0.02 - 0.005, 0.5 * kDeg) << "and comes back to the bound";
+  // An opening does not turn back towards closed: the door holds where it came to rest.
+  EXPECT_NEAR(world.angle(), max_angle, 0.5 * kDeg) << "it came back to the bound";
 }
 
 TEST(MotionControlComponent, InvalidEstimateBrakesTheDoorWithACommandPerEstimate) {

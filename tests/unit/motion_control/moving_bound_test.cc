@@ -219,6 +219,38 @@ TEST(MovingBound, BrakingForABoundTooCloseNeverSpeedsUp) {
   EXPECT_NEAR(late.trajectory.end_state().position, 0.7, 1e-12);
 }
 
+// An opening never turns back: a person who walks up to the resting door moves phi_obs behind
+// it, and the plan holds the door where it is; the same bound on a plan that may go both ways
+// (e.g. a hold commanded by the user) brings it back to the bound.
+TEST(MovingBound, AnOpeningHoldsWhenTheBoundFallsBehindTheDoor) {
+  const TrajectoryPlanner planner({.max_velocity = kVmax, .max_acceleration = kAmax});
+  const PlanRequest behind{.from = {0.6, 0.0}, .goal_position = 1.2, .upper_bound = 0.5};
+  PlanRequest opening = behind;
+  opening.forward_only = true;
+  const Trajectory held = planner.Plan(opening).trajectory;
+  for (double t = 0.0; t < 2.0; t += 0.01) {
+    EXPECT_EQ(held.Sample(t).position, 0.6) << "t " << t;
+  }
+  EXPECT_NEAR(planner.Plan(behind).trajectory.end_state().position, 0.5, 1e-12);
+}
+
+// Braking too late for the bound at the stop limit: an opening comes to rest beyond it and
+// stays; it does not come back towards closed.
+TEST(MovingBound, AnOpeningThatBrakesPastTheBoundRestsThere) {
+  const TrajectoryPlanner braking({.max_velocity = kVmax, .max_acceleration = 3.0});
+  PlanRequest late{.from = {0.68, 0.5}, .goal_position = 1.2, .upper_bound = 0.7};
+  late.forward_only = true;
+  const PlanResult r = braking.PlanBrake(late);
+  EXPECT_NEAR(r.trajectory.end_state().position, 0.68 + 0.25 / 6.0, 1e-9);
+  EXPECT_EQ(r.trajectory.end_state().velocity, 0.0);
+  double previous = 0.0;
+  for (double t = 0.0; t < r.trajectory.end_time() + 0.5; t += 0.001) {
+    const double position = r.trajectory.Sample(t).position;
+    EXPECT_GE(position, previous - 1e-12) << "turned back at t " << t;
+    previous = position;
+  }
+}
+
 TEST(BoundRateEstimator, RateOfABoundRenewedInQuantisedSteps) {
   BoundRateEstimator e;
   for (double t = 0.0; t < 2.0; t += kDt) e.Update(t, Bound(t, 0.42, 0.08));

@@ -43,6 +43,10 @@ struct PlanRequest {
   double bound_rate = 0.0;
   double bound_refresh = 0.0;
   double from_acceleration = 0.0;  // [rad/s^2] of the running reference on a replan
+  // An opening: the plan never turns back towards closed. A bound that comes to lie behind the
+  // start (an obstacle moved onto the door) stops the door and holds it; moving it back closed
+  // is for a command of the user's, with clamping protection, not for an opening.
+  bool forward_only = false;
 };
 
 struct PlanResult {

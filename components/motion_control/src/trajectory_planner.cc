@@ -91,8 +91,11 @@ PlanResult TrajectoryPlanner::Plan(const PlanRequest& request) const {
     limited = true;
   }
   if (goal >= request.upper_bound - kBoundTolerance && goal_velocity > 0.0) goal_velocity = 0.0;
-  if (request.forward_only && goal < request.from.position) {
-    return Finish(PlanStop(request.from, request.start_time), limited, request.upper_bound);
+  // An opening that rests where the bound fell behind it stays there. A reference still moving
+  // on past its bound (a replan on the bound it is arriving at) is left to the transition.
+  if (request.forward_only && goal < request.from.position &&
+      std::abs(request.from.velocity) <= kStandingBound) {
+    return Finish(Trajectory::Hold(request.from, request.start_time), limited, request.upper_bound);
   }
   if (limited && request.bound_rate > kStandingBound) return PlanFollow(request);
   if (request.bound_rate < -kStandingBound) {

@@ -43,9 +43,9 @@ struct PlanRequest {
   double bound_rate = 0.0;
   double bound_refresh = 0.0;
   double from_acceleration = 0.0;  // [rad/s^2] of the running reference on a replan
-  // An opening: the plan never turns back towards closed. A bound that comes to lie behind the
-  // start (an obstacle moved onto the door) stops the door and holds it; moving it back closed
-  // is for a command of the user's, with clamping protection, not for an opening.
+  // An opening: a door at rest whose bound came to lie behind it (an obstacle moved onto it) is
+  // held, and PlanBrake rests where it stops instead of turning back to the bound; moving the
+  // door back closed is for a command of the user's, with clamping protection.
   bool forward_only = false;
 };
 

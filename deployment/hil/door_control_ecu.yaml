@@ -26,5 +26,6 @@ components:
       force_sensor_timeout: 0.05
       # From the door's motion to the drive's full torque at 100 Hz: the sensor frame waits for
       # the world's step (10 ms), the hal's and the controller's cycles (10 ms each), and the
-      # gate ramps to 50 N m in 25 ms (12.5 ms on average): 42.5 ms, against 15 ms at 1 kHz.
-      stop_brake_dead_time: 0.045
+      # gate ramps to 50 N m in 25 ms (12.5 ms on average): 42.5 ms, against 15 ms at 1 kHz;
+      # and a world step inside the UML guest is now and then 10-20 ms late.
+      stop_brake_dead_time: 0.06

@@ -113,8 +113,7 @@ Figures SwingDoorAgainstWall(const std::string& dir, int steps, int& contact_ste
     const auto& st = plant->state();
     const HandOutput out = hand->Update(kDt, st.angle, st.velocity);
     contacts.clear();
-    const double reach = clearance.max_lever() * std::abs(st.velocity) * kDt + 0.005;
-    for (const auto& g : clearance.GapsWithin(st.angle, reach)) {
+    for (const auto& g : clearance.GapsWithin(st.angle, clearance.StepReach(st.velocity, kDt))) {
       contacts.push_back({.gap = g.gap, .material = {.stiffness = 1e6, .dissipation = 1.0}});
     }
     if (!contacts.empty()) ++contact_steps;

@@ -1,5 +1,6 @@
 #include "activedoor/sim/door_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -66,6 +67,12 @@ Eigen::Vector3d DoorGeometry::hull_max() const {
   Eigen::Vector3d m = hull_.front();
   for (const Eigen::Vector3d& v : hull_) m = m.cwiseMax(v);
   return m;
+}
+
+double DoorGeometry::MaxLever(const Eigen::Vector3d& axis) const {
+  double lever = 0.0;
+  for (const Eigen::Vector3d& v : hull_) lever = std::max(lever, (v - v.dot(axis) * axis).norm());
+  return lever;
 }
 
 }  // namespace activedoor::sim

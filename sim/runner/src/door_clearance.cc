@@ -86,11 +86,12 @@ SwingDoorClearance::SwingDoorClearance(const DoorGeometry& geometry, const Swing
   const std::size_t n = hull.size() / 2;
   SampleSkin({hull.begin(), hull.begin() + static_cast<std::ptrdiff_t>(n)}, spacing, samples_);
   SampleSkin({hull.begin() + static_cast<std::ptrdiff_t>(n), hull.end()}, spacing, samples_);
-  // The door frame's origin lies on the hinge axis, its axes are the car's.
-  const Eigen::Vector3d axis = (door_.hinge_upper - door_.hinge_lower).normalized();
-  for (const Eigen::Vector3d& s : samples_) {
-    max_lever_ = std::max(max_lever_, (s - s.dot(axis) * axis).norm());
-  }
+  // The samples lie on the hull's skins, so its vertices bound their lever.
+  max_lever_ = geometry.MaxLever((door_.hinge_upper - door_.hinge_lower).normalized());
+}
+
+double SwingDoorClearance::StepReach(double velocity, double dt) const {
+  return max_lever_ * std::abs(velocity) * dt + kReachMargin;
 }
 
 void SwingDoorClearance::MoveObstacles(double t) {

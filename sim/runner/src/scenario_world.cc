@@ -322,9 +322,8 @@ void ScenarioWorld::SetContacts(double dt, double angle, double velocity) {
   std::vector<DoorContact> contacts;
   contact_gaps_.clear();
   if (clearance_) {
-    // Farthest the door's edge can travel in the step, with 5 mm to spare for acceleration.
-    const double reach = clearance_->max_lever() * std::abs(velocity) * dt + 0.005;
-    for (const ObstacleGap& g : clearance_->GapsWithin(angle, reach)) {
+    for (const ObstacleGap& g :
+         clearance_->GapsWithin(angle, clearance_->StepReach(velocity, dt))) {
       const Obstacle& o = scenario_->obstacles[static_cast<std::size_t>(g.obstacle)];
       const ContactMaterial material =
           o.stiffness > 0 ? ContactMaterial{.stiffness = o.stiffness, .dissipation = 0.0}

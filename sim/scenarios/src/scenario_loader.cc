@@ -196,11 +196,7 @@ LeverLimit SwingLeverLimit(const SwingDoorParams& door, const std::optional<Door
           << door.outer_handle_lever << " m (door.params)";
     return {door.outer_handle_lever, basis.str()};
   }
-  const Eigen::Vector3d axis = (door.hinge_upper - door.hinge_lower).normalized();
-  double reach = 0.0;
-  for (const Eigen::Vector3d& v : hull->hull()) {
-    reach = std::max(reach, (v - v.dot(axis) * axis).norm());
-  }
+  const double reach = hull->MaxLever((door.hinge_upper - door.hinge_lower).normalized());
   basis << "the door hull's farthest point is " << reach
         << " m from the hinge axis (door.geometry)";
   return {reach, basis.str()};

@@ -49,8 +49,8 @@ class DoorAgainstWall : public ::testing::Test {
   void Step(double user_torque) {
     const SwingDoorState& s = plant_->state();
     std::vector<DoorContact> contacts;
-    const double reach = clearance_->max_lever() * std::abs(s.velocity) * kDt + 0.005;
-    for (const ObstacleGap& g : clearance_->GapsWithin(s.angle, reach)) {
+    for (const ObstacleGap& g :
+         clearance_->GapsWithin(s.angle, clearance_->StepReach(s.velocity, kDt))) {
       contacts.push_back({.gap = g.gap, .material = {kStiffness, kDissipation}});
     }
     plant_->Step(kDt, {.user_torque = user_torque, .actuator_command = 0.0}, contacts);

@@ -25,6 +25,9 @@ class DoorGeometry {
   // Smallest and largest door-frame coordinates of the hull.
   Eigen::Vector3d hull_min() const;
   Eigen::Vector3d hull_max() const;
+  // [m] The largest distance of a hull vertex from an axis through the door frame's origin
+  // along `axis` (unit): with the hinge axis, the door's longest lever.
+  double MaxLever(const Eigen::Vector3d& axis) const;
 
  private:
   DoorGeometry(std::vector<Eigen::Vector3d> hull, std::vector<OrientedBox> body)

@@ -37,8 +37,11 @@ class SwingDoorClearance {
                      std::vector<Obstacle> obstacles, double spacing = 0.03);
 
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
-  // [m] the largest distance of a door point from the hinge axis.
-  double max_lever() const { return max_lever_; }
+  // [m] How far a door point can travel in a step of dt [s] at `velocity` [rad/s]: the longest
+  // lever's arc, with kReachMargin for the acceleration within the step. An obstacle farther
+  // than this cannot be touched in the step (the `reach` of GapsWithin).
+  double StepReach(double velocity, double dt) const;
+  static constexpr double kReachMargin = 0.005;  // [m] 5 m/s more edge speed over 1 ms
   // Whether any obstacle moves (then phi_obs changes over time and nothing is tabulated).
   bool has_moving_obstacles() const { return moving_; }
   // Obstacles moved to where they are at time t [s] (their velocity).

@@ -339,15 +339,22 @@ void ScenarioWorld::SetContacts(double dt, double angle, double velocity) {
 // The forces of this step's contacts, the gaps after it, and the impacts it began.
 void ScenarioWorld::MeasureContacts(double t, double velocity_before) {
   const std::size_t n = scenario_->obstacles.size();
-  const std::vector<double> previous = obstacle_forces_;
-  obstacle_forces_.assign(n, 0.0);
-  // The plant's forces are those of the contacts SetContacts gave it, in that order.
+  // The plant's forces are those of the contacts SetContacts gave it, in that order. A contact
+  // with a force whose obstacle had none in the step before is an impact.
   const std::vector<double>& forces = simulator_->plant().contact_forces();
-  std::vector<double> slopes(n, 0.0);
-  for (std::size_t i = 0; i < contact_gaps_.size() && forces.size() == contact_gaps_.size(); ++i) {
-    const auto k = static_cast<std::size_t>(contact_gaps_[i].obstacle);
-    obstacle_forces_[k] = forces[i];
-    slopes[k] = contact_gaps_[i].gap.slope;
+  const bool paired = forces.size() == contact_gaps_.size();
+  for (std::size_t i = 0; i < contact_gaps_.size() && paired; ++i) {
+    const ObstacleGap& g = contact_gaps_[i];
+    if (forces[i] > 0 && obstacle_forces_[static_cast<std::size_t>(g.obstacle)] == 0) {
+      trace_.impacts.push_back({.obstacle = g.obstacle,
+                                .t = t + scenario_->step,
+                                .speed = std::abs(velocity_before),
+                                .normal_speed = std::abs(velocity_before * g.gap.slope)});
+    }
+  }
+  obstacle_forces_.assign(n, 0.0);
+  for (std::size_t i = 0; i < contact_gaps_.size() && paired; ++i) {
+    obstacle_forces_[static_cast<std::size_t>(contact_gaps_[i].obstacle)] = forces[i];
   }
   obstacle_torque_ = simulator_->plant().torques().contact;
   clamping_force_ = obstacle_force_ = 0.0;
@@ -356,20 +363,12 @@ void ScenarioWorld::MeasureContacts(double t, double velocity_before) {
   if (!clearance_) return;
   const std::vector<Clearance> each = clearance_->Each(simulator_->plant().state().angle);
   for (std::size_t k = 0; k < n; ++k) {
-    const bool rigid = scenario_->obstacles[k].stiffness == 0;
     obstacle_gaps_[k] = each[k].distance;
-    if (rigid) {
+    if (scenario_->obstacles[k].stiffness == 0) {
       rigid_clearance_ = std::min(rigid_clearance_, each[k].distance);
       obstacle_force_ = std::max(obstacle_force_, obstacle_forces_[k]);
     } else {
       clamping_force_ = std::max(clamping_force_, obstacle_forces_[k]);
-    }
-    const bool began = obstacle_forces_[k] > 0 && previous[k] == 0;
-    if (began) {
-      trace_.impacts.push_back({.obstacle = static_cast<int>(k),
-                                .t = t + scenario_->step,
-                                .speed = std::abs(velocity_before),
-                                .normal_speed = std::abs(velocity_before * slopes[k])});
     }
   }
 }

@@ -2,12 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/swing_door_params.h"
+#include "shipped_door.h"
 
 namespace activedoor::sim {
 namespace {
@@ -51,19 +50,7 @@ TEST(SignedDistance, OfEachPrimitiveIsExactOutsideAndNegativeInside) {
   EXPECT_DOUBLE_EQ(SignedDistance(post, {0.05, 0, 1.0}), -0.05);
 }
 
-class ShippedDoor : public ::testing::Test {
- protected:
-  void SetUp() override {
-    auto door = LoadSwingDoorParams(ACTIVEDOOR_PARAMS_DIR "/swing_door_bmw3_like.yaml");
-    auto geometry = DoorGeometry::Load(ACTIVEDOOR_PARAMS_DIR "/door_geometry_bmw6.yaml");
-    ASSERT_TRUE(door) << door.message();
-    ASSERT_TRUE(geometry) << geometry.message();
-    door_ = *door;
-    geometry_.emplace(std::move(*geometry));
-  }
-  SwingDoorParams door_;
-  std::optional<DoorGeometry> geometry_;
-};
+using test::ShippedDoor;
 
 TEST_F(ShippedDoor, LamppostOfThePillarSceneIsFirstTouchedNearItsStatedAngle) {
   // sim/scenarios/d2_2_pillar.yaml: "first contact at phi = 0.58 rad" (plan-view check).
@@ -131,16 +118,9 @@ TEST_F(ShippedDoor, BodyOfTheShippedGeometryIsClearOfTheSwing) {
 
 TEST_F(ShippedDoor, BodyBoxInTheDoorsWayIsFound) {
   // The shipped geometry with its sill raised by 10 cm, into the closed door's lower edge.
-  std::ifstream in(ACTIVEDOOR_PARAMS_DIR "/door_geometry_bmw6.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string sill = "[1.37, -0.68, -0.29]";
-  const auto at = yaml.find(sill);
-  ASSERT_NE(at, std::string::npos);
-  yaml.replace(at, sill.size(), "[1.37, -0.68, -0.19]");
-  const std::string path = ::testing::TempDir() + "/raised_sill.yaml";
-  std::ofstream(path) << yaml;
+  const std::string path =
+      test::EditedCopy(ACTIVEDOOR_PARAMS_DIR "/door_geometry_bmw6.yaml", "[1.37, -0.68, -0.29]",
+                       "[1.37, -0.68, -0.19]", "raised_sill.yaml");
   auto raised = DoorGeometry::Load(path);
   ASSERT_TRUE(raised) << raised.message();
   const auto overlap = FindBodyOverlap(*raised, door_, 0.0, door_.end_stop.max_angle);

@@ -11,6 +11,7 @@
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/runner/door_clearance.h"
 #include "activedoor/sim/swing_door_plant.h"
+#include "shipped_door.h"
 
 namespace activedoor::sim {
 namespace {
@@ -29,16 +30,13 @@ Obstacle Wall() {
   return o;
 }
 
-class DoorAgainstWall : public ::testing::Test {
+class DoorAgainstWall : public test::ShippedDoor {
  protected:
   void SetUp() override {
-    auto door = LoadSwingDoorParams(ACTIVEDOOR_PARAMS_DIR "/swing_door_bmw3_like.yaml");
-    auto geometry = DoorGeometry::Load(ACTIVEDOOR_PARAMS_DIR "/door_geometry_bmw6.yaml");
-    ASSERT_TRUE(door) << door.message();
-    ASSERT_TRUE(geometry) << geometry.message();
-    door->latch.enabled = false;
-    door_ = *door;
-    clearance_.emplace(*geometry, door_, std::vector<Obstacle>{Wall()});
+    ShippedDoor::SetUp();
+    if (HasFatalFailure()) return;
+    door_.latch.enabled = false;
+    clearance_.emplace(*geometry_, door_, std::vector<Obstacle>{Wall()});
     clearance_->Tabulate(0.3, 0.7);  // where the door moves in these tests
     auto plant = SwingDoorPlant::Create(door_);
     ASSERT_TRUE(plant) << plant.message();
@@ -57,7 +55,6 @@ class DoorAgainstWall : public ::testing::Test {
     deepest_ = std::min(deepest_, clearance_->Each(plant_->state().angle)[0].distance);
   }
 
-  SwingDoorParams door_;
   std::optional<SwingDoorClearance> clearance_;
   std::optional<SwingDoorPlant> plant_;
   double deepest_ = 0.0;  // [m] most negative gap seen

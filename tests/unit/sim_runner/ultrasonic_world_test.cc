@@ -7,10 +7,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 #include "activedoor/can/in_process_bus.h"
 #include "activedoor/hal/door_hal.h"
@@ -19,6 +17,7 @@
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/runner/door_clearance.h"
 #include "activedoor/sim/runner/scenario_world.h"
+#include "shipped_door.h"
 #include "test_components.h"
 
 namespace activedoor::sim {
@@ -48,18 +47,9 @@ Obstacle Lamppost() {  // as in auto_open_pillar.yaml
 
 // auto_open_pillar.yaml with the door starting at `angle` [rad].
 std::string PillarScenarioAt(double angle) {
-  std::ifstream in(ACTIVEDOOR_SCENARIOS_DIR "/auto_open_pillar.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string from = "initial: {angle: 0.05";
-  const auto at = yaml.find(from);
-  EXPECT_NE(at, std::string::npos);
-  yaml.replace(at, from.size(), "initial: {angle: " + std::to_string(angle));
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("ultrasonic_pillar_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path) << yaml;
-  return path.string();
+  return test::EditedCopy(ACTIVEDOOR_SCENARIOS_DIR "/auto_open_pillar.yaml",
+                          "initial: {angle: 0.05", "initial: {angle: " + std::to_string(angle),
+                          "ultrasonic_pillar_" + std::to_string(::getpid()) + ".yaml");
 }
 
 TEST(UltrasonicWorld, NearestSphereLiesOnTheLamppostWhenTheDoorStandsNextToIt) {

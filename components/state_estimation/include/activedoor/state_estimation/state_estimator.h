@@ -61,6 +61,8 @@ class StateEstimator final : public runtime::Component {
   void WatchPotentiometer(bool valid, std::int64_t stamp_ns);
   void Publish(bool valid);
 
+  // The parameter table keeps its hand layout (one entry per three lines).
+  // clang-format off
   // Sensor noise (5.2.2.1, 5.2.3.3) and the filter's process noise.
   runtime::Parameter<double> jerk_spectral_density_{*this, {.name = "jerk_spectral_density",
       .unit = "rad^2/s^5", .default_value = DoorEkfParams{}.jerk_spectral_density, .min = 1e-3,
@@ -135,6 +137,7 @@ class StateEstimator final : public runtime::Component {
   runtime::Parameter<double> hinge_friction_{*this, {.name = "hinge_friction", .unit = "N m",
       .default_value = door_model::SwingDoorModelParams{}.hinge_friction, .min = 0.0,
       .max = 50.0, .description = "dynamic Coulomb friction of the hinge"}};
+  // clang-format on
 
   runtime::Input<msg::SensorFrame> frames_{*this, "sensor_frame", "control",
                                            [this](const msg::SensorFrame& f) { OnFrame(f); }};

@@ -19,4 +19,5 @@ activedoor_idl_libraries(activedoor_msgs
     path.idl
     plan.idl
     health.idl
+    sim_clock.idl
 )

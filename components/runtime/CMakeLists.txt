@@ -1,6 +1,7 @@
 # The component model and its vendor-neutral parts (lock-step binding, real-time loop,
 # executor, QoS table). The Fast DDS binding is its own library under fastdds/.
 add_library(activedoor_runtime STATIC
+  src/clock_sync.cc
   src/component.cc
   src/executor.cc
   src/health_reporter.cc
@@ -9,6 +10,7 @@ add_library(activedoor_runtime STATIC
   src/parameter.cc
   src/qos.cc
   src/realtime_loop.cc
+  src/shared_clock.cc
 )
 target_include_directories(activedoor_runtime PUBLIC include)
 target_link_libraries(activedoor_runtime PUBLIC activedoor_msgs Threads::Threads PRIVATE yaml-cpp)

@@ -120,7 +120,7 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
   const Reader r(path);
   if (!root.IsMap()) return Error{path + ": expected a map at the top level"};
   if (auto s = CheckKeys(r, root, "",
-                         {"ecu", "door", "binding", "domain", "duration_s", "seed", "qos_profiles",
+                         {"ecu", "door", "binding", "clock", "domain", "duration_s", "seed", "qos_profiles",
                           "topics", "components"});
       !s) {
     return Error{s.message()};
@@ -144,6 +144,17 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
       d.binding = Binding::kLockstep;
     else
       return r.Bad(b, "binding", "expected fastdds or lockstep");
+  }
+  if (const YAML::Node c = root["clock"]) {
+    if (c.Scalar() == "realtime")
+      d.clock = ClockMode::kRealtime;
+    else if (c.Scalar() == "simulated")
+      d.clock = ClockMode::kSimulated;
+    else
+      return r.Bad(c, "clock", "expected realtime or simulated");
+    if (d.binding == Binding::kLockstep && d.clock == ClockMode::kRealtime) {
+      return r.Bad(c, "clock", "a lockstep binding always runs on its own simulated clock");
+    }
   }
   if (const YAML::Node n = root["domain"]) {
     // DDS domain ids map onto UDP ports; 0..232 is the range valid for the default port mapping.

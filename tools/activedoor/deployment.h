@@ -27,12 +27,16 @@ struct ComponentConfig {
 };
 
 enum class Binding { kFastDds, kLockstep };
+// realtime: the steady clock. simulated: a fastdds ECU follows the world's clock over DDS
+// (runtime/clock_sync.h), with DDS deadlines and liveliness leases off.
+enum class ClockMode { kRealtime, kSimulated };
 
 struct Deployment {
   std::string path;
   std::string ecu;
   std::string door;
   Binding binding = Binding::kFastDds;
+  ClockMode clock = ClockMode::kRealtime;
   int domain = 42;
   std::optional<double> duration_s;  // lock-step: simulated time to run; real time: wall time
   std::uint64_t seed = 1;

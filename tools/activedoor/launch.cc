@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "activedoor/runtime/clock_sync.h"
 #include "activedoor/runtime/executor.h"
 #include "activedoor/runtime/fastdds_transport.h"
 #include "activedoor/runtime/lockstep.h"
@@ -91,13 +92,68 @@ int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
   return 0;
 }
 
+// An ECU on the world's simulated clock: its components run when the world's ticks say, over
+// real Fast DDS (and, for the hal, real SocketCAN). Ends when the world finishes the run.
+int RunSimulatedClock(const Deployment& d, const runtime::ComponentRegistry& registry,
+                      std::ostream& out, std::ostream& err) {
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  runtime::SharedClockLoop loop;
+  auto inner = runtime::CreateFastDdsTransport(
+      {.domain_id = d.domain, .participant_name = d.ecu, .source_clock = &loop.clock()});
+  if (!inner) {
+    err << "activedoor launch: " << inner.message() << "\n";
+    return 1;
+  }
+  runtime::ClockedTransport transport(**inner, loop);
+  runtime::Executor executor(loop, transport, d.qos, d.ecu);
+  if (Status s = StartComponents(d, registry, executor); !s) {
+    err << "activedoor launch: " << s.message() << "\n";
+    return 1;
+  }
+  auto follower = runtime::ClockFollower::Create(loop, **inner, d.ecu, d.door);
+  if (!follower) {
+    err << "activedoor launch: " << follower.message() << "\n";
+    return 1;
+  }
+  out << "launched " << d.ecu << " on domain " << d.domain
+      << ", on the simulated clock of the world (DDS deadlines and liveliness leases off): ";
+  for (const auto& c : executor.components()) out << c->name() << " ";
+  out << "\n" << std::flush;
+
+  std::thread waiter([&] {
+    int signal = 0;
+    sigwait(&stop_signals, &signal);
+    (*follower)->Stop();
+  });
+  // The world steps at least once a second of wall time unless it is gone or stopped.
+  const Status s = (*follower)->Run(std::chrono::seconds(60));
+  pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
+  executor.ShutdownAll();
+  if (!s) {
+    err << "activedoor launch: " << d.ecu << ": " << s.message() << "\n";
+    return 1;
+  }
+  out << "stopped " << d.ecu << " at simulated t = " << runtime::ToSeconds(loop.clock().Now())
+      << " s\n";
+  return 0;
+}
+
 }  // namespace
 
 int LaunchCommand(const std::vector<std::string>& args, const runtime::ComponentRegistry& registry,
                   std::ostream& out, std::ostream& err) {
-  const char* usage = "usage: activedoor launch <deployment.yaml> [--domain N] [--duration S]\n";
+  const char* usage =
+      "usage: activedoor launch <deployment.yaml> [--domain N] [--duration S] "
+      "[--clock realtime|simulated]\n";
   std::string path;
   std::optional<int> domain;
+  std::optional<ClockMode> clock;
   std::optional<double> duration;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -106,6 +162,10 @@ int LaunchCommand(const std::vector<std::string>& args, const runtime::Component
         domain = std::stoi(args[++i]);
       else if (a == "--duration" && i + 1 < args.size())
         duration = std::stod(args[++i]);
+      else if (a == "--clock" && i + 1 < args.size() && args[i + 1] == "realtime" && ++i)
+        clock = ClockMode::kRealtime;
+      else if (a == "--clock" && i + 1 < args.size() && args[i + 1] == "simulated" && ++i)
+        clock = ClockMode::kSimulated;
       else if (!a.empty() && a[0] != '-' && path.empty())
         path = a;
       else
@@ -146,8 +206,18 @@ int LaunchCommand(const std::vector<std::string>& args, const runtime::Component
     deployment->domain = *domain;
   }
   if (duration) deployment->duration_s = *duration;
-  return deployment->binding == Binding::kLockstep ? RunLockstep(*deployment, registry, out, err)
-                                                   : RunRealtime(*deployment, registry, out, err);
+  if (clock) deployment->clock = *clock;
+  if (deployment->binding == Binding::kLockstep) {
+    if (clock == ClockMode::kRealtime) {
+      err << "activedoor launch: --clock realtime: " << path
+          << " has a lockstep binding, which runs on its own simulated clock\n";
+      return 2;
+    }
+    return RunLockstep(*deployment, registry, out, err);
+  }
+  return deployment->clock == ClockMode::kSimulated
+             ? RunSimulatedClock(*deployment, registry, out, err)
+             : RunRealtime(*deployment, registry, out, err);
 }
 
 }  // namespace activedoor::tools

@@ -16,12 +16,12 @@ namespace {
 constexpr const char* kUsage =
     "usage: activedoor sim <scenario.yaml> [--out DIR] [--deployment FILE] "
     "[--set component.parameter=value ...] [--quiet]\n"
-    "       activedoor sim <scenario.yaml> --hil [--ecus a.yaml,b.yaml] [--world w.yaml] "
-    "[--interface vcan0] "
-    "[--domain N] [--out DIR]\n";
+    "       activedoor sim <scenario.yaml> --hil [--realtime] [--ecus a.yaml,b.yaml] "
+    "[--world w.yaml] [--interface vcan0] [--domain N] [--out DIR]\n";
 
 struct HilArgs {
   bool enabled = false;
+  bool realtime = false;  // --realtime: wall clock instead of the world's simulated clock
   std::string interface = "vcan0";
   std::optional<int> domain;
   std::vector<std::string> ecus;  // empty: deployment/door_hal_ecu.yaml, door_control_ecu.yaml
@@ -56,6 +56,8 @@ std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bo
       o.parameters.emplace_back(v.substr(0, eq), v.substr(eq + 1));
     } else if (s == "--hil") {
       hil.enabled = true;
+    } else if (s == "--realtime") {
+      hil.realtime = true;
     } else if (s == "--ecus") {
       if (!value(v)) return std::nullopt;
       for (std::size_t start = 0; start <= v.size();) {
@@ -128,6 +130,7 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
     return 2;
   }
   HilRunOptions options;
+  options.realtime = hil.realtime;
   options.scenario = lockstep.scenario;
   options.run_dir = lockstep.run_dir;
   options.interface = hil.interface;
@@ -138,7 +141,8 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
   } else if (const char* env = std::getenv("ACTIVEDOOR_DOMAIN")) {
     options.domain = std::atoi(env);
   }
-  out << "activedoor sim: " << options.scenario << " in real time on "
+  out << "activedoor sim: " << options.scenario
+      << (options.realtime ? " in real time" : " on the world's simulated clock") << " on "
       << options.interface << ", DDS domain " << options.domain << ", "
       << options.ecu_deployments.size() << " door ECU process(es)\n"
       << std::flush;
@@ -154,6 +158,10 @@ int SimCommand(const std::vector<std::string>& argv, const runtime::ComponentReg
   std::optional<LockstepRunOptions> options = Parse(argv, quiet, hil, err);
   if (!options) return 2;
   if (options->run_dir.empty()) options->run_dir = DefaultRunDir(options->scenario);
+  if (hil.realtime && !hil.enabled) {
+    err << "activedoor sim: --realtime is for --hil runs (lock-step runs on its own clock)\n";
+    return 2;
+  }
   if (hil.enabled) return Hil(*options, hil, registry, out, err);
   out << "activedoor sim: " << options->scenario << " in lock-step\n";
   if (!quiet) {

@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <thread>
 
+#include "activedoor/runtime/clock_sync.h"
 #include "activedoor/runtime/executor.h"
 #include "activedoor/runtime/fastdds_transport.h"
 #include "activedoor/runtime/realtime_loop.h"
@@ -19,15 +21,18 @@ extern char** environ;
 namespace activedoor::tools {
 namespace {
 
+// Discovery and settling of real-time ECUs before the scenario's time 0.
+constexpr double kRealtimeStartDelay = 5.0;
+
 // One `activedoor launch <deployment>` child process, stopped (SIGTERM) when destroyed.
 class EcuProcess {
  public:
   static runtime::Expected<EcuProcess> Start(const std::string& deployment, int domain,
-                                             double duration, const std::string& log) {
-    const std::string domain_text = std::to_string(domain);
-    const std::string duration_text = std::to_string(duration);
-    std::vector<std::string> args = {"/proc/self/exe", "launch",     deployment,   "--domain",
-                                     domain_text,      "--duration", duration_text};
+                                             const std::vector<std::string>& extra_args,
+                                             const std::string& log) {
+    std::vector<std::string> args = {"/proc/self/exe", "launch", deployment, "--domain",
+                                     std::to_string(domain)};
+    args.insert(args.end(), extra_args.begin(), extra_args.end());
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -60,6 +65,14 @@ class EcuProcess {
                                                                      : -1;
     return status_;
   }
+  // Waits up to `limit` for the process to exit by itself, then stops it; its exit status.
+  int Wait(std::chrono::milliseconds limit) {
+    const auto give_up = std::chrono::steady_clock::now() + limit;
+    while (Running() && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return Stop();
+  }
   bool Running() {
     if (pid_ <= 0) return false;
     int status = 0;
@@ -75,9 +88,8 @@ class EcuProcess {
   int status_ = 0;
 };
 
-}  // namespace
-
-runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
+// The world's deployment with the run's scenario, run folder, start delay and CAN interface.
+runtime::Expected<Deployment> WorldDeployment(const HilRunOptions& options, double start_delay,
                                               const runtime::ComponentRegistry& registry) {
   auto deployment = LoadDeployment(options.world_deployment, registry);
   if (!deployment) return runtime::Error{deployment.message()};
@@ -87,14 +99,58 @@ runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
   ComponentConfig& world_config = deployment->components[0];
   world_config.parameters["scenario"] = std::filesystem::absolute(options.scenario).string();
   world_config.parameters["run_dir"] = options.run_dir;
-  world_config.parameters["start_delay"] = std::to_string(options.start_delay);
+  world_config.parameters["start_delay"] = std::to_string(start_delay);
   world_config.parameters["can_interface"] = options.interface;
   for (const char* key : {"scenario", "run_dir", "start_delay", "can_interface"}) {
     world_config.parameter_where[key] = "activedoor sim --hil";
   }
   deployment->domain = options.domain;
-  std::filesystem::create_directories(options.run_dir);
+  return deployment;
+}
 
+runtime::Expected<std::vector<EcuProcess>> StartEcus(const HilRunOptions& options,
+                                                     const std::vector<std::string>& extra_args) {
+  std::vector<EcuProcess> ecus;
+  for (const std::string& ecu : options.ecu_deployments) {
+    const std::string log =
+        options.run_dir + "/" + std::filesystem::path(ecu).stem().string() + ".log";
+    auto process = EcuProcess::Start(ecu, options.domain, extra_args, log);
+    if (!process) return runtime::Error{process.message()};
+    ecus.push_back(std::move(*process));
+  }
+  return ecus;
+}
+
+bool AllRunning(std::vector<EcuProcess>& ecus) {
+  for (EcuProcess& ecu : ecus) {
+    if (!ecu.Running()) return false;
+  }
+  return true;
+}
+
+ScenarioRun Collect(runtime::Executor& executor, sim::ScenarioWorld& world, double wall_s,
+                    double simulated_s, std::string mode) {
+  ScenarioRun run;
+  run.scenario_name = world.scenario().name;
+  run.wall_s = wall_s;
+  run.simulated_s = simulated_s;
+  world.set_wall_time(wall_s, std::move(mode));
+  executor.DeactivateAll();
+  run.results = world.results();
+  run.trace = world.trace();
+  executor.ShutdownAll();
+  return run;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+runtime::Expected<ScenarioRun> RunRealtime(const HilRunOptions& options,
+                                           const runtime::ComponentRegistry& registry) {
+  const double start_delay = options.start_delay.value_or(kRealtimeStartDelay);
+  auto deployment = WorldDeployment(options, start_delay, registry);
+  if (!deployment) return runtime::Error{deployment.message()};
   auto transport = runtime::CreateFastDdsTransport({deployment->domain, deployment->ecu});
   if (!transport) return runtime::Error{transport.message()};
   runtime::RealtimeLoop loop;
@@ -102,46 +158,87 @@ runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
   if (runtime::Status s = AddComponents(*deployment, registry, executor); !s) {
     return runtime::Error{s.message()};
   }
-  auto* world = dynamic_cast<sim::ScenarioWorld*>(executor.Find(world_config.name));
+  auto* world = dynamic_cast<sim::ScenarioWorld*>(executor.Find(deployment->components[0].name));
   const double duration = world->scenario().duration;
 
   // The ECUs outlive the world by a margin, so none of them stops while the scenario runs.
-  std::vector<EcuProcess> ecus;
-  for (const std::string& ecu : options.ecu_deployments) {
-    const std::string log =
-        options.run_dir + "/" + std::filesystem::path(ecu).stem().string() + ".log";
-    auto process =
-        EcuProcess::Start(ecu, options.domain, options.start_delay + duration + 5.0, log);
-    if (!process) return runtime::Error{process.message()};
-    ecus.push_back(std::move(*process));
-  }
+  auto ecus = StartEcus(
+      options, {"--clock", "realtime", "--duration", std::to_string(start_delay + duration + 5.0)});
+  if (!ecus) return runtime::Error{ecus.message()};
   if (runtime::Status s = executor.ActivateAll(); !s) return runtime::Error{s.message()};
 
-  ScenarioRun run;
-  run.scenario_name = world->scenario().name;
   const auto wall_start = std::chrono::steady_clock::now();
   loop.Run(std::chrono::duration_cast<runtime::Duration>(
-      std::chrono::duration<double>(options.start_delay + duration)));
+      std::chrono::duration<double>(start_delay + duration)));
   // The wall time of the scenario itself, without the settling before its time 0.
-  run.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() -
-      options.start_delay;
-  run.simulated_s = duration;
-  world->set_wall_time(run.wall_s,
-                       "real time (--hil), separate ECU processes on " + options.interface);
-  for (EcuProcess& ecu : ecus) {
-    if (!ecu.Running()) {
-      executor.DeactivateAll();
-      executor.ShutdownAll();
-      return runtime::Error{"an ECU process stopped during the run; see its log in " +
-                            options.run_dir};
-    }
+  const double wall = SecondsSince(wall_start) - start_delay;
+  if (!AllRunning(*ecus)) {
+    executor.ShutdownAll();
+    return runtime::Error{"an ECU process stopped during the run; see its log in " +
+                          options.run_dir};
   }
-  executor.DeactivateAll();
-  run.results = world->results();
-  run.trace = world->trace();
-  executor.ShutdownAll();
-  return run;
+  return Collect(executor, *world, wall, duration,
+                 "real time (--hil --realtime), separate ECU processes on " + options.interface);
+}
+
+runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
+                                                 const runtime::ComponentRegistry& registry) {
+  const double start_delay = options.start_delay.value_or(0.0);
+  auto deployment = WorldDeployment(options, start_delay, registry);
+  if (!deployment) return runtime::Error{deployment.message()};
+  std::vector<std::string> followers;
+  for (const std::string& ecu : options.ecu_deployments) {
+    auto d = LoadDeployment(ecu, registry);
+    if (!d) return runtime::Error{d.message()};
+    followers.push_back(d->ecu);
+  }
+  runtime::SharedClockLoop loop;
+  auto inner = runtime::CreateFastDdsTransport({.domain_id = deployment->domain,
+                                                .participant_name = deployment->ecu,
+                                                .source_clock = &loop.clock()});
+  if (!inner) return runtime::Error{inner.message()};
+  runtime::ClockedTransport transport(**inner, loop);
+  runtime::Executor executor(loop, transport, deployment->qos, deployment->ecu);
+  if (runtime::Status s = AddComponents(*deployment, registry, executor); !s) {
+    return runtime::Error{s.message()};
+  }
+  auto* world = dynamic_cast<sim::ScenarioWorld*>(executor.Find(deployment->components[0].name));
+  const double duration = world->scenario().duration;
+  auto leader = runtime::ClockLeader::Create(loop, **inner, deployment->door, followers);
+  if (!leader) return runtime::Error{leader.message()};
+
+  auto ecus = StartEcus(options, {"--clock", "simulated"});
+  if (!ecus) return runtime::Error{ecus.message()};
+  auto fail = [&](const std::string& why) {
+    executor.ShutdownAll();
+    return runtime::Error{why + "; see the ECU logs in " + options.run_dir};
+  };
+  if (runtime::Status s = executor.ActivateAll(); !s) return runtime::Error{s.message()};
+  auto alive = [&] { return AllRunning(*ecus); };
+  if (runtime::Status s = (*leader)->WaitForFollowers(std::chrono::seconds(120), alive); !s) {
+    return fail(s.message());
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  const runtime::Time end = std::chrono::duration_cast<runtime::Duration>(
+      std::chrono::duration<double>(start_delay + duration));
+  if (runtime::Status s = (*leader)->RunUntil(end, alive); !s) return fail(s.message());
+  const double wall = SecondsSince(wall_start);
+  (*leader)->Finish();
+  for (EcuProcess& ecu : *ecus) {
+    if (ecu.Wait(std::chrono::seconds(20)) != 0) return fail("an ECU process failed");
+  }
+  const runtime::ClockStatistics& stats = (*leader)->statistics();
+  return Collect(executor, *world, wall, duration,
+                 "simulated clock (--hil), separate ECU processes on " + options.interface + ", " +
+                     std::to_string(stats.instants) + " instants");
+}
+
+}  // namespace
+
+runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
+                                              const runtime::ComponentRegistry& registry) {
+  std::filesystem::create_directories(options.run_dir);
+  return options.realtime ? RunRealtime(options, registry) : RunSimulatedClock(options, registry);
 }
 
 }  // namespace activedoor::tools

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,12 @@ struct HilRunOptions {
   std::string run_dir;
   std::string interface = "vcan0";  // the CAN interface every process uses
   int domain = 42;
-  double start_delay = 5.0;  // [s] discovery and settling before the scenario's time 0
+  // Real time: today's wall-clock run. Otherwise every process follows the world's simulated
+  // clock (runtime/clock_sync.h), so the result does not depend on the host's load.
+  bool realtime = false;
+  // [s] before the scenario's time 0; default 5 s of discovery and settling in real time, none
+  // on the simulated clock (discovery completes before its time 0), as in lock-step.
+  std::optional<double> start_delay;
   // The door's ECUs, each its own process (`activedoor launch`), and the world's deployment.
   std::vector<std::string> ecu_deployments = {
       ACTIVEDOOR_SOURCE_DIR "/deployment/door_hal_ecu.yaml",
@@ -59,9 +65,9 @@ struct HilRunOptions {
   std::string world_deployment = ACTIVEDOOR_SOURCE_DIR "/deployment/sim_1dof_hil_world.yaml";
 };
 
-// The scenario in real time: every ECU deployment as its own process over DDS, the simulated
-// door ECUs and the world in this process, all on the (v)CAN interface. The ECU processes'
-// output goes to <run_dir>/<ecu>.log.
+// The scenario with every ECU deployment as its own process over DDS, the simulated door ECUs
+// and the world in this process, all on the (v)CAN interface; on the world's simulated clock,
+// or in real time. The ECU processes' output goes to <run_dir>/<ecu>.log.
 runtime::Expected<ScenarioRun> RunScenarioHil(const HilRunOptions& options,
                                               const runtime::ComponentRegistry& registry);
 

@@ -5,6 +5,8 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "activedoor/msg/fastdds_type_support.h"
@@ -37,6 +39,7 @@ Expected<std::shared_ptr<Participant>> Participant::Create(const FastDdsOptions&
   }
 
   std::shared_ptr<Participant> p(new Participant);
+  p->source_clock_ = options.source_clock;
   p->participant_ =
       factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos);
   if (p->participant_ == nullptr) {
@@ -88,6 +91,39 @@ Expected<dds::Topic*> Participant::FindOrCreateTopic(const TopicSpec& spec) {
   return topic;
 }
 
+std::vector<EndpointMatch> Participant::Endpoints() const {
+  auto qos_of = [](const auto& qos, EndpointMatch& e) {
+    e.reliability = qos.reliability().kind == dds::RELIABLE_RELIABILITY_QOS
+                        ? Reliability::kReliable
+                        : Reliability::kBestEffort;
+    e.durability = qos.durability().kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS
+                       ? Durability::kTransientLocal
+                       : Durability::kVolatile;
+  };
+  std::vector<EndpointMatch> endpoints;
+  std::vector<dds::DataWriter*> writers;
+  publisher_->get_datawriters(writers);
+  for (dds::DataWriter* w : writers) {
+    EndpointMatch e{w->get_topic()->get_name(), false};
+    qos_of(w->get_qos(), e);
+    dds::PublicationMatchedStatus status;
+    w->get_publication_matched_status(status);
+    e.matched = status.current_count;
+    endpoints.push_back(std::move(e));
+  }
+  std::vector<dds::DataReader*> readers;
+  subscriber_->get_datareaders(readers);
+  for (dds::DataReader* r : readers) {
+    EndpointMatch e{r->get_topicdescription()->get_name(), true};
+    qos_of(r->get_qos(), e);
+    dds::SubscriptionMatchedStatus status;
+    r->get_subscription_matched_status(status);
+    e.matched = status.current_count;
+    endpoints.push_back(std::move(e));
+  }
+  return endpoints;
+}
+
 namespace {
 
 class FastDdsTransport final : public Transport {
@@ -103,6 +139,7 @@ class FastDdsTransport final : public Transport {
                                                      ReaderListener& listener) override {
     return fastdds::CreateReader(participant_, spec, listener);
   }
+  std::vector<EndpointMatch> Endpoints() const override { return participant_->Endpoints(); }
 
  private:
   std::shared_ptr<Participant> participant_;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "activedoor/runtime/fastdds_transport.h"
 
@@ -28,6 +29,10 @@ class Participant {
   // topic of another type is an error.
   Expected<eprosima::fastdds::dds::Topic*> FindOrCreateTopic(const TopicSpec& spec);
 
+  // Every reader and writer of the participant with its current match count.
+  std::vector<EndpointMatch> Endpoints() const;
+
+  const Clock* source_clock() const { return source_clock_; }
   eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
@@ -37,6 +42,7 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  const Clock* source_clock_ = nullptr;
   std::mutex mutex_;  // guards topics_ and type registration
   std::map<std::string, eprosima::fastdds::dds::Topic*, std::less<>> topics_;
 };

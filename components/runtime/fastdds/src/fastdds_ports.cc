@@ -53,7 +53,17 @@ class Writer final : public WriterPort, private dds::DataWriterListener {
 
   Status Write(const void* sample) override {
     // DataWriter::write does not modify the sample; its signature is just not const.
-    if (writer_->write(const_cast<void*>(sample))) return Status::Ok();
+    if (const Clock* clock = participant_->source_clock()) {
+      const std::int64_t ns = clock->Now().count();
+      const eprosima::fastrtps::Time_t stamp(static_cast<std::int32_t>(ns / 1'000'000'000),
+                                             static_cast<std::uint32_t>(ns % 1'000'000'000));
+      if (writer_->write_w_timestamp(const_cast<void*>(sample), dds::HANDLE_NIL, stamp) ==
+          ReturnCode_t::RETCODE_OK) {
+        return Status::Ok();
+      }
+    } else if (writer_->write(const_cast<void*>(sample))) {
+      return Status::Ok();
+    }
     return Error{"fastdds: write on topic '" + spec_.topic + "' failed"};
   }
 
@@ -120,7 +130,7 @@ class Reader final : public ReaderPort, private dds::DataReaderListener {
     std::lock_guard lock(callback_mutex_);
     dds::SampleInfo info;
     while (active_ && reader->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) listener_.OnSample(sample_);
+      if (info.valid_data) listener_.OnSampleAt(sample_, Time(info.source_timestamp.to_ns()));
     }
   }
 

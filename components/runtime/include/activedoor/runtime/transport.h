@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "activedoor/runtime/clock.h"
 #include "activedoor/runtime/qos.h"
 #include "activedoor/runtime/result.h"
 #include "activedoor/runtime/topic_type.h"
@@ -14,10 +16,10 @@
 namespace activedoor::runtime {
 
 struct TopicSpec {
-  std::string topic;          // e.g. "sensor_frame"
+  std::string topic;  // e.g. "sensor_frame"
   const TopicType* type = nullptr;
   QosProfile qos;
-  std::string owner;          // "<ecu>/<component>", shown by `activedoor topic info`
+  std::string owner;  // "<ecu>/<component>", shown by `activedoor topic info`
 };
 
 // Receives what a reader sees. Called on the transport's threads (lock-step: the loop thread);
@@ -25,6 +27,9 @@ struct TopicSpec {
 class ReaderListener {
  public:
   virtual void OnSample(const void* sample) = 0;
+  // The same, with the time the writer stamped it with on its clock (the DDS source
+  // timestamp), for bindings that carry one. A shared simulated clock needs it.
+  virtual void OnSampleAt(const void* sample, Time /*written*/) { OnSample(sample); }
   // No sample arrived within the requested deadline; `total` counts misses so far.
   virtual void OnDeadlineMissed(std::uint32_t total) = 0;
   // The number of live matched writers changed; `lost` is true when one lost liveliness.
@@ -46,6 +51,16 @@ class ReaderPort {
   virtual ~ReaderPort() = default;
 };
 
+// One endpoint of a transport and how many peers it has matched so far: what a process tells
+// the world before a simulated clock starts, so that no sample of time 0 is lost to discovery.
+struct EndpointMatch {
+  std::string topic;
+  bool is_reader = false;
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  int matched = 0;
+};
+
 class Transport {
  public:
   virtual ~Transport() = default;
@@ -53,6 +68,8 @@ class Transport {
   virtual Expected<std::unique_ptr<WriterPort>> CreateWriter(const TopicSpec& spec) = 0;
   virtual Expected<std::unique_ptr<ReaderPort>> CreateReader(const TopicSpec& spec,
                                                              ReaderListener& listener) = 0;
+  // Every endpoint the transport has created; empty where matching is immediate (lock-step).
+  virtual std::vector<EndpointMatch> Endpoints() const { return {}; }
 };
 
 }  // namespace activedoor::runtime

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "activedoor/runtime/clock.h"
 #include "activedoor/runtime/result.h"
 #include "activedoor/runtime/transport.h"
 
@@ -29,6 +30,9 @@ struct FastDdsOptions {
   // whose SHM peer was SIGKILLed can hang or crash when it deletes its participant
   // (SharedMemTransport::delete_input_channel), and a killed peer is a case we must survive.
   bool shared_memory = false;
+  // Stamps every write with this clock as the DDS source timestamp (null: Fast DDS stamps with
+  // the wall clock). A simulated clock shared by processes orders deliveries by it.
+  const Clock* source_clock = nullptr;
 };
 
 // Creates the participant. Reader callbacks run on Fast DDS threads; a ReaderPort's destructor

@@ -9,14 +9,10 @@ namespace activedoor::runtime {
 
 std::string ToString(LifecycleState s) {
   switch (s) {
-    case LifecycleState::kUnconfigured:
-      return "unconfigured";
-    case LifecycleState::kInactive:
-      return "inactive";
-    case LifecycleState::kActive:
-      return "active";
-    default:
-      return "finalized";
+    case LifecycleState::kUnconfigured: return "unconfigured";
+    case LifecycleState::kInactive: return "inactive";
+    case LifecycleState::kActive: return "active";
+    default: return "finalized";
   }
 }
 
@@ -163,20 +159,16 @@ void Component::UnbindPorts() {
 }
 
 void Component::ReportFault(std::uint32_t code, std::string message) {
-  auto it =
-      std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
+  auto it = std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
   if (it != faults_.end() && it->message == message) return;
   logger_.Warn("fault " + std::to_string(code) + ": " + message);
-  if (it != faults_.end())
-    it->message = std::move(message);
-  else
-    faults_.push_back({code, std::move(message)});
+  if (it != faults_.end()) it->message = std::move(message);
+  else faults_.push_back({code, std::move(message)});
   if (health_) health_->PublishLocked();
 }
 
 void Component::ClearFault(std::uint32_t code) {
-  auto it =
-      std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
+  auto it = std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
   if (it == faults_.end()) return;
   faults_.erase(it);
   if (health_) health_->PublishLocked();

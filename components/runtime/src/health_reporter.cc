@@ -15,14 +15,10 @@ struct HealthReporter::Impl {
 namespace {
 msg::LifecycleState ToMessage(LifecycleState s) {
   switch (s) {
-    case LifecycleState::kUnconfigured:
-      return msg::LIFECYCLE_UNCONFIGURED;
-    case LifecycleState::kInactive:
-      return msg::LIFECYCLE_INACTIVE;
-    case LifecycleState::kActive:
-      return msg::LIFECYCLE_ACTIVE;
-    default:
-      return msg::LIFECYCLE_FINALIZED;
+    case LifecycleState::kUnconfigured: return msg::LIFECYCLE_UNCONFIGURED;
+    case LifecycleState::kInactive: return msg::LIFECYCLE_INACTIVE;
+    case LifecycleState::kActive: return msg::LIFECYCLE_ACTIVE;
+    default: return msg::LIFECYCLE_FINALIZED;
   }
 }
 }  // namespace

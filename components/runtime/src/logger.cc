@@ -9,14 +9,10 @@ std::atomic<Logger::Level> min_level{Logger::Level::kInfo};
 
 const char* LevelName(Logger::Level level) {
   switch (level) {
-    case Logger::Level::kDebug:
-      return "debug";
-    case Logger::Level::kInfo:
-      return "info";
-    case Logger::Level::kWarn:
-      return "warn";
-    default:
-      return "error";
+    case Logger::Level::kDebug: return "debug";
+    case Logger::Level::kInfo: return "info";
+    case Logger::Level::kWarn: return "warn";
+    default: return "error";
   }
 }
 }  // namespace

@@ -26,14 +26,10 @@ std::string FormatNumber(double v) {
 
 std::string TypeName(const ParameterValue& v) {
   switch (v.index()) {
-    case 0:
-      return "bool";
-    case 1:
-      return "integer";
-    case 2:
-      return "double";
-    default:
-      return "string";
+    case 0: return "bool";
+    case 1: return "integer";
+    case 2: return "double";
+    default: return "string";
   }
 }
 
@@ -50,12 +46,9 @@ Expected<ParameterValue> ParseParameter(const ParameterSpec& spec, const std::st
   double numeric = 0;
   switch (spec.default_value.index()) {
     case 0:
-      if (text == "true")
-        value = true;
-      else if (text == "false")
-        value = false;
-      else
-        return Error{what + ": expected true or false"};
+      if (text == "true") value = true;
+      else if (text == "false") value = false;
+      else return Error{what + ": expected true or false"};
       return value;
     case 1: {
       auto i = ParseNumber<std::int64_t>(text);

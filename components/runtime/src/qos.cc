@@ -33,19 +33,13 @@ Expected<QosProfile> ParseProfile(const std::string& path, const std::string& na
     const std::string full = "profiles." + name + "." + key;
     const std::string value = kv.second.IsScalar() ? kv.second.Scalar() : "";
     if (key == "reliability") {
-      if (value == "reliable")
-        p.reliability = Reliability::kReliable;
-      else if (value == "best_effort")
-        p.reliability = Reliability::kBestEffort;
-      else
-        return Error{where + ": " + full + ": '" + value + "' is not reliable|best_effort"};
+      if (value == "reliable") p.reliability = Reliability::kReliable;
+      else if (value == "best_effort") p.reliability = Reliability::kBestEffort;
+      else return Error{where + ": " + full + ": '" + value + "' is not reliable|best_effort"};
     } else if (key == "durability") {
-      if (value == "volatile")
-        p.durability = Durability::kVolatile;
-      else if (value == "transient_local")
-        p.durability = Durability::kTransientLocal;
-      else
-        return Error{where + ": " + full + ": '" + value + "' is not volatile|transient_local"};
+      if (value == "volatile") p.durability = Durability::kVolatile;
+      else if (value == "transient_local") p.durability = Durability::kTransientLocal;
+      else return Error{where + ": " + full + ": '" + value + "' is not volatile|transient_local"};
     } else if (key == "depth") {
       int depth = 0;
       if (!YAML::convert<int>::decode(kv.second, depth) || depth < 1 || depth > 10000) {
@@ -103,10 +97,11 @@ QosTable QosTable::Defaults() {
   t.Set({"control", Reliability::kBestEffort, Durability::kVolatile, 1, milliseconds(20),
          milliseconds(500)});
   // Commands and events: every one must arrive, in order.
-  t.Set({"command", Reliability::kReliable, Durability::kVolatile, 16, Duration{0}, Duration{0}});
+  t.Set({"command", Reliability::kReliable, Durability::kVolatile, 16, Duration{0},
+         Duration{0}});
   // The latest state (door mode): kept for late joiners.
-  t.Set(
-      {"state", Reliability::kReliable, Durability::kTransientLocal, 1, Duration{0}, Duration{0}});
+  t.Set({"state", Reliability::kReliable, Durability::kTransientLocal, 1, Duration{0},
+         Duration{0}});
   // Diagnostics: health and faults, a small history for late tools.
   t.Set({"diagnostics", Reliability::kReliable, Durability::kTransientLocal, 4, Duration{0},
          Duration{0}});

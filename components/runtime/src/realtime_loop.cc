@@ -36,10 +36,8 @@ void RealtimeLoop::Run(Duration limit) {
     if (!task) {
       const auto due = tasks_.next_due();
       const Time until = due ? std::min(end, *due) : end;
-      if (until == Time::max())
-        wake_.wait(lock);
-      else
-        wake_.wait_until(lock, SteadyTime(until));
+      if (until == Time::max()) wake_.wait(lock);
+      else wake_.wait_until(lock, SteadyTime(until));
       continue;
     }
     lock.unlock();  // tasks take component mutexes and may schedule more tasks

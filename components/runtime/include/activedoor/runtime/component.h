@@ -129,12 +129,9 @@ class Component {
  private:
   friend class detail::PortBase;
   friend class detail::TimerBase;
-  template <class T>
-  friend class Input;
-  template <class T>
-  friend class Output;
-  template <class T>
-  friend class Parameter;
+  template <class T> friend class Input;
+  template <class T> friend class Output;
+  template <class T> friend class Parameter;
   friend class HealthReporter;
 
   void AddPort(detail::PortBase* port) { ports_.push_back(port); }

@@ -106,8 +106,8 @@ class Output final : public detail::PortBase {
     header.stamp_ns(static_cast<unsigned long long>(owner_.Now().count()));
     std::string violation;
     if (!type().within_bounds(&sample, &violation)) {
-      return Error{owner_.name() + ": sample for '" + declared_topic() +
-                   "' not sent: " + violation};
+      return Error{owner_.name() + ": sample for '" + declared_topic() + "' not sent: " +
+                   violation};
     }
     header.sequence_number(++sequence_number_);
     return writer_->Write(&sample);

@@ -14,4 +14,5 @@ target_include_directories(activedoor_runtime PUBLIC include)
 target_link_libraries(activedoor_runtime PUBLIC activedoor_msgs Threads::Threads PRIVATE yaml-cpp)
 activedoor_warnings(activedoor_runtime)
 
+add_subdirectory(config)
 add_subdirectory(fastdds)

@@ -11,7 +11,7 @@ add_library(activedoor_runtime STATIC
   src/realtime_loop.cc
 )
 target_include_directories(activedoor_runtime PUBLIC include)
-target_link_libraries(activedoor_runtime PUBLIC activedoor_msgs Threads::Threads PRIVATE yaml-cpp)
+target_link_libraries(activedoor_runtime PUBLIC activedoor_msgs Threads::Threads PRIVATE activedoor_config)
 activedoor_warnings(activedoor_runtime)
 
 add_subdirectory(config)

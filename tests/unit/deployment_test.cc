@@ -1,11 +1,12 @@
 // Deployment files: what a good one yields, and that each kind of bad input is one clear error
 // naming file:line, key and value.
+#include "deployment.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "activedoor/demo/register.h"
-#include "deployment.h"
 
 namespace activedoor::tools {
 namespace {
@@ -70,45 +71,103 @@ TEST_F(DeploymentTest, InvalidYamlNamesTheLine) {
 
 TEST_F(DeploymentTest, UnknownComponentTypeIsNamedWithTheKnownOnes) {
   EXPECT_EQ(Error("ecu: a\ncomponents:\n  - name: x\n    type: demo.nothing\n"),
-            path_ + ":4: components[0].type 'demo.nothing': unknown component type (known: "
-                    "demo.door_swing, demo.estimator, demo.mode_monitor)");
+            path_ +
+                ":4: components.x.type: demo.nothing: unknown component type (known: "
+                "demo.door_swing, demo.estimator, demo.mode_monitor)");
 }
 
-TEST_F(DeploymentTest, UnknownKeyIsNamed) {
+TEST_F(DeploymentTest, UnknownKeyIsNamedWithTheKnownOnes) {
   EXPECT_EQ(Error("ecu: a\ncolour: red\ncomponents:\n  - {name: x, type: demo.estimator}\n"),
-            path_ + ":2: colour: unknown key (expected one of binding, components, domain, "
-                    "door, duration_s, ecu, qos_profiles, seed, topics)");
+            path_ +
+                ":2: colour: red: unknown key (known: binding, clock, components, domain, "
+                "door, duration_s, ecu, qos_profiles, seed, topics)");
+  EXPECT_EQ(Error("ecu: a\ncomponents:\n  - {name: x, type: demo.estimator, colour: red}\n"),
+            path_ +
+                ":3: components.x.colour: red: unknown key (known: door, name, parameters, "
+                "remap, type)");
+}
+
+// yaml-cpp keeps one of two equal keys and drops the other; the deployment names both lines.
+TEST_F(DeploymentTest, DuplicateKeyIsRefusedNamingBothLines) {
+  EXPECT_EQ(Error("ecu: a\ndomain: 7\ncomponents:\n  - {name: x, type: demo.estimator}\n"
+                  "domain: 9\n"),
+            path_ + ":5: domain: 9: duplicate key (first at line 2)");
+  EXPECT_EQ(Error("ecu: a\ncomponents:\n  - name: swing\n    type: demo.door_swing\n"
+                  "    parameters:\n      amplitude: 1.0\n      rate_hz: 200\n"
+                  "      amplitude: 0.5\n"),
+            path_ +
+                ":8: components.swing.parameters.amplitude: 0.5: duplicate key (first at "
+                "line 6)");
+}
+
+TEST_F(DeploymentTest, AbsurdValuesAreRefusedWithTheirRange) {
+  const std::string components = "components:\n  - {name: x, type: demo.estimator}\n";
+  EXPECT_EQ(Error("ecu: a\nduration_s: 1e308\n" + components),
+            path_ + ":2: duration_s: 1e308: must be in (0, 86400] s");
+  EXPECT_EQ(Error("ecu: a\nduration_s: -2\n" + components),
+            path_ + ":2: duration_s: -2: must be in (0, 86400] s");
+  EXPECT_EQ(Error("ecu: a\nduration_s: .nan\n" + components),
+            path_ + ":2: duration_s: .nan: must be a finite number in (0, 86400] s");
+  EXPECT_EQ(Error("ecu: a\ndomain: 1e308\n" + components),
+            path_ + ":2: domain: 1e308: expected an integer in [0, 232]");
+}
+
+TEST_F(DeploymentTest, EmptyFileIsRefusedAtLineOne) {
+  EXPECT_EQ(Error(""), path_ + ":1: empty file: expected a mapping");
+  EXPECT_EQ(Error("# nothing but a comment\n\n"), path_ + ":1: empty file: expected a mapping");
+}
+
+TEST_F(DeploymentTest, HugeValueIsShortenedInTheMessage) {
+  EXPECT_EQ(Error("ecu: " + std::string(5000, 'a') +
+                  " b\ncomponents:\n"
+                  "  - {name: x, type: demo.estimator}\n"),
+            path_ + ":1: ecu: " + std::string(37, 'a') +
+                "...: expected a name of letters, digits, '_' and '.'");
+}
+
+TEST_F(DeploymentTest, ClockIsRealtimeUnlessSimulatedIsAsked) {
+  const std::string components = "components:\n  - {name: x, type: demo.estimator}\n";
+  auto realtime = LoadDeployment(Write("ecu: a\n" + components), registry_);
+  ASSERT_TRUE(realtime) << realtime.message();
+  EXPECT_EQ(realtime->clock, ClockMode::kRealtime);
+  auto simulated = LoadDeployment(Write("ecu: a\nclock: simulated\n" + components), registry_);
+  ASSERT_TRUE(simulated) << simulated.message();
+  EXPECT_EQ(simulated->clock, ClockMode::kSimulated);
+  EXPECT_EQ(Error("ecu: a\nclock: wall\n" + components),
+            path_ + ":2: clock: wall: expected realtime or simulated");
 }
 
 TEST_F(DeploymentTest, BadValuesAreNamed) {
   EXPECT_EQ(Error("ecu: a\ndomain: 999\ncomponents:\n  - {name: x, type: demo.estimator}\n"),
-            path_ + ":2: domain '999': expected an integer in [0, 232]");
+            path_ + ":2: domain: 999: expected an integer in [0, 232]");
   EXPECT_EQ(Error("ecu: a\nbinding: zenoh\ncomponents:\n  - {name: x, type: demo.estimator}\n"),
-            path_ + ":2: binding 'zenoh': expected fastdds or lockstep");
+            path_ + ":2: binding: zenoh: expected fastdds or lockstep");
   EXPECT_EQ(Error("ecu: a\ncomponents:\n  - {name: x, type: demo.estimator}\n"
                   "  - {name: x, type: demo.estimator}\n"),
-            path_ + ":4: components[1].name 'x': name used twice in this deployment");
+            path_ + ":4: components.x.name: x: name used twice in this deployment");
   EXPECT_EQ(Error("ecu: a\ntopics: {door_mode: fastest}\ncomponents:\n"
                   "  - {name: x, type: demo.estimator}\n"),
-            path_ + ":2: topics.door_mode 'fastest': unknown QoS profile");
+            path_ + ":2: topics.door_mode: fastest: unknown QoS profile");
   EXPECT_EQ(Error("ecu: a b\ncomponents:\n  - {name: x, type: demo.estimator}\n"),
-            path_ + ":1: ecu 'a b': expected a name of letters, digits, '_' and '.'");
-  EXPECT_EQ(Error("ecu: a\n"), path_ + ": 'components' must be a non-empty list");
+            path_ + ":1: ecu: a b: expected a name of letters, digits, '_' and '.'");
+  EXPECT_EQ(Error("ecu: a\n"),
+            path_ + ":1: components: <missing>: expected a non-empty list of components");
 }
 
 TEST_F(DeploymentTest, OutOfRangeParameterNamesFileLineKeyValueAndRange) {
-  auto d = LoadDeployment(
-      Write("ecu: a\ncomponents:\n  - name: swing\n    type: demo.door_swing\n"
-            "    parameters:\n      amplitude: 3.0\n"),
-      registry_);
+  auto d = LoadDeployment(Write("ecu: a\ncomponents:\n  - name: swing\n    type: demo.door_swing\n"
+                                "    parameters:\n      amplitude: 3.0\n      rate_hz: 1e308\n"),
+                          registry_);
   ASSERT_TRUE(d) << d.message();
   runtime::ComponentContext context;
   context.name = "swing";
   auto component = registry_.Find("demo.door_swing")->create(context);
   runtime::Status s = CheckParameters(d->components[0], *component);
   ASSERT_FALSE(s);
-  EXPECT_EQ(s.message(), path_ + ":6: components.swing.parameters.amplitude: parameter "
-                                 "'amplitude' = '3.0': out of range [0, 1.4] rad");
+  EXPECT_EQ(s.message(),
+            path_ + ":6: components.swing.parameters.amplitude: 3.0: out of range [0, 1.4] rad\n" +
+                path_ +
+                ":7: components.swing.parameters.rate_hz: 1e308: out of range [1, 2000] Hz");
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // QoS profiles and the request-versus-offered matching rules.
+#include "activedoor/runtime/qos.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
-
-#include "activedoor/runtime/qos.h"
 
 namespace activedoor::runtime {
 namespace {
@@ -54,16 +54,55 @@ TEST(Qos, LoadReadsProfilesAndKeepsDefaults) {
   EXPECT_NE(t->Find("control"), nullptr);
 }
 
+// The message of loading `text` as the QoS profile file `name` ("" when it loads), with the
+// temporary directory cut from the file names.
+std::string LoadError(const std::string& name, const std::string& text) {
+  auto t = QosTable::Load(WriteFile(name, text));
+  if (t) return "";
+  std::string m = t.message();
+  for (auto at = m.find(::testing::TempDir()); at != std::string::npos;
+       at = m.find(::testing::TempDir())) {
+    m.erase(at, ::testing::TempDir().size());
+  }
+  return m;
+}
+
 TEST(Qos, LoadErrorsNameFileLineKeyAndValue) {
-  const std::string path = WriteFile("qos_bad.yaml",
-                                     "profiles:\n  control:\n    reliability: maybe\n");
-  auto t = QosTable::Load(path);
-  ASSERT_FALSE(t);
-  EXPECT_EQ(t.message(), path + ":3: profiles.control.reliability: 'maybe' is not "
-                                "reliable|best_effort");
-  auto u = QosTable::Load(WriteFile("qos_key.yaml", "profiles:\n  control:\n    colour: red\n"));
-  ASSERT_FALSE(u);
-  EXPECT_NE(u.message().find(":3: profiles.control.colour: unknown key"), std::string::npos);
+  EXPECT_EQ(
+      LoadError("qos_bad.yaml", "profiles:\n  control:\n    reliability: maybe\n"),
+      "qos_bad.yaml:3: profiles.control.reliability: maybe: expected reliable or best_effort");
+}
+
+TEST(Qos, UnknownKeyIsNamedWithTheKnownOnes) {
+  EXPECT_EQ(LoadError("qos_key.yaml", "profiles:\n  control:\n    colour: red\n"),
+            "qos_key.yaml:3: profiles.control.colour: red: unknown key (known: deadline_ms, depth, "
+            "durability, liveliness_lease_ms, reliability)");
+  EXPECT_EQ(LoadError("qos_top.yaml", "profiles: {}\nprofile:\n  control: {depth: 1}\n"),
+            "qos_top.yaml:2: profile: {...}: unknown key (known: profiles)");
+}
+
+// yaml-cpp alone keeps one of two equal keys: a profile given twice would silently lose one.
+TEST(Qos, DuplicateKeyIsRefusedNamingBothLines) {
+  EXPECT_EQ(LoadError("qos_dup.yaml", "profiles:\n  control:\n    depth: 1\n    depth: 2\n"),
+            "qos_dup.yaml:4: profiles.control.depth: 2: duplicate key (first at line 3)");
+  EXPECT_EQ(LoadError("qos_dup_profile.yaml",
+                      "profiles:\n  control: {depth: 1}\n  control: {depth: 2}\n"),
+            "qos_dup_profile.yaml:3: profiles.control: {...}: duplicate key (first at line 2)");
+}
+
+TEST(Qos, AbsurdValuesAreRefusedWithTheirRange) {
+  EXPECT_EQ(LoadError("qos_huge.yaml", "profiles:\n  control:\n    deadline_ms: 1e308\n"),
+            "qos_huge.yaml:3: profiles.control.deadline_ms: 1e308: must be in [0, 60000] ms");
+  EXPECT_EQ(
+      LoadError("qos_nan.yaml", "profiles:\n  control:\n    liveliness_lease_ms: .nan\n"),
+      "qos_nan.yaml:3: profiles.control.liveliness_lease_ms: .nan: must be a finite number in "
+      "[0, 60000] ms");
+  EXPECT_EQ(LoadError("qos_depth.yaml", "profiles:\n  control:\n    depth: -1\n"),
+            "qos_depth.yaml:3: profiles.control.depth: -1: expected an integer in [1, 10000]");
+}
+
+TEST(Qos, EmptyFileIsRefusedAtLineOne) {
+  EXPECT_EQ(LoadError("qos_empty.yaml", ""), "qos_empty.yaml:1: empty file: expected a mapping");
 }
 
 TEST(Qos, TopicOverrideWinsOverThePortsClass) {

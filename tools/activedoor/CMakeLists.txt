@@ -1,6 +1,6 @@
 add_library(activedoor_deployment STATIC deployment.cc)
 target_include_directories(activedoor_deployment PUBLIC .)
-target_link_libraries(activedoor_deployment PUBLIC activedoor_runtime PRIVATE yaml-cpp)
+target_link_libraries(activedoor_deployment PUBLIC activedoor_runtime PRIVATE activedoor_config)
 activedoor_warnings(activedoor_deployment)
 
 include(topic.cmake)

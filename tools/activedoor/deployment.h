@@ -27,12 +27,16 @@ struct ComponentConfig {
 };
 
 enum class Binding { kFastDds, kLockstep };
+// The clock a deployment's components read: the steady clock, or a simulated one that the
+// world steps.
+enum class ClockMode { kRealtime, kSimulated };
 
 struct Deployment {
   std::string path;
   std::string ecu;
   std::string door;
   Binding binding = Binding::kFastDds;
+  ClockMode clock = ClockMode::kRealtime;
   int domain = 42;
   std::optional<double> duration_s;  // lock-step: simulated time to run; real time: wall time
   std::uint64_t seed = 1;
@@ -40,7 +44,9 @@ struct Deployment {
   std::vector<ComponentConfig> components;
 };
 
-// Reads and checks a deployment file. Every error names file:line, the key and the value.
+// Reads and checks a deployment file. Every problem reads "file:line: key: value: why" (one a
+// line, all of them at once); a component is addressed by its name,
+// components.<name>.parameters.<key>.
 runtime::Expected<Deployment> LoadDeployment(const std::string& path,
                                              const runtime::ComponentRegistry& registry);
 
@@ -49,8 +55,8 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
 runtime::Status AddComponents(const Deployment& d, const runtime::ComponentRegistry& registry,
                               runtime::Executor& executor);
 
-// Checks the configured parameters against the component's declared schema, naming the
-// deployment file and line of a bad one.
+// Checks the configured parameters against the component's declared schema: a bad one reads
+// "file:line: components.<name>.parameters.<key>: value: why".
 runtime::Status CheckParameters(const ComponentConfig& config, const runtime::Component& component);
 
 }  // namespace activedoor::tools

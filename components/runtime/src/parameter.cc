@@ -26,10 +26,14 @@ std::string FormatNumber(double v) {
 
 std::string TypeName(const ParameterValue& v) {
   switch (v.index()) {
-    case 0: return "bool";
-    case 1: return "integer";
-    case 2: return "double";
-    default: return "string";
+    case 0:
+      return "bool";
+    case 1:
+      return "integer";
+    case 2:
+      return "double";
+    default:
+      return "string";
   }
 }
 
@@ -40,26 +44,23 @@ std::string ToString(const ParameterValue& v) {
   return std::get<std::string>(v);
 }
 
-Expected<ParameterValue> ParseParameter(const ParameterSpec& spec, const std::string& text) {
-  const std::string what = "parameter '" + spec.name + "' = '" + text + "'";
+Expected<ParameterValue> ParseParameterValue(const ParameterSpec& spec, const std::string& text) {
   ParameterValue value;
   double numeric = 0;
   switch (spec.default_value.index()) {
     case 0:
-      if (text == "true") value = true;
-      else if (text == "false") value = false;
-      else return Error{what + ": expected true or false"};
-      return value;
+      if (text != "true" && text != "false") return Error{"expected true or false"};
+      return ParameterValue{text == "true"};
     case 1: {
       auto i = ParseNumber<std::int64_t>(text);
-      if (!i) return Error{what + ": expected an integer"};
+      if (!i) return Error{"expected an integer"};
       value = *i;
       numeric = static_cast<double>(*i);
       break;
     }
     case 2: {
       auto d = ParseNumber<double>(text);
-      if (!d || !std::isfinite(*d)) return Error{what + ": expected a finite number"};
+      if (!d || !std::isfinite(*d)) return Error{"expected a finite number"};
       value = *d;
       numeric = *d;
       break;
@@ -70,8 +71,14 @@ Expected<ParameterValue> ParseParameter(const ParameterSpec& spec, const std::st
   if ((spec.min && numeric < *spec.min) || (spec.max && numeric > *spec.max)) {
     std::string range = "[" + (spec.min ? FormatNumber(*spec.min) : "-inf") + ", " +
                         (spec.max ? FormatNumber(*spec.max) : "inf") + "]";
-    return Error{what + ": out of range " + range + (spec.unit.empty() ? "" : " " + spec.unit)};
+    return Error{"out of range " + range + (spec.unit.empty() ? "" : " " + spec.unit)};
   }
+  return value;
+}
+
+Expected<ParameterValue> ParseParameter(const ParameterSpec& spec, const std::string& text) {
+  auto value = ParseParameterValue(spec, text);
+  if (!value) return Error{"parameter '" + spec.name + "' = '" + text + "': " + value.message()};
   return value;
 }
 

@@ -1,60 +1,41 @@
 #include "activedoor/runtime/qos.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <chrono>
-#include <set>
+#include <cstdint>
+
+#include "activedoor/config/document.h"
 
 namespace activedoor::runtime {
 namespace {
 
-std::string Where(const std::string& path, const YAML::Node& node) {
-  return path + ":" + std::to_string(node.Mark().line + 1);
-}
+// Deadlines and leases in milliseconds, 0 = none. Beyond a minute neither watches anything a
+// door does (a door moves for seconds), so such a value is a typo.
+constexpr config::Quantity kMilliseconds = config::Quantity::In("ms", 0.0, 60000.0);
+// Keep-last history: one sample for control data, a few for events; ten thousand samples of
+// one topic would be a memory leak, not a history.
+constexpr std::int64_t kMaxDepth = 10000;
 
-Expected<Duration> Milliseconds(const std::string& where, const std::string& key,
-                                const YAML::Node& value) {
-  double ms = 0;
-  if (!YAML::convert<double>::decode(value, ms) || ms < 0) {
-    return Error{where + ": " + key + ": '" + value.Scalar() +
-                 "' is not a duration in milliseconds >= 0"};
-  }
+Duration Milliseconds(double ms) {
   return std::chrono::duration_cast<Duration>(std::chrono::duration<double, std::milli>(ms));
 }
 
-Expected<QosProfile> ParseProfile(const std::string& path, const std::string& name,
-                                  const YAML::Node& node) {
+QosProfile ParseProfile(const config::Node& node) {
   QosProfile p;
-  p.name = name;
-  if (!node.IsMap()) return Error{Where(path, node) + ": profiles." + name + ": expected a map"};
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string where = Where(path, kv.second);
-    const std::string full = "profiles." + name + "." + key;
-    const std::string value = kv.second.IsScalar() ? kv.second.Scalar() : "";
-    if (key == "reliability") {
-      if (value == "reliable") p.reliability = Reliability::kReliable;
-      else if (value == "best_effort") p.reliability = Reliability::kBestEffort;
-      else return Error{where + ": " + full + ": '" + value + "' is not reliable|best_effort"};
-    } else if (key == "durability") {
-      if (value == "volatile") p.durability = Durability::kVolatile;
-      else if (value == "transient_local") p.durability = Durability::kTransientLocal;
-      else return Error{where + ": " + full + ": '" + value + "' is not volatile|transient_local"};
-    } else if (key == "depth") {
-      int depth = 0;
-      if (!YAML::convert<int>::decode(kv.second, depth) || depth < 1 || depth > 10000) {
-        return Error{where + ": " + full + ": '" + value + "' is not an integer in [1, 10000]"};
-      }
-      p.depth = depth;
-    } else if (key == "deadline_ms" || key == "liveliness_lease_ms") {
-      auto d = Milliseconds(where, full, kv.second);
-      if (!d) return Error{d.message()};
-      (key == "deadline_ms" ? p.deadline : p.liveliness_lease) = *d;
-    } else {
-      return Error{where + ": " + full +
-                   ": unknown key (expected reliability, durability, depth, deadline_ms, "
-                   "liveliness_lease_ms)"};
-    }
+  p.name = node.key();
+  if (!node.ExpectMap(
+          {"reliability", "durability", "depth", "deadline_ms", "liveliness_lease_ms"})) {
+    return p;
+  }
+  if (auto r = node["reliability"].OneOf({"reliable", "best_effort"})) {
+    p.reliability = *r == 0 ? Reliability::kReliable : Reliability::kBestEffort;
+  }
+  if (auto d = node["durability"].OneOf({"volatile", "transient_local"})) {
+    p.durability = *d == 0 ? Durability::kVolatile : Durability::kTransientLocal;
+  }
+  if (auto depth = node["depth"].Integer(1, kMaxDepth)) p.depth = static_cast<int>(*depth);
+  if (auto ms = node["deadline_ms"].Number(kMilliseconds)) p.deadline = Milliseconds(*ms);
+  if (auto ms = node["liveliness_lease_ms"].Number(kMilliseconds)) {
+    p.liveliness_lease = Milliseconds(*ms);
   }
   return p;
 }
@@ -97,11 +78,10 @@ QosTable QosTable::Defaults() {
   t.Set({"control", Reliability::kBestEffort, Durability::kVolatile, 1, milliseconds(20),
          milliseconds(500)});
   // Commands and events: every one must arrive, in order.
-  t.Set({"command", Reliability::kReliable, Durability::kVolatile, 16, Duration{0},
-         Duration{0}});
+  t.Set({"command", Reliability::kReliable, Durability::kVolatile, 16, Duration{0}, Duration{0}});
   // The latest state (door mode): kept for late joiners.
-  t.Set({"state", Reliability::kReliable, Durability::kTransientLocal, 1, Duration{0},
-         Duration{0}});
+  t.Set(
+      {"state", Reliability::kReliable, Durability::kTransientLocal, 1, Duration{0}, Duration{0}});
   // Diagnostics: health and faults, a small history for late tools.
   t.Set({"diagnostics", Reliability::kReliable, Durability::kTransientLocal, 4, Duration{0},
          Duration{0}});
@@ -109,24 +89,16 @@ QosTable QosTable::Defaults() {
 }
 
 Expected<QosTable> QosTable::Load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return Error{path + ": cannot open QoS profile file"};
-  } catch (const YAML::Exception& e) {
-    return Error{path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg};
-  }
+  auto doc = config::Document::Load(path, "QoS profile file");
+  if (!doc) return Error{doc.message()};
+  const config::Node& root = doc->root();
   QosTable table = Defaults();
-  const YAML::Node profiles = root["profiles"];
-  if (!profiles || !profiles.IsMap()) {
-    return Error{path + ": expected a top-level map 'profiles'"};
+  root.ExpectMap({"profiles"});
+  const config::Node profiles = root["profiles"];
+  if (profiles.Require() && profiles.ExpectMap()) {
+    for (const config::Node& profile : profiles.Children()) table.Set(ParseProfile(profile));
   }
-  for (const auto& kv : profiles) {
-    auto profile = ParseProfile(path, kv.first.as<std::string>(), kv.second);
-    if (!profile) return Error{profile.message()};
-    table.Set(std::move(*profile));
-  }
+  if (Status s = doc->Finish(); !s) return Error{s.message()};
   return table;
 }
 

@@ -28,5 +28,8 @@ std::string ToString(const ParameterValue& v);
 // Parses `text` as a value of the spec's type and checks its range. The error names the
 // parameter, the value and the rule it broke.
 Expected<ParameterValue> ParseParameter(const ParameterSpec& spec, const std::string& text);
+// The same with only the rule in the error ("out of range [0, 1.4] rad"), for readers that
+// name the parameter and the value themselves.
+Expected<ParameterValue> ParseParameterValue(const ParameterSpec& spec, const std::string& text);
 
 }  // namespace activedoor::runtime

@@ -37,8 +37,8 @@ class QosTable {
   // The built-in profiles: control, command, state, diagnostics.
   static QosTable Defaults();
   // Reads profiles from a YAML file ("profiles: {name: {reliability, durability, depth,
-  // deadline_ms, liveliness_lease_ms}}"); unknown keys and bad values are errors naming
-  // file:line, key and value.
+  // deadline_ms, liveliness_lease_ms}}"); unknown and duplicate keys and values out of range
+  // are errors, one a line, as "file:line: key: value: why".
   static Expected<QosTable> Load(const std::string& path);
 
   const QosProfile* Find(const std::string& profile) const;

@@ -23,6 +23,6 @@ add_library(activedoor_sim_models STATIC
   src/two_link_door.cc
 )
 target_include_directories(activedoor_sim_models PUBLIC include ${ACTIVEDOOR_SIM_RESULT_INCLUDE})
-target_link_libraries(activedoor_sim_models PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(activedoor_sim_models PUBLIC Eigen3::Eigen activedoor_config)
 target_compile_features(activedoor_sim_models PUBLIC cxx_std_20)
 activedoor_warnings(activedoor_sim_models)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "activedoor/sim/param_bounds.h"
 #include "activedoor/sim/param_reader.h"
 
 namespace activedoor::sim {
@@ -16,12 +17,12 @@ runtime::Expected<DoorGeometry> DoorGeometry::Load(const std::string& path) {
     r.Fail("schema", schema.empty() ? "<missing>" : schema,
            "expected 'activedoor.sim.door_geometry/1'");
   }
-  const std::vector<double> outline = r.Vector("door.outline_xz", "m", 6);
+  const std::vector<double> outline = r.Vector("door.outline_xz", bounds::kHullCoordinate, 6);
   if (outline.size() % 2 != 0) {
     r.Fail("door.outline_xz", std::to_string(outline.size()) + " numbers", "expected x, z pairs");
   }
-  const double outer = r.Scalar("door.outer_skin_y", "m");
-  const double inner = r.Scalar("door.inner_skin_y", "m");
+  const double outer = r.Scalar("door.outer_skin_y", bounds::kSkinOffset);
+  const double inner = r.Scalar("door.inner_skin_y", bounds::kSkinOffset);
   if (r.ok() && !(inner > outer)) {
     r.Fail("door.inner_skin_y", std::to_string(inner), "must be > door.outer_skin_y");
   }
@@ -30,9 +31,9 @@ runtime::Expected<DoorGeometry> DoorGeometry::Load(const std::string& path) {
     const std::string key = "body.box" + std::to_string(i);
     OrientedBox b;
     b.name = r.Text(key + ".name", key);
-    const std::vector<double> c = r.Vector(key + ".center", "m", 3);
-    const std::vector<double> s = r.Vector(key + ".size", "m", 3, ParamReader::kPositive);
-    const std::vector<double> rpy = r.Vector(key + ".rpy", "deg", 3);
+    const std::vector<double> c = r.Vector(key + ".center", bounds::kCarPoint, 3);
+    const std::vector<double> s = r.Vector(key + ".size", bounds::kBoxEdge, 3);
+    const std::vector<double> rpy = r.Vector(key + ".rpy", bounds::kBoxAngle, 3);
     if (c.size() != 3 || s.size() != 3 || rpy.size() != 3) continue;
     constexpr double kDeg = std::numbers::pi / 180.0;
     b.center = {c[0], c[1], c[2]};

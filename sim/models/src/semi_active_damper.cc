@@ -1,5 +1,6 @@
 #include "activedoor/sim/semi_active_damper.h"
 
+#include "activedoor/sim/param_bounds.h"
 #include "activedoor/sim/param_reader.h"
 
 namespace activedoor::sim {
@@ -22,8 +23,8 @@ runtime::Expected<SemiActiveDamperParams> LoadSemiActiveDamperParams(const std::
            "expected 'activedoor.sim.semi_active_damper/1'");
   }
   SemiActiveDamperParams p;
-  p.time_constant = r.Scalar("time_constant", "s", ParamReader::kNonNegative);
-  p.max_torque = r.Scalar("max_torque", "N*m", ParamReader::kPositive);
+  p.time_constant = r.Scalar("time_constant", bounds::kDamperTimeConstant);
+  p.max_torque = r.Scalar("max_torque", bounds::kDamperTorque);
   if (const runtime::Status s = r.Finish(); !s) return runtime::Error{s.message()};
   return p;
 }

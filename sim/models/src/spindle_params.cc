@@ -2,31 +2,32 @@
 
 #include <cmath>
 
+#include "activedoor/sim/param_bounds.h"
 #include "activedoor/sim/param_reader.h"
 
 namespace activedoor::sim {
 namespace {
 
 runtime::Expected<SpindleParams> ParseFrom(ParamReader r) {
-  using R = ParamReader;
+  namespace b = bounds;
   SpindleParams p;
   if (const std::string schema = r.Text("schema", ""); schema != "activedoor.sim.spindle/1") {
     r.Fail("schema", schema.empty() ? "<missing>" : schema, "expected 'activedoor.sim.spindle/1'");
   }
-  p.la = r.Scalar("kinematics.la", "m", R::kPositive);
-  p.lc = r.Scalar("kinematics.lc", "m", R::kPositive);
-  p.lm = r.Scalar("kinematics.lm", "m", R::kPositive);
-  p.ratio = r.Scalar("drive.ratio", "rad/m", R::kPositive);
-  p.torque_constant = r.Scalar("drive.torque_constant", "N*m/A", R::kPositive);
-  p.efficiency_motoring = r.Scalar("drive.efficiency_motoring", "1", {0.0, 1.0, true});
-  p.efficiency_generating = r.Scalar("drive.efficiency_generating", "1", {0.0, 1.0, true});
-  p.efficiency_blend_speed = r.Scalar("drive.efficiency_blend_speed", "m/s", R::kPositive);
-  p.current_limit = r.Scalar("drive.current_limit", "A", R::kPositive);
-  p.rotor_inertia = r.Scalar("drive.rotor_inertia", "kg*m^2", R::kNonNegative);
-  p.coulomb_friction = r.Scalar("friction.coulomb", "N", R::kNonNegative);
-  p.viscous_friction = r.Scalar("friction.viscous", "N*s/m", R::kNonNegative);
-  p.backlash = r.ScalarOr("backlash", "m", 0.0, R::kNonNegative);
-  p.encoder_counts_per_rev = r.Scalar("encoder.counts_per_rev", "1/rev", R::kPositive);
+  p.la = r.Scalar("kinematics.la", b::kSpindleLink);
+  p.lc = r.Scalar("kinematics.lc", b::kSpindleLink);
+  p.lm = r.Scalar("kinematics.lm", b::kSpindleLink);
+  p.ratio = r.Scalar("drive.ratio", b::kSpindleRatio);
+  p.torque_constant = r.Scalar("drive.torque_constant", b::kTorqueConstant);
+  p.efficiency_motoring = r.Scalar("drive.efficiency_motoring", b::kEfficiency);
+  p.efficiency_generating = r.Scalar("drive.efficiency_generating", b::kEfficiency);
+  p.efficiency_blend_speed = r.Scalar("drive.efficiency_blend_speed", b::kBlendSpeed);
+  p.current_limit = r.Scalar("drive.current_limit", b::kCurrentLimit);
+  p.rotor_inertia = r.Scalar("drive.rotor_inertia", b::kRotorInertia);
+  p.coulomb_friction = r.Scalar("friction.coulomb", b::kRodFriction);
+  p.viscous_friction = r.Scalar("friction.viscous", b::kRodViscousFriction);
+  p.backlash = r.ScalarOr("backlash", b::kBacklash, 0.0);
+  p.encoder_counts_per_rev = r.Scalar("encoder.counts_per_rev", b::kEncoderCounts);
   if (const runtime::Status s = r.Finish(); !s) return runtime::Error{s.message()};
   if (const runtime::Status s = Validate(p); !s) {
     r.Fail("kinematics.lm", std::to_string(p.lm), s.message());

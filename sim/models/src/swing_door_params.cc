@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "activedoor/sim/param_bounds.h"
 #include "activedoor/sim/param_reader.h"
 
 namespace activedoor::sim {
@@ -14,7 +15,7 @@ std::string Num(double v) {
 }
 
 Eigen::Vector3d Point(ParamReader& r, const std::string& key) {
-  const std::vector<double> v = r.Vector(key, "m", 3);
+  const std::vector<double> v = r.Vector(key, bounds::kCarPoint, 3);
   if (v.size() != 3) {
     if (r.ok()) r.Fail(key, "[" + std::to_string(v.size()) + " entries]", "expected [x, y, z]");
     return Eigen::Vector3d::Zero();
@@ -124,7 +125,7 @@ void Check(const SwingDoorParams& p, Problems& bad) {
 }
 
 runtime::Expected<SwingDoorParams> ParseFrom(ParamReader r) {
-  using R = ParamReader;
+  namespace b = bounds;
   SwingDoorParams p;
   const std::string schema = r.Text("schema", "");
   if (schema != "activedoor.sim.swing_door/1") {
@@ -132,37 +133,39 @@ runtime::Expected<SwingDoorParams> ParseFrom(ParamReader r) {
            "expected 'activedoor.sim.swing_door/1'");
   }
   p.name = r.Text("name", "");
-  p.mass = r.Scalar("mass", "kg", R::kPositive);
-  p.inertia = r.Scalar("inertia", "kg*m^2", R::kPositive);
+  p.mass = r.Scalar("mass", b::kDoorMass);
+  p.inertia = r.Scalar("inertia", b::kDoorInertia);
   p.hinge_lower = Point(r, "hinge.lower");
   p.hinge_upper = Point(r, "hinge.upper");
   p.cog = Point(r, "cog");
-  p.outer_handle_lever = r.Scalar("handles.outer_lever", "m", R::kPositive);
-  p.inner_handle_lever = r.Scalar("handles.inner_lever", "m", R::kPositive);
-  p.friction.static_torque = r.Scalar("friction.static", "N*m", R::kNonNegative);
-  p.friction.dynamic_torque = r.Scalar("friction.dynamic", "N*m", R::kNonNegative);
-  p.detent.angle = r.Vector("detent.angle", "rad", 2);
-  p.detent.torque_opening = r.Vector("detent.torque_opening", "N*m", 2);
-  p.detent.torque_closing = r.Vector("detent.torque_closing", "N*m", 2);
+  p.outer_handle_lever = r.Scalar("handles.outer_lever", b::kDoorLever);
+  p.inner_handle_lever = r.Scalar("handles.inner_lever", b::kDoorLever);
+  p.friction.static_torque = r.Scalar("friction.static", b::kFrictionTorque);
+  p.friction.dynamic_torque = r.Scalar("friction.dynamic", b::kFrictionTorque);
+  p.detent.angle = r.Vector("detent.angle", b::kDoorAngle, 2);
+  p.detent.torque_opening = r.Vector("detent.torque_opening", b::kDetentTorque, 2);
+  p.detent.torque_closing = r.Vector("detent.torque_closing", b::kDetentTorque, 2);
   p.ventilation.enabled = r.Flag("ventilation.enabled", true);
   if (p.ventilation.enabled) {
-    p.ventilation.area = r.Scalar("ventilation.area", "m^2", R::kNonNegative);
-    p.ventilation.lever = r.Scalar("ventilation.lever", "m", R::kNonNegative);
-    p.ventilation.speed = r.Vector("ventilation.speed", "rad/s", 2);
-    p.ventilation.angle = r.Vector("ventilation.angle", "rad", 2);
-    p.ventilation.pressure = r.Vector("ventilation.pressure", "Pa", 4);
+    p.ventilation.area = r.Scalar("ventilation.area", b::kVentilationArea);
+    p.ventilation.lever = r.Scalar("ventilation.lever", b::kDoorLeverOrZero);
+    p.ventilation.speed = r.Vector("ventilation.speed", b::kDoorSpeed, 2);
+    p.ventilation.angle = r.Vector("ventilation.angle", b::kDoorAngle, 2);
+    p.ventilation.pressure = r.Vector("ventilation.pressure", b::kCabinPressure, 4);
+  } else {
+    r.Skip("ventilation");  // a disabled ventilation may keep its tables
   }
-  p.packing.contact_angle = r.Scalar("packing.contact_angle", "rad", R::kPositive);
-  p.packing.full_torque = r.Scalar("packing.full_torque", "N*m", R::kNonNegative);
-  p.packing.exponent = r.Scalar("packing.exponent", "1", {1.0, 4.0});
-  p.packing.speed_factor = r.Scalar("packing.speed_factor", "s/rad", R::kNonNegative);
-  p.end_stop.max_angle = r.Scalar("end_stop.max_angle", "rad", R::kPositive);
-  p.end_stop.stiffness = r.Scalar("end_stop.stiffness", "N*m/rad", R::kNonNegative);
-  p.end_stop.damping = r.Scalar("end_stop.damping", "N*m*s/rad", R::kNonNegative);
+  p.packing.contact_angle = r.Scalar("packing.contact_angle", b::kOpeningAngle);
+  p.packing.full_torque = r.Scalar("packing.full_torque", b::kPackingTorque);
+  p.packing.exponent = r.Scalar("packing.exponent", b::kPackingExponent);
+  p.packing.speed_factor = r.Scalar("packing.speed_factor", b::kPackingSpeedFactor);
+  p.end_stop.max_angle = r.Scalar("end_stop.max_angle", b::kOpeningAngle);
+  p.end_stop.stiffness = r.Scalar("end_stop.stiffness", b::kStopStiffness);
+  p.end_stop.damping = r.Scalar("end_stop.damping", b::kStopDamping);
   p.latch.enabled = r.Flag("latch.enabled", true);
-  p.latch.angle = r.ScalarOr("latch.angle", "rad", 0.0);
-  p.internal_torque_scale = r.ScalarOr("internal_torque_scale", "1", 1.0, R::kNonNegative);
-  p.max_substep = r.ScalarOr("integration.max_substep", "s", 2.5e-4, {0.0, 1e-2, true});
+  p.latch.angle = r.ScalarOr("latch.angle", b::kDoorAngle, 0.0);
+  p.internal_torque_scale = r.ScalarOr("internal_torque_scale", b::kInternalTorqueScale, 1.0);
+  p.max_substep = r.ScalarOr("integration.max_substep", b::kMaxSubstep, 2.5e-4);
   if (const runtime::Status s = r.Finish(); !s) return runtime::Error{s.message()};
   Problems bad;
   Check(p, bad);

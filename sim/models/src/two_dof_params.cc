@@ -3,25 +3,30 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "activedoor/sim/param_bounds.h"
 #include "activedoor/sim/param_reader.h"
 
 namespace activedoor::sim {
 namespace {
 
-// A rotational stop in N*m/rad and N*m*s/rad, a linear one (unit "m") in N/m and N*s/m.
-void ReadStop(ParamReader& r, const std::string& key, const std::string& unit, JointStopParams& s) {
+// A rotational stop in rad, N*m/rad and N*m*s/rad, a linear one in m, N/m and N*s/m.
+void ReadStop(ParamReader& r, const std::string& key, bool linear, JointStopParams& s) {
+  namespace b = bounds;
   s.enabled = r.Flag(key + ".enabled", false);
-  if (!s.enabled) return;
-  const bool linear = unit == "m";
-  s.lower = r.Scalar(key + ".lower", unit);
-  s.upper = r.Scalar(key + ".upper", unit);
-  s.stiffness = r.Scalar(key + ".stiffness", linear ? "N/m" : "N*m/rad", ParamReader::kNonNegative);
-  s.damping = r.Scalar(key + ".damping", linear ? "N*s/m" : "N*m*s/rad", ParamReader::kNonNegative);
+  if (!s.enabled) {
+    r.Skip(key);  // a disabled stop may keep its figures
+    return;
+  }
+  const config::Quantity& position = linear ? b::kSliderStopPosition : b::kJointStopAngle;
+  s.lower = r.Scalar(key + ".lower", position);
+  s.upper = r.Scalar(key + ".upper", position);
+  s.stiffness = r.Scalar(key + ".stiffness", linear ? b::kSliderStopStiffness : b::kStopStiffness);
+  s.damping = r.Scalar(key + ".damping", linear ? b::kSliderStopDamping : b::kStopDamping);
   if (!(s.upper > s.lower)) r.Fail(key + ".upper", std::to_string(s.upper), "must be > lower");
 }
 
 runtime::Expected<TwoDofDoorParams> ParseFrom(ParamReader r) {
-  using R = ParamReader;
+  namespace b = bounds;
   TwoDofDoorParams p;
   if (const std::string schema = r.Text("schema", ""); schema != "activedoor.sim.two_dof_door/1") {
     r.Fail("schema", schema.empty() ? "<missing>" : schema,
@@ -29,49 +34,51 @@ runtime::Expected<TwoDofDoorParams> ParseFrom(ParamReader r) {
   }
   p.name = r.Text("name", "");
   const std::string type = r.Text("type", "");
-  std::string joint1_unit = "rad";
+  bool linear_joint1 = false;
   if (type == "two_link") {
     p.type = TwoDofDoorType::kTwoLink;
     TwoLinkDoorParams& t = p.tld;
-    t.link_mass = r.Scalar("link.mass", "kg", R::kPositive);
-    t.link_length = r.Scalar("link.length", "m", R::kPositive);
-    t.link_inertia = r.Scalar("link.inertia", "kg*m^2", R::kNonNegative);
-    t.link_damping = r.Scalar("link.damping", "N*m*s/rad", R::kNonNegative);
-    t.door_mass = r.Scalar("door.mass", "kg", R::kPositive);
-    t.door_inertia = r.Scalar("door.inertia", "kg*m^2", R::kPositive);
-    t.door_cog_lever = r.Scalar("door.cog_lever", "m", R::kPositive);
-    t.handle_lever = r.Scalar("door.handle_lever", "m", R::kPositive);
-    t.door_damping = r.Scalar("door.damping", "N*m*s/rad", R::kNonNegative);
+    t.link_mass = r.Scalar("link.mass", b::kLinkMass);
+    t.link_length = r.Scalar("link.length", b::kLinkLength);
+    t.link_inertia = r.Scalar("link.inertia", b::kLinkInertia);
+    t.link_damping = r.Scalar("link.damping", b::kJointDamping);
+    t.door_mass = r.Scalar("door.mass", b::kDoorMass);
+    t.door_inertia = r.Scalar("door.inertia", b::kDoorInertia);
+    t.door_cog_lever = r.Scalar("door.cog_lever", b::kDoorLever);
+    t.handle_lever = r.Scalar("door.handle_lever", b::kDoorLever);
+    t.door_damping = r.Scalar("door.damping", b::kJointDamping);
     if (r.ok() && !(t.door_inertia >= t.door_mass * t.door_cog_lever * t.door_cog_lever)) {
       r.Fail("door.inertia", std::to_string(t.door_inertia),
              "must be >= door.mass * door.cog_lever^2 (inertia about the hinge)");
     }
   } else if (type == "pivotable_sliding") {
     p.type = TwoDofDoorType::kPivotableSliding;
-    joint1_unit = "m";
+    linear_joint1 = true;
     PivotableSlidingDoorParams& s = p.psd;
-    s.slider_mass = r.Scalar("slider.mass", "kg", R::kPositive);
-    s.slider_damping = r.Scalar("slider.damping", "N*s/m", R::kNonNegative);
-    s.door_mass = r.Scalar("door.mass", "kg", R::kPositive);
-    s.door_inertia = r.Scalar("door.inertia", "kg*m^2", R::kNonNegative);
-    s.cog_lever = r.Scalar("door.cog_lever", "m", R::kPositive);
-    s.handle_lever = r.Scalar("door.handle_lever", "m", R::kPositive);
-    s.door_damping = r.Scalar("door.damping", "N*m*s/rad", R::kNonNegative);
+    s.slider_mass = r.Scalar("slider.mass", b::kSliderMass);
+    s.slider_damping = r.Scalar("slider.damping", b::kSliderDamping);
+    s.door_mass = r.Scalar("door.mass", b::kDoorMass);
+    s.door_inertia = r.Scalar("door.inertia", b::kDoorCentreInertia);
+    s.cog_lever = r.Scalar("door.cog_lever", b::kDoorLever);
+    s.handle_lever = r.Scalar("door.handle_lever", b::kDoorLever);
+    s.door_damping = r.Scalar("door.damping", b::kJointDamping);
   } else {
     r.Fail("type", type.empty() ? "<missing>" : type, "expected two_link or pivotable_sliding");
   }
-  const std::string force1 = joint1_unit == "m" ? "N" : "N*m";
-  p.actuator_time_constant[0] = r.Scalar("actuators.joint1.time_constant", "s", R::kNonNegative);
-  p.actuator_limit[0] = r.Scalar("actuators.joint1.limit", force1, R::kPositive);
-  p.actuator_time_constant[1] = r.Scalar("actuators.joint2.time_constant", "s", R::kNonNegative);
-  p.actuator_limit[1] = r.Scalar("actuators.joint2.limit", "N*m", R::kPositive);
-  ReadStop(r, "stops.joint1", joint1_unit, p.stops[0]);
-  ReadStop(r, "stops.joint2", "rad", p.stops[1]);
-  const std::vector<double> origin = r.Vector("placement.origin", "m", 3);
+  p.actuator_time_constant[0] =
+      r.Scalar("actuators.joint1.time_constant", b::kActuatorTimeConstant);
+  p.actuator_limit[0] =
+      r.Scalar("actuators.joint1.limit", linear_joint1 ? b::kActuatorForce : b::kActuatorTorque);
+  p.actuator_time_constant[1] =
+      r.Scalar("actuators.joint2.time_constant", b::kActuatorTimeConstant);
+  p.actuator_limit[1] = r.Scalar("actuators.joint2.limit", b::kActuatorTorque);
+  ReadStop(r, "stops.joint1", linear_joint1, p.stops[0]);
+  ReadStop(r, "stops.joint2", false, p.stops[1]);
+  const std::vector<double> origin = r.Vector("placement.origin", b::kCarPoint, 3);
   if (origin.size() == 3) p.origin_in_car = {origin[0], origin[1], origin[2]};
-  const std::vector<double> axes = r.Vector("placement.axes", "1", 4);
+  const std::vector<double> axes = r.Vector("placement.axes", b::kAxisEntry, 4);
   if (axes.size() == 4) p.axes_in_car << axes[0], axes[1], axes[2], axes[3];
-  p.max_substep = r.ScalarOr("integration.max_substep", "s", 2.5e-4, {0.0, 1e-2, true});
+  p.max_substep = r.ScalarOr("integration.max_substep", b::kMaxSubstep, 2.5e-4);
   if (const runtime::Status s = r.Finish(); !s) return runtime::Error{s.message()};
   if (const runtime::Status s = Validate(p); !s) {
     r.Fail("placement.axes", "", s.message());

@@ -4,6 +4,7 @@ add_executable(sim_unit_tests
   door_geometry_test.cc
   door_model_test.cc
   lookup_table_test.cc
+  param_file_test.cc
   param_reader_test.cc
   scenario_contact_schema_test.cc
   scenario_loader_test.cc

@@ -8,10 +8,13 @@
 namespace activedoor::sim {
 namespace {
 
+constexpr config::Quantity kMass = config::Quantity::Positive("kg", 150.0);
+
 TEST(ParamReaderTest, WrongUnitNamesFileLineKeyValueAndRule) {
   auto r = ParamReader::Parse("a: 1\nmass: {value: 26, unit: g, source: x}\n", "door.yaml");
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->Scalar("mass", "kg"), 0.0);
+  r->Text("a", "");
+  EXPECT_EQ(r->Scalar("mass", kMass), 0.0);
   const runtime::Status s = r->Finish();
   ASSERT_FALSE(s);
   EXPECT_EQ(s.message(), "door.yaml:2: mass: 26: unit must be 'kg', got 'g'");
@@ -20,25 +23,26 @@ TEST(ParamReaderTest, WrongUnitNamesFileLineKeyValueAndRule) {
 TEST(ParamReaderTest, MissingSourceIsAnError) {
   auto r = ParamReader::Parse("mass: {value: 26, unit: kg}\n", "door.yaml");
   ASSERT_TRUE(r);
-  r->Scalar("mass", "kg");
-  EXPECT_NE(r->Finish().message().find("non-empty 'source'"), std::string::npos);
+  r->Scalar("mass", kMass);
+  EXPECT_EQ(r->Finish().message(),
+            "door.yaml:1: mass: 26: every parameter needs a non-empty 'source'");
 }
 
 TEST(ParamReaderTest, OutOfRangeAndMissingKeysAreAllReported) {
   auto r = ParamReader::Parse("group:\n  mass: {value: -1, unit: kg, source: x}\n", "door.yaml");
   ASSERT_TRUE(r);
-  r->Scalar("group.mass", "kg", ParamReader::kPositive);
-  r->Scalar("group.inertia", "kg*m^2");
-  const std::string m = r->Finish().message();
-  EXPECT_NE(m.find("door.yaml:2: group.mass: -1: must be > 0"), std::string::npos) << m;
-  EXPECT_NE(m.find("door.yaml:2: group.inertia: <missing>: required parameter"), std::string::npos)
-      << m;
+  r->Scalar("group.mass", kMass);
+  r->Scalar("group.inertia", config::Quantity::Positive("kg*m^2", 300.0));
+  EXPECT_EQ(r->Finish().message(),
+            "door.yaml:2: group.mass: -1: must be in (0, 150] kg\n"
+            "door.yaml:2: group.inertia: <missing>: required parameter (expected {value, unit: "
+            "kg*m^2, source})");
 }
 
 TEST(ParamReaderTest, ListEntryErrorsPointAtTheEntry) {
   auto r = ParamReader::Parse("t:\n  unit: rad\n  source: x\n  value: [0.0,\n    zero]\n", "f");
   ASSERT_TRUE(r);
-  r->Vector("t", "rad");
+  r->Vector("t", config::Quantity::In("rad", -1.0, 1.0));
   EXPECT_EQ(r->Finish().message(), "f:5: t[1]: zero: expected a number");
 }
 

@@ -2,5 +2,5 @@
 add_library(activedoor_sim_scenarios STATIC src/scenario_loader.cc)
 target_include_directories(activedoor_sim_scenarios PUBLIC include)
 target_link_libraries(activedoor_sim_scenarios PUBLIC activedoor_sim_models activedoor_sim_user
-                      PRIVATE yaml-cpp)
+                      PRIVATE activedoor_config)
 activedoor_warnings(activedoor_sim_scenarios)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/swing_door_plant.h"
@@ -64,11 +65,79 @@ TEST(ScenarioLoaderTest, MinimalScenarioGetsDefaults) {
   EXPECT_TRUE(s->door.actuator_path.empty());
 }
 
-TEST(ScenarioLoaderTest, UnknownKeyIsAnErrorWithItsLine) {
+TEST(ScenarioLoaderTest, UnknownKeyIsAnErrorWithItsLineAndTheKnownKeys) {
   auto s = Parse(std::string(kMinimal) + "obstacels: []\n");
   ASSERT_FALSE(s);
-  EXPECT_NE(s.message().find("s.yaml:5: obstacels: [0 entries]: unknown key"), std::string::npos)
-      << s.message();
+  EXPECT_EQ(s.message(),
+            "s.yaml:5: obstacels: [0 entries]: unknown key (known: commands, "
+            "description, door, expect, faults, name, obstacles, profile, schema, "
+            "simulation, source, user, vehicle)");
+  auto nested = Parse(std::string(kMinimal) +
+                      "obstacles:\n"
+                      "  - {name: post, type: sphere, center: [1, -1.5, 0], radius: 0.1, "
+                      "colour: red}\n");
+  ASSERT_FALSE(nested);
+  EXPECT_EQ(nested.message(),
+            "s.yaml:6: obstacles.post.colour: red: unknown key (known: center, "
+            "height, name, radius, rpy_deg, size, stiffness, type, velocity)");
+}
+
+// yaml-cpp keeps one of two equal keys and drops the other without a word: the second
+// `simulation` would silently win over (or lose to) the first.
+TEST(ScenarioLoaderTest, DuplicateKeyIsRefusedNamingBothLines) {
+  auto s = Parse(std::string(kMinimal) + "simulation: {duration: 3.0}\n");
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.message(), "s.yaml:5: simulation: {...}: duplicate key (first at line 4)");
+  auto nested = Parse(std::string(kMinimal) +
+                      "obstacles:\n"
+                      "  - {name: post, type: sphere, center: [1, -1.5, 0], radius: 0.1,\n"
+                      "     radius: 0.2}\n");
+  ASSERT_FALSE(nested);
+  EXPECT_EQ(nested.message(),
+            "s.yaml:7: obstacles.post.radius: 0.2: duplicate key (first at line 6)");
+}
+
+TEST(ScenarioLoaderTest, AbsurdValuesAreRefusedWithTheirRangeAndUnit) {
+  auto huge = Parse(R"(schema: activedoor.scenario/1
+name: t
+door: {type: swing, params: swing_door_bmw3_like.yaml}
+simulation: {duration: 1e308}
+)");
+  ASSERT_FALSE(huge);
+  EXPECT_EQ(huge.message(), "s.yaml:4: simulation.duration: 1e308: must be in [0.001, 3600] s");
+  auto nan = Parse(std::string(kMinimal) +
+                   "obstacles:\n"
+                   "  - {name: post, type: sphere, center: [.nan, -1.5, 0], radius: 0.1}\n");
+  ASSERT_FALSE(nan);
+  EXPECT_EQ(nan.message(),
+            "s.yaml:6: obstacles.post.center[0]: .nan: must be a finite number in [-20, 20] m");
+  auto negative = Parse(std::string(kMinimal) +
+                        "user:\n"
+                        "  - {at: 0.1, action: touch, duration: -1}\n");
+  ASSERT_FALSE(negative);
+  EXPECT_EQ(negative.message(), "s.yaml:6: user[0].duration: -1: must be in [0, 1000] s");
+}
+
+TEST(ScenarioLoaderTest, EmptyFileIsRefusedAtLineOne) {
+  auto s = Parse("");
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.message(), "s.yaml:1: empty file: expected a mapping");
+  const std::string path = ::testing::TempDir() + "empty_scenario.yaml";
+  std::ofstream(path) << "# a scenario still to be written\n";
+  auto file = LoadScenario(path, kParams);
+  ASSERT_FALSE(file);
+  EXPECT_EQ(file.message(), path + ":1: empty file: expected a mapping");
+}
+
+TEST(ScenarioLoaderTest, HugeValueIsShortenedInTheMessage) {
+  auto s = Parse("schema: " + std::string(500, 'x') + R"(
+name: t
+door: {type: swing, params: swing_door_bmw3_like.yaml}
+simulation: {duration: 2.0}
+)");
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.message(),
+            "s.yaml:1: schema: " + std::string(37, 'x') + "...: expected 'activedoor.scenario/1'");
 }
 
 TEST(ScenarioLoaderTest, AllProblemsAreReportedAtOnce) {
@@ -80,14 +149,11 @@ user:
   - {at: 0.1, action: push, force: -120, release_angle: 0.8}
 )");
   ASSERT_FALSE(s);
-  const std::string& m = s.message();
-  EXPECT_NE(m.find("s.yaml:6: obstacles[0].radius: -0.1: must be in [0.001, 10]"),
-            std::string::npos)
-      << m;
-  EXPECT_NE(m.find("s.yaml:8: commands[0].signal: OPEN: expected AO, AC, APO, APC or EMERGENCY"),
-            std::string::npos)
-      << m;
-  EXPECT_NE(m.find("s.yaml:10: user[0].force: -120: must be in [-90, 90]"), std::string::npos) << m;
+  EXPECT_EQ(
+      s.message(),
+      "s.yaml:6: obstacles.post.radius: -0.1: must be in [0.001, 10] m\n"
+      "s.yaml:10: user[0].force: -120: must be in [-90, 90] N\n"
+      "s.yaml:8: commands[0].signal: OPEN: expected AO, AC, APO, APC or EMERGENCY (Tab. 5.4)");
 }
 
 TEST(ScenarioLoaderTest, MissingParameterFileIsNamed) {

@@ -19,9 +19,9 @@ struct QosProfile {
   std::string name;
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
-  int depth = 1;                      // keep-last history depth
-  Duration deadline{0};               // 0: no deadline; writers promise, readers request
-  Duration liveliness_lease{0};       // 0: infinite; automatic liveliness otherwise
+  int depth = 1;                 // keep-last history depth
+  Duration deadline{0};          // 0: no deadline; writers promise, readers request
+  Duration liveliness_lease{0};  // 0: infinite; automatic liveliness otherwise
 };
 
 std::string ToString(Reliability r);

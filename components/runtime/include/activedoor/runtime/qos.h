@@ -19,9 +19,9 @@ struct QosProfile {
   std::string name;
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
-  int depth = 1;                      // keep-last history depth
-  Duration deadline{0};               // 0: no deadline; writers promise, readers request
-  Duration liveliness_lease{0};       // 0: infinite; automatic liveliness otherwise
+  int depth = 1;                 // keep-last history depth
+  Duration deadline{0};          // 0: no deadline; writers promise, readers request
+  Duration liveliness_lease{0};  // 0: infinite; automatic liveliness otherwise
 };
 
 std::string ToString(Reliability r);
@@ -37,8 +37,8 @@ class QosTable {
   // The built-in profiles: control, command, state, diagnostics.
   static QosTable Defaults();
   // Reads profiles from a YAML file ("profiles: {name: {reliability, durability, depth,
-  // deadline_ms, liveliness_lease_ms}}"); unknown keys and bad values are errors naming
-  // file:line, key and value.
+  // deadline_ms, liveliness_lease_ms}}"); unknown and duplicate keys and values out of range
+  // are errors, one a line, as "file:line: key: value: why".
   static Expected<QosTable> Load(const std::string& path);
 
   const QosProfile* Find(const std::string& profile) const;

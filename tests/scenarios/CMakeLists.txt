@@ -13,20 +13,21 @@ target_compile_definitions(scenario_tests PRIVATE
 activedoor_warnings(scenario_tests)
 gtest_discover_tests(scenario_tests PROPERTIES LABELS scenario TIMEOUT 300)
 
-# A subset in real time with --hil (label hil, run by tools/run-tests inside tools/vcan-sandbox):
-# the door's two ECUs (hal; control stack) as processes of their own over DDS, the simulated door
-# ECUs on vcan, with the UML rig's 100 Hz deployments (deployment/hil/). Not here:
-# clamping_stop_and_reverse, whose 50 N limit the door meets at 1 kHz but not at the rig's
-# 100 Hz (64 N), and the scenarios compared by the gtest cases above.
+# A subset with --hil (label hil, run by tools/run-tests inside tools/vcan-sandbox): the door's
+# two ECUs (deployment/door_hal_ecu.yaml, door_control_ecu.yaml) as processes of their own over
+# Fast DDS, the simulated door ECUs on vcan0, all on the world's simulated clock, so a busy host
+# changes how long a run takes, not its result. hil_scenario.sh also runs the scenario in
+# lock-step and checks both agree; the first one runs twice and must repeat byte for byte.
 set(hil_domain 70)
+set(hil_repeat --repeat)
 foreach(scenario auto_open_pillar touch_during_auto_open hand_swing_to_pillar notch_roll_5deg
-                 locking_support sensor_silent sensor_bad_crc)
+                 locking_support clamping_stop_and_reverse sensor_silent sensor_bad_crc)
   add_test(NAME scenario_hil.${scenario}
-           COMMAND activedoor sim ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.yaml --hil
-                   --ecus ${PROJECT_SOURCE_DIR}/deployment/hil/door_hal_ecu.yaml,${PROJECT_SOURCE_DIR}/deployment/hil/door_control_ecu.yaml
-                   --world ${PROJECT_SOURCE_DIR}/deployment/hil/sim_world.yaml
-                   --domain ${hil_domain} --quiet
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/scenario-runs/hil-${scenario})
-  set_tests_properties(scenario_hil.${scenario} PROPERTIES LABELS hil TIMEOUT 120)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_scenario.sh $<TARGET_FILE:activedoor>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/scenario-runs/hil-${scenario} ${hil_domain}
+                   ${hil_repeat})
+  set_tests_properties(scenario_hil.${scenario} PROPERTIES LABELS hil TIMEOUT 600)
   math(EXPR hil_domain "${hil_domain} + 1")
+  set(hil_repeat "")
 endforeach()

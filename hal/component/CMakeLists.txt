@@ -5,6 +5,7 @@ add_library(activedoor_hal STATIC
   src/can_bus_parameters.cc
   src/command_selector.cc
   src/door_hal.cc
+  src/latency_histogram.cc
   src/in_process_buses.cc
   src/register.cc
 )

@@ -280,7 +280,16 @@ runtime::Status DoorHal::OnActivate() {
   return {};
 }
 
+void DoorHal::OnCommand(const msg::ActuatorCommand& command) {
+  const std::int64_t now = Now().count();
+  commands_.Store(command, now);
+  if (command.input_stamp_ns() > 0) {
+    command_age_.Add(now - static_cast<std::int64_t>(command.input_stamp_ns()));
+  }
+}
+
 runtime::Status DoorHal::OnDeactivate() {
+  logger().Info("command age at the gate (sensor frame to command): " + command_age_.Summary());
   devices::GateOutput safe;  // zero torque, output stage off, brake engaged
   safe.reason = devices::GateReason::kBlockedStale;
   SendCommands(safe);

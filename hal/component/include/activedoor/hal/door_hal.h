@@ -60,6 +60,7 @@
 #include "activedoor/devices/ultrasonic_array.h"
 #include "activedoor/hal/can_bus_parameters.h"
 #include "activedoor/hal/command_selector.h"
+#include "activedoor/hal/latency_histogram.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/obstacle_set.h"
@@ -110,6 +111,7 @@ class DoorHal final : public runtime::Component {
   runtime::Status OnActivate() override;
   runtime::Status OnDeactivate() override;
   void Cycle();
+  void OnCommand(const msg::ActuatorCommand& command);
   void Drain(std::int64_t now_ns);
   void OnFrame(const can::Frame& frame, std::int64_t now_ns);
   void WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch, std::int64_t now_ns);
@@ -249,7 +251,7 @@ class DoorHal final : public runtime::Component {
 
   runtime::Input<msg::ActuatorCommand> command_{
       *this, "actuator_command", "control",
-      [this](const msg::ActuatorCommand& c) { commands_.Store(c, Now().count()); }};
+      [this](const msg::ActuatorCommand& c) { OnCommand(c); }};
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state"};
   runtime::Output<msg::SensorFrame> sensor_frame_{*this, "sensor_frame", "control"};
   runtime::Output<msg::ActuatorStatus> status_{*this, "actuator_status", "control"};
@@ -273,6 +275,7 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::ProtectedReceiver> slow_rx_;
   std::optional<devices::SafetyGate> gate_;
   CommandSelector commands_;
+  LatencyHistogram command_age_;
   std::optional<devices::DoorLockStatusCodec> lock_status_codec_;
   std::optional<devices::DoorLockCommandCodec> lock_command_codec_;
   std::optional<devices::ProtectedReceiver> lock_rx_;

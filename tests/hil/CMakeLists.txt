@@ -14,7 +14,7 @@ set_tests_properties(vcan_sandbox_clock PROPERTIES LABELS hil TIMEOUT 120)
 foreach(mode send crc hal)
   add_test(NAME can_utils_${mode}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/can_utils_hil_test.sh $<TARGET_FILE:activedoor> ${mode})
-  set_tests_properties(can_utils_${mode} PROPERTIES LABELS hil TIMEOUT 240)
+  set_tests_properties(can_utils_${mode} PROPERTIES LABELS hil TIMEOUT 900)
 endforeach()
 
 # The real hal process and sim.door_ecus as separate processes on vcan0, over DDS; cansend
@@ -22,5 +22,7 @@ endforeach()
 foreach(mode door crc)
   add_test(NAME hal_sim_ecus_${mode}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hal_sim_ecus_hil_test.sh $<TARGET_FILE:activedoor> ${mode})
-  set_tests_properties(hal_sim_ecus_${mode} PROPERTIES LABELS hil TIMEOUT 300)
+  # Real time, many process starts and DDS discoveries inside User-Mode Linux: ~2 min on an idle
+  # host, several times that on a loaded one. The limit only ends a hang.
+  set_tests_properties(hal_sim_ecus_${mode} PROPERTIES LABELS hil TIMEOUT 1200)
 endforeach()

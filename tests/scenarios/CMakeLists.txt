@@ -29,5 +29,23 @@ foreach(scenario auto_open_pillar touch_during_auto_open hand_swing_to_pillar no
                    ${hil_repeat})
   set_tests_properties(scenario_hil.${scenario} PROPERTIES LABELS hil TIMEOUT 600)
   math(EXPR hil_domain "${hil_domain} + 1")
-  set(hil_repeat "")
+  set(hil_repeat once)
+endforeach()
+
+# The same on a host without vcan (label scenario, in the default preset): the world and the hal
+# in one process on the in-process CAN bus (deployment/live_door_world.yaml), the control stack
+# as a second process, over Fast DDS on the world's simulated clock.
+set(multiprocess_domain 90)
+set(multiprocess_repeat --repeat)
+foreach(scenario auto_open_pillar hand_swing_to_pillar sensor_bad_crc)
+  add_test(NAME scenario_multiprocess.${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_scenario.sh $<TARGET_FILE:activedoor>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/scenario-runs/multiprocess-${scenario}
+                   ${multiprocess_domain} ${multiprocess_repeat}
+                   --world ${PROJECT_SOURCE_DIR}/deployment/live_door_world.yaml
+                   --ecus ${PROJECT_SOURCE_DIR}/deployment/door_control_ecu.yaml)
+  set_tests_properties(scenario_multiprocess.${scenario} PROPERTIES LABELS scenario TIMEOUT 600)
+  math(EXPR multiprocess_domain "${multiprocess_domain} + 1")
+  set(multiprocess_repeat once)
 endforeach()

@@ -1,5 +1,6 @@
 #!/bin/sh
-# usage: hil_scenario.sh <activedoor> <scenario.yaml> <out-dir> <domain> [--repeat]
+# usage: hil_scenario.sh <activedoor> <scenario.yaml> <out-dir> <domain> once|--repeat
+#                        [more options of `activedoor sim --hil`, e.g. --world/--ecus]
 #
 # Runs the scenario with the door's ECUs as separate processes on the world's simulated clock
 # (`activedoor sim --hil`, real Fast DDS, real SocketCAN on vcan0) and in lock-step, and checks:
@@ -15,12 +16,13 @@
 #     (<= 1 rad/s) 5 ms are at most 5 mrad.
 #   * with --repeat, a second --hil run writes the same trace.csv, byte for byte.
 set -eu
-activedoor=$1 scenario=$2 out=$3 domain=$4 repeat=${5:-}
+activedoor=$1 scenario=$2 out=$3 domain=$4 repeat=$5
+shift 5
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 rm -rf "$out" && mkdir -p "$out"
-"$activedoor" sim "$scenario" --hil --domain "$domain" --quiet --out "$out/hil" > "$out/hil.txt" 2>&1 ||
+"$activedoor" sim "$scenario" --hil --domain "$domain" --quiet --out "$out/hil" "$@" > "$out/hil.txt" 2>&1 ||
   { cat "$out/hil.txt"; fail "the --hil run does not meet its expectations"; }
 cat "$out/hil.txt"
 "$activedoor" sim "$scenario" --quiet --out "$out/lockstep" > "$out/lockstep.txt" 2>&1 || true
@@ -50,7 +52,7 @@ awk -v a="$(final_angle "$out/lockstep")" -v b="$(final_angle "$out/hil")" 'BEGI
   fail "the final angle differs from lock-step by more than 5 mrad"
 
 if [ "$repeat" = "--repeat" ]; then
-  "$activedoor" sim "$scenario" --hil --domain "$domain" --quiet --out "$out/hil-again" \
+  "$activedoor" sim "$scenario" --hil --domain "$domain" --quiet --out "$out/hil-again" "$@" \
     > "$out/hil-again.txt" 2>&1 || { cat "$out/hil-again.txt"; fail "the second --hil run failed"; }
   cmp "$out/hil/trace.csv" "$out/hil-again/trace.csv" ||
     fail "two runs on the simulated clock differ"

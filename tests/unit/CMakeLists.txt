@@ -4,6 +4,7 @@ add_executable(runtime_unit_tests
   deployment_test.cc
   lockstep_test.cc
   qos_test.cc
+  shared_clock_test.cc
 )
 target_include_directories(runtime_unit_tests PRIVATE .)
 target_link_libraries(runtime_unit_tests PRIVATE activedoor_runtime activedoor_deployment

@@ -6,7 +6,7 @@ activedoor_warnings(activedoor_deployment)
 include(topic.cmake)
 
 # One scenario run in lock-step (activedoor sim, scenario tests).
-add_library(activedoor_sim_run STATIC sim_run.cc sim_hil.cc)
+add_library(activedoor_sim_run STATIC sim_run.cc sim_hil.cc deployment_buses.cc)
 target_include_directories(activedoor_sim_run PUBLIC .)
 target_link_libraries(activedoor_sim_run PUBLIC activedoor_deployment activedoor_sim_runner
                       activedoor_hal activedoor_can PRIVATE activedoor_runtime_fastdds)

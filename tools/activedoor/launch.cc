@@ -15,6 +15,7 @@
 #include "activedoor/runtime/lockstep.h"
 #include "activedoor/runtime/realtime_loop.h"
 #include "deployment.h"
+#include "deployment_buses.h"
 
 namespace activedoor::tools {
 namespace {
@@ -30,6 +31,7 @@ Status StartComponents(const Deployment& d, const runtime::ComponentRegistry& re
 
 int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry, std::ostream& out,
                 std::ostream& err) {
+  DeploymentBuses buses(d);
   runtime::LockstepLoop loop;
   runtime::LockstepTransport transport(loop);
   std::map<std::string, std::uint64_t> samples;
@@ -62,6 +64,7 @@ int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
+  DeploymentBuses buses(d);
   auto transport = runtime::CreateFastDdsTransport({d.domain, d.ecu});
   if (!transport) {
     err << "activedoor launch: " << transport.message() << "\n";
@@ -102,6 +105,7 @@ int RunSimulatedClock(const Deployment& d, const runtime::ComponentRegistry& reg
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
+  DeploymentBuses buses(d);
   runtime::SharedClockLoop loop;
   auto inner = runtime::CreateFastDdsTransport(
       {.domain_id = d.domain, .participant_name = d.ecu, .source_clock = &loop.clock()});

@@ -17,12 +17,12 @@ constexpr const char* kUsage =
     "usage: activedoor sim <scenario.yaml> [--out DIR] [--deployment FILE] "
     "[--set component.parameter=value ...] [--quiet]\n"
     "       activedoor sim <scenario.yaml> --hil [--realtime] [--ecus a.yaml,b.yaml] "
-    "[--world w.yaml] [--interface vcan0] [--domain N] [--out DIR]\n";
+    "[--world w.yaml] [--interface vcan0|inproc:NAME] [--domain N] [--out DIR]\n";
 
 struct HilArgs {
   bool enabled = false;
   bool realtime = false;  // --realtime: wall clock instead of the world's simulated clock
-  std::string interface = "vcan0";
+  std::string interface;  // empty: the world deployment's
   std::optional<int> domain;
   std::vector<std::string> ecus;  // empty: deployment/door_hal_ecu.yaml, door_control_ecu.yaml
   std::string world;              // empty: deployment/sim_1dof_hil_world.yaml
@@ -142,9 +142,9 @@ int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
     options.domain = std::atoi(env);
   }
   out << "activedoor sim: " << options.scenario
-      << (options.realtime ? " in real time" : " on the world's simulated clock") << " on "
-      << options.interface << ", DDS domain " << options.domain << ", "
-      << options.ecu_deployments.size() << " door ECU process(es)\n"
+      << (options.realtime ? " in real time" : " on the world's simulated clock") << ", "
+      << "DDS domain " << options.domain << ", " << options.ecu_deployments.size()
+      << " door ECU process(es)\n"
       << std::flush;
   return Report(RunScenarioHil(options, registry), options.run_dir, out, err);
 }

@@ -14,6 +14,7 @@
 #include "activedoor/runtime/realtime_loop.h"
 #include "activedoor/sim/runner/scenario_world.h"
 #include "deployment.h"
+#include "deployment_buses.h"
 #include "sim_run.h"
 
 extern char** environ;
@@ -93,19 +94,32 @@ runtime::Expected<Deployment> WorldDeployment(const HilRunOptions& options, doub
                                               const runtime::ComponentRegistry& registry) {
   auto deployment = LoadDeployment(options.world_deployment, registry);
   if (!deployment) return runtime::Error{deployment.message()};
-  if (deployment->components.size() != 1 || deployment->components[0].type != "sim.scenario") {
-    return runtime::Error{options.world_deployment + ": expected one component, sim.scenario"};
+  // The world first; a hal may share its process (and an in-process bus) for a live door.
+  if (deployment->components.empty() || deployment->components[0].type != "sim.scenario") {
+    return runtime::Error{options.world_deployment +
+                          ": expected sim.scenario as its first component"};
   }
   ComponentConfig& world_config = deployment->components[0];
   world_config.parameters["scenario"] = std::filesystem::absolute(options.scenario).string();
   world_config.parameters["run_dir"] = options.run_dir;
   world_config.parameters["start_delay"] = std::to_string(start_delay);
-  world_config.parameters["can_interface"] = options.interface;
-  for (const char* key : {"scenario", "run_dir", "start_delay", "can_interface"}) {
+  for (const char* key : {"scenario", "run_dir", "start_delay"}) {
     world_config.parameter_where[key] = "activedoor sim --hil";
+  }
+  if (!options.interface.empty()) {  // --interface: every CAN user of the world's process
+    for (ComponentConfig& c : deployment->components) {
+      if (c.type != "sim.scenario" && c.type != "hal.door_hal") continue;
+      c.parameters["can_interface"] = options.interface;
+      c.parameter_where["can_interface"] = "activedoor sim --hil --interface";
+    }
   }
   deployment->domain = options.domain;
   return deployment;
+}
+
+std::string WorldInterface(const Deployment& d) {
+  auto it = d.components[0].parameters.find("can_interface");
+  return it == d.components[0].parameters.end() ? "the default interface" : it->second;
 }
 
 runtime::Expected<std::vector<EcuProcess>> StartEcus(const HilRunOptions& options,
@@ -151,6 +165,7 @@ runtime::Expected<ScenarioRun> RunRealtime(const HilRunOptions& options,
   const double start_delay = options.start_delay.value_or(kRealtimeStartDelay);
   auto deployment = WorldDeployment(options, start_delay, registry);
   if (!deployment) return runtime::Error{deployment.message()};
+  DeploymentBuses buses(*deployment);
   auto transport = runtime::CreateFastDdsTransport({deployment->domain, deployment->ecu});
   if (!transport) return runtime::Error{transport.message()};
   runtime::RealtimeLoop loop;
@@ -178,7 +193,8 @@ runtime::Expected<ScenarioRun> RunRealtime(const HilRunOptions& options,
                           options.run_dir};
   }
   return Collect(executor, *world, wall, duration,
-                 "real time (--hil --realtime), separate ECU processes on " + options.interface);
+                 "real time (--hil --realtime), separate ECU processes, CAN on " +
+                     WorldInterface(*deployment));
 }
 
 runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
@@ -192,6 +208,7 @@ runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
     if (!d) return runtime::Error{d.message()};
     followers.push_back(d->ecu);
   }
+  DeploymentBuses buses(*deployment);
   runtime::SharedClockLoop loop;
   auto inner = runtime::CreateFastDdsTransport({.domain_id = deployment->domain,
                                                 .participant_name = deployment->ecu,
@@ -229,8 +246,9 @@ runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
   }
   const runtime::ClockStatistics& stats = (*leader)->statistics();
   return Collect(executor, *world, wall, duration,
-                 "simulated clock (--hil), separate ECU processes on " + options.interface + ", " +
-                     std::to_string(stats.instants) + " instants");
+                 "simulated clock (--hil), separate ECU processes, CAN on " +
+                     WorldInterface(*deployment) + ", " + std::to_string(stats.instants) +
+                     " instants");
 }
 
 }  // namespace

@@ -50,7 +50,9 @@ namespace activedoor::tools {
 struct HilRunOptions {
   std::string scenario;
   std::string run_dir;
-  std::string interface = "vcan0";  // the CAN interface every process uses
+  // The CAN interface of the world's process (its sim.scenario and a hal beside it); empty:
+  // what the world's deployment says. The ECU processes use their own deployments'.
+  std::string interface;
   int domain = 42;
   // Real time: today's wall-clock run. Otherwise every process follows the world's simulated
   // clock (runtime/clock_sync.h), so the result does not depend on the host's load.

@@ -206,8 +206,9 @@ runtime::Status WriteRunReport(const std::string& dir, const Scenario& scenario,
     for (const ModeChange& c : trace.modes) {
       md << "- " << c.t << " s: " << ModeName(c.from) << " -> " << ModeName(c.to) << "\n";
     }
-    md << "\nfiles: trace.csv, topics.txt (lock-step), angle.png, velocity.png, torques.png, "
-          "user_force.png, contact_force.png, mode.png\n";
+    const bool topics = std::filesystem::exists(dir + "/topics.txt");
+    md << "\nfiles: trace.csv, " << (topics ? "topics.txt, " : "")
+       << "angle.png, velocity.png, torques.png, user_force.png, contact_force.png, mode.png\n";
     if (!md) return runtime::Error{dir + "/summary.md: write failed"};
   }
   const cv::Scalar red(40, 40, 220), blue(200, 90, 20), green(40, 160, 40), grey(120, 120, 120),

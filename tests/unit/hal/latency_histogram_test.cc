@@ -12,9 +12,9 @@ TEST(LatencyHistogram, QuantilesAreBinEdgesCappedByTheLargestAge) {
   h.Add(3'050'000);
   h.Add(250'000'000);
   EXPECT_EQ(h.count(), 100u);
-  EXPECT_EQ(h.Quantile(0.5), 1'100'000);   // the 50th age lies in the bin [1.0, 1.1) ms
-  EXPECT_EQ(h.Quantile(0.99), 3'100'000);  // the 99th: [3.0, 3.1) ms
-  EXPECT_EQ(h.Quantile(1.0), 250'000'000); // the last bin reports the true largest age
+  EXPECT_EQ(h.Quantile(0.5), 1'100'000);    // the 50th age lies in the bin [1.0, 1.1) ms
+  EXPECT_EQ(h.Quantile(0.99), 3'100'000);   // the 99th: [3.0, 3.1) ms
+  EXPECT_EQ(h.Quantile(1.0), 250'000'000);  // the last bin reports the true largest age
   EXPECT_EQ(h.max(), 250'000'000);
   EXPECT_EQ(h.Summary(), "100 commands, median 1.1 ms, p99 3.1 ms, max 250.0 ms");
 }

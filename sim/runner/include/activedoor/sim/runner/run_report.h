@@ -15,7 +15,7 @@ namespace activedoor::sim {
 struct RunFigures {
   double simulated_s = 0.0;  // [s]
   double wall_s = 0.0;       // [s]
-  std::string mode;          // "lock-step" or "hil"
+  std::string mode;          // how the run ran: lock-step, or --hil on which clock
 };
 
 // Writes everything into `dir` (created if missing). Errors name the file that failed.

@@ -21,7 +21,8 @@ std::int64_t LatencyHistogram::Quantile(double q) const {
   std::uint64_t seen = 0;
   for (int i = 0; i < kBins; ++i) {
     seen += bins_[static_cast<std::size_t>(i)];
-    if (seen >= std::max<std::uint64_t>(rank, 1)) return std::min((i + 1) * kBinNs, max_);
+    if (seen < std::max<std::uint64_t>(rank, 1)) continue;
+    return i == kBins - 1 ? max_ : std::min((i + 1) * kBinNs, max_);  // the last bin is open
   }
   return max_;
 }

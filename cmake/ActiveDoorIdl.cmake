@@ -10,6 +10,7 @@
 #                              #include "activedoor/msg/<group>.h"       one interface group
 #                              #include "activedoor/msg/types.h"         all groups
 #                              #include "activedoor/msg/introspection.h" Print, TopicTypeOf<T>()
+#                              #include "activedoor/msg/field_text.h"    SetField (text -> field)
 #                            links fastcdr only (fastrtps headers, not the library: the lock-step
 #                            simulation needs the types but no DDS).
 #   <name>_fastdds           Fast DDS type support (fastddsgen XPubSubType) by DDS type name
@@ -90,6 +91,7 @@ function(activedoor_idl_libraries name)
   set(glue_outputs
       "${fastdds_dir}/types.h"
       "${fastdds_dir}/introspection.h" "${fastdds_dir}/introspection.cc"
+      "${fastdds_dir}/field_text.h" "${fastdds_dir}/field_text.cc"
       "${fastdds_dir}/fastdds_type_support.h" "${fastdds_dir}/fastdds_type_support.cc"
       "${fastdds_dir}/testing.h" "${fastdds_dir}/testing.cc"
       "${interop_dir}/cyclone_testing.h" "${interop_dir}/cyclone_testing.cc")
@@ -121,7 +123,9 @@ function(activedoor_idl_libraries name)
 
   # C++ types, Print, runtime topic types.
   add_library(${name} STATIC ${types_sources} "${fastdds_dir}/introspection.cc"
-                             "${fastdds_dir}/types.h" "${fastdds_dir}/introspection.h")
+                             "${fastdds_dir}/field_text.cc"
+                             "${fastdds_dir}/types.h" "${fastdds_dir}/introspection.h"
+                             "${fastdds_dir}/field_text.h")
   target_include_directories(${name} SYSTEM PUBLIC
       "${gen}/fastdds" "${ACTIVEDOOR_RUNTIME_INCLUDE_DIR}"
       # fixed_size_string.hpp of the bounded strings is header-only.

@@ -6,6 +6,7 @@
               introspection.h/.cc         Print(), ToString()/FromString() of enums,
                                           WithinBounds(), runtime::TopicTypeOf<T>(),
                                           AllTopicTypes(), FindTopicType()
+              field_text.h/.cc            SetField(): one field of a sample from text
               fastdds_type_support.h/.cc  CreateFastDdsTopicDataType(type name)
               testing.h/.cc               FillSample() with deterministic non-default values
               cyclone_testing.h/.cc       EqualToCyclone() against the idlc C types (test only)
@@ -397,6 +398,329 @@ def gen_introspection_cc(model: idl.Model, prefix: str) -> str:
             "  for (const TopicType* type : AllTopicTypes()) {\n"
             "    if (type->name == name) return type;\n  }\n  return nullptr;\n}\n\n"
             "}  // namespace activedoor::runtime\n")
+
+
+# --- field_text.h/.cc ----------------------------------------------------------------------------
+
+
+def gen_field_text_h(model: idl.Model, prefix: str) -> str:
+    return (BANNER +
+            "// One field of a sample set from text, typed and checked against the IDL (for tools\n"
+            "// that build samples from a command line, e.g. `activedoor topic pub`).\n"
+            "//\n"
+            "// `path` names the field as Print shows it: members joined by '.', elements by [i]\n"
+            "// (\"header.door\", \"torque[1]\", \"obstacles[0].pose.position.x\"); \"<seq>.length\"\n"
+            "// sets the number of elements of a sequence (of an array it must equal the array's).\n"
+            "// Setting element i of a shorter sequence grows it to i + 1 elements, the new ones\n"
+            "// default-valued. `text` is the value: a number (integers without fraction or\n"
+            "// exponent), true/false, an enumerator's IDL name, or the characters of a string.\n"
+            "//\n"
+            "// Every rule of the IDL is checked: an unknown field, a value that does not parse as\n"
+            "// the field's type, a number outside the type's range, a string longer than its bound,\n"
+            "// an index or length beyond a sequence's bound. On false the sample is unchanged and\n"
+            "// *why says why in a few words, without repeating the path or the value (\"out of\n"
+            "// range for unsigned long (0..4294967295)\").\n"
+            "#pragma once\n\n#include <string>\n#include <string_view>\n\n"
+            f'#include "{prefix}/types.h"\n' +
+            namespaced(model.structs(), lambda d: (
+                f"bool SetField({d.name}& sample, std::string_view path, std::string_view text,\n"
+                f"              std::string* why = nullptr);\n")) +
+            "\nnamespace activedoor::msg {\n\n"
+            "// SetField for the struct with that DDS type name (sample points to one); false, with\n"
+            "// *why naming it, for an unknown type.\n"
+            "bool SetField(std::string_view type_name, void* sample, std::string_view path,\n"
+            "              std::string_view text, std::string* why = nullptr);\n\n"
+            "}  // namespace activedoor::msg\n")
+
+
+FIELD_TEXT_HELPERS = r"""
+namespace {
+
+using Bounds = std::span<const std::size_t>;  // IDL bounds of nested sequences, outermost first
+
+bool Fail(std::string* why, std::string text) {
+  if (why != nullptr) *why = std::move(text);
+  return false;
+}
+
+// A generated message struct (one that has a SetField overload).
+template <class T>
+concept Message = requires(T& value, std::string* why) {
+  SetField(value, std::string_view(), std::string_view(), why);
+};
+
+template <class T>
+constexpr bool kIsVector = false;
+template <class T>
+constexpr bool kIsVector<std::vector<T>> = true;
+template <class T>
+constexpr bool kIsArray = false;
+template <class T, std::size_t N>
+constexpr bool kIsArray<std::array<T, N>> = true;
+template <class T>
+constexpr bool kIsFixedString = false;
+template <std::size_t N>
+constexpr bool kIsFixedString<eprosima::fastrtps::fixed_string<N>> = true;
+
+// "name[2].x" -> {"name", "[2].x"}; the rest starts with '.' or '[' or is empty.
+std::pair<std::string_view, std::string_view> SplitHead(std::string_view path) {
+  const std::size_t end = std::min(path.find_first_of(".["), path.size());
+  return {path.substr(0, end), path.substr(end)};
+}
+
+// The IDL spelling of a primitive type, for messages.
+template <class T>
+constexpr std::string_view IdlName() {
+  if constexpr (std::is_same_v<T, bool>) return "boolean";
+  else if constexpr (std::is_same_v<T, char>) return "char";
+  else if constexpr (std::is_same_v<T, float>) return "float";
+  else if constexpr (std::is_same_v<T, double>) return "double";
+  else if constexpr (std::is_same_v<T, long double>) return "long double";
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return "octet";
+  else if constexpr (std::is_same_v<T, std::int8_t>) return "int8";
+  else if constexpr (std::is_same_v<T, std::int16_t>) return "short";
+  else if constexpr (std::is_same_v<T, std::uint16_t>) return "unsigned short";
+  else if constexpr (std::is_same_v<T, std::int32_t>) return "long";
+  else if constexpr (std::is_same_v<T, std::uint32_t>) return "unsigned long";
+  else if constexpr (std::is_same_v<T, std::int64_t>) return "long long";
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return "unsigned long long";
+  else return "number";
+}
+
+template <class T>
+bool ParseInteger(T& value, std::string_view text, std::string* why) {
+  using Wide = std::conditional_t<std::is_signed_v<T>, long long, unsigned long long>;
+  const std::string range = "out of range for " + std::string(IdlName<T>()) + " (" +
+                            std::to_string(+std::numeric_limits<T>::min()) + ".." +
+                            std::to_string(+std::numeric_limits<T>::max()) + ")";
+  // An unsigned type: a negative integer is out of range, not malformed.
+  const bool negative = !std::is_signed_v<T> && text.size() > 1 && text[0] == '-';
+  const std::string_view digits = negative ? text.substr(1) : text;
+  Wide wide{};
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, wide);
+  if (ptr != end || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+    return Fail(why, "not an integer");
+  }
+  if (ec == std::errc::result_out_of_range || (negative && wide != 0) ||
+      wide < static_cast<Wide>(std::numeric_limits<T>::min()) ||
+      wide > static_cast<Wide>(std::numeric_limits<T>::max())) {
+    return Fail(why, range);
+  }
+  value = static_cast<T>(wide);
+  return true;
+}
+
+template <class T>
+bool ParseFloat(T& value, std::string_view text, std::string* why) {
+  T parsed{};
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, parsed);
+  if (ptr != end || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
+    return Fail(why, "not a number");
+  }
+  if (ec == std::errc::result_out_of_range) {
+    return Fail(why, "out of range for " + std::string(IdlName<T>()));
+  }
+  if (!std::isfinite(parsed)) return Fail(why, "not a finite number");
+  value = parsed;
+  return true;
+}
+
+// A value that has no members or elements: number, boolean, character, enum, string.
+template <class T>
+bool SetLeaf(T& value, std::string_view text, std::string* why) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (text != "true" && text != "false") return Fail(why, "not a boolean (true or false)");
+    value = text == "true";
+    return true;
+  } else if constexpr (std::is_same_v<T, char>) {
+    if (text.size() != 1) return Fail(why, "not a single character");
+    value = text[0];
+    return true;
+  } else if constexpr (std::is_enum_v<T>) {
+    if (FromString(text, &value)) return true;
+    return Fail(why, "not an enumerator of " + std::string(EnumName(value)) + " (" +
+                         std::string(Enumerators(value)) + ")");
+  } else if constexpr (std::is_integral_v<T>) {
+    return ParseInteger(value, text, why);
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return ParseFloat(value, text, why);
+  } else if constexpr (kIsFixedString<T>) {
+    if (text.size() > value.max_size) {
+      return Fail(why, std::to_string(text.size()) + " characters, beyond the IDL bound " +
+                           std::to_string(value.max_size));
+    }
+    value = std::string(text);
+    return true;
+  } else {
+    static_assert(sizeof(T) == 0, "this IDL type cannot be set from text");
+  }
+}
+
+template <class T>
+std::string_view KindOf(const T& value) {
+  if constexpr (Message<T>) return StructName(value);
+  else if constexpr (kIsVector<T>) return "sequence";
+  else if constexpr (kIsArray<T>) return "array";
+  else if constexpr (kIsFixedString<T>) return "string";
+  else if constexpr (std::is_enum_v<T>) return EnumName(value);
+  else return IdlName<T>();
+}
+
+// "[3]rest" -> index 3 and "rest"; false if malformed.
+bool SplitIndex(std::string_view rest, std::size_t& index, std::string_view& after) {
+  const std::size_t close = rest.find(']');
+  if (rest.empty() || rest[0] != '[' || close == std::string_view::npos || close == 1) return false;
+  const char* end = rest.data() + close;
+  const auto [ptr, ec] = std::from_chars(rest.data() + 1, end, index);
+  if (ec != std::errc() || ptr != end) return false;
+  after = rest.substr(close + 1);
+  return true;
+}
+
+template <class T>
+bool SetValue(T& value, std::string_view rest, std::string_view text, Bounds bounds,
+              std::string* why);
+
+// A sequence (bound: its IDL bound) or an array (fixed: its length is the bound).
+template <class List>
+bool SetElement(List& list, bool fixed, std::size_t bound, std::string_view rest,
+                std::string_view text, Bounds inner, std::string* why) {
+  const std::string what = fixed ? "an array of " + std::to_string(bound) + " elements"
+                                 : "a sequence of at most " + std::to_string(bound) + " elements";
+  if (rest.empty()) return Fail(why, what + ": give a list [a, b, ...] or one element [i]");
+  if (rest == ".length") {
+    std::size_t length = 0;
+    if (!ParseInteger(length, text, why)) return false;
+    if (fixed && length != bound) {
+      return Fail(why, what + ", not " + std::to_string(length));
+    }
+    if (length > bound) {
+      return Fail(why, "length " + std::to_string(length) + " is beyond the IDL bound " +
+                           std::to_string(bound));
+    }
+    if constexpr (kIsVector<List>) list.resize(length);
+    return true;
+  }
+  std::size_t index = 0;
+  std::string_view after;
+  if (!SplitIndex(rest, index, after)) {
+    return Fail(why, what + ", it has no field '" + std::string(rest.substr(1)) + "'");
+  }
+  if (index >= bound) {
+    return Fail(why, "index " + std::to_string(index) + " is beyond the IDL bound " +
+                         std::to_string(bound) + " (0.." + std::to_string(bound - 1) + ")");
+  }
+  if constexpr (kIsVector<List>) {
+    if (index >= list.size()) {
+      List grown = list;  // unchanged on failure
+      grown.resize(index + 1);
+      if (!SetValue(grown[index], after, text, inner, why)) return false;
+      list = std::move(grown);
+      return true;
+    }
+  }
+  return SetValue(list[index], after, text, inner, why);
+}
+
+template <class T>
+bool SetValue(T& value, std::string_view rest, std::string_view text, Bounds bounds,
+              std::string* why) {
+  if constexpr (Message<T>) {
+    if (rest.empty()) {
+      return Fail(why, "a " + std::string(StructName(value)) + " struct: set its fields (" +
+                           std::string(FieldNames(value)) + ")");
+    }
+    if (rest[0] != '.') return Fail(why, "a " + std::string(StructName(value)) + ", not a list");
+    return SetField(value, rest.substr(1), text, why);
+  } else if constexpr (kIsVector<T>) {
+    const std::size_t bound = bounds.empty() ? value.max_size() : bounds.front();
+    return SetElement(value, false, bound, rest, text, bounds.empty() ? bounds : bounds.subspan(1),
+                      why);
+  } else if constexpr (kIsArray<T>) {
+    return SetElement(value, true, value.size(), rest, text, bounds, why);
+  } else {
+    if (!rest.empty()) {
+      return Fail(why, "a " + std::string(KindOf(value)) +
+                           (rest[0] == '[' ? ", not a list" : ", it has no fields"));
+    }
+    return SetLeaf(value, text, why);
+  }
+}
+
+}  // namespace
+"""
+
+
+def sequence_bounds(t: idl.Type) -> List[int]:
+    """The bounds of the sequences nested in t, outermost first (arrays add none)."""
+    t = idl.resolve(t)
+    if isinstance(t, idl.Sequence):
+        return [t.bound] + sequence_bounds(t.element)
+    if isinstance(t, idl.Array):
+        return sequence_bounds(t.element)
+    return []
+
+
+def gen_field_text_cc(model: idl.Model, prefix: str) -> str:
+    def names(d):
+        if isinstance(d, idl.Enum):
+            return (f"[[maybe_unused]] std::string_view EnumName({d.name}) {{ return \"{d.name}\"; }}\n"
+                    f"[[maybe_unused]] std::string_view Enumerators({d.name}) {{\n"
+                    f"  return {cxx_string(', '.join(d.enumerators))};\n}}\n")
+        return (f"[[maybe_unused]] std::string_view StructName(const {d.name}&) {{ "
+                f"return \"{d.name}\"; }}\n"
+                f"[[maybe_unused]] std::string_view FieldNames(const {d.name}&) {{\n"
+                f"  return {cxx_string(', '.join(m.name for m in d.members))};\n}}\n")
+
+    def body(d):
+        out = [f"\nbool SetField({d.name}& sample, std::string_view path, std::string_view text,\n"
+               f"              std::string* why) {{\n"
+               "  const auto [name, rest] = SplitHead(path);\n"]
+        for m in d.members:
+            bounds = sequence_bounds(m.type)
+            if bounds:
+                out.append(f"  if (name == \"{m.name}\") {{\n"
+                           f"    static constexpr std::size_t kBounds[] = {{"
+                           + ", ".join(str(b) for b in bounds) + "};\n"
+                           f"    return SetValue(sample.{m.name}(), rest, text, kBounds, why);\n"
+                           "  }\n")
+            else:
+                out.append(f"  if (name == \"{m.name}\") "
+                           f"return SetValue(sample.{m.name}(), rest, text, {{}}, why);\n")
+        fields = ", ".join(m.name for m in d.members)
+        out.append(f"  return Fail(why, \"no field '\" + std::string(name) + "
+                   f"\"' in {d.name} (fields: {fields})\");\n}}\n")
+        return "".join(out)
+
+    entries = "".join(
+        f"      {{\"{s.cpp_name}\",\n"
+        f"       [](void* p, std::string_view field, std::string_view value, std::string* w) {{\n"
+        f"         return SetField(*static_cast<{s.cpp_name}*>(p), field, value, w);\n"
+        f"       }}}},\n" for s in model.structs())
+    scopes = sorted({"::".join(d.scope) for d in model.structs()})
+    helpers = "".join(f"\nnamespace {ns} {{\n{FIELD_TEXT_HELPERS}}}  // namespace {ns}\n"
+                      for ns in scopes)
+    # The names come first: the helper templates find them by ordinary lookup.
+    name_tables = namespaced(model.enums() + model.structs(),
+                             lambda d: "namespace {\n" + names(d) + "}  // namespace\n")
+    return (BANNER + f'#include "{prefix}/field_text.h"\n\n'
+            "#include <algorithm>\n#include <array>\n#include <charconv>\n#include <cmath>\n"
+            "#include <cstddef>\n#include <cstdint>\n#include <limits>\n#include <span>\n"
+            "#include <string>\n#include <type_traits>\n#include <utility>\n#include <vector>\n\n"
+            f'#include "{prefix}/introspection.h"\n' +
+            name_tables + helpers + namespaced(model.structs(), body) +
+            "\nnamespace activedoor::msg {\n\n"
+            "bool SetField(std::string_view type_name, void* sample, std::string_view path,\n"
+            "              std::string_view text, std::string* why) {\n"
+            "  struct Entry {\n    std::string_view name;\n"
+            "    bool (*set)(void*, std::string_view, std::string_view, std::string*);\n  };\n"
+            f"  static const Entry kEntries[] = {{\n{entries}  }};\n"
+            "  for (const Entry& entry : kEntries) {\n"
+            "    if (entry.name == type_name) return entry.set(sample, path, text, why);\n  }\n"
+            "  return Fail(why, \"unknown type \" + std::string(type_name));\n}\n\n"
+            "}  // namespace activedoor::msg\n")
 
 
 # --- fastdds_type_support.h/.cc ------------------------------------------------------------------
@@ -818,6 +1142,8 @@ def main(argv: List[str]) -> int:
                 "types.h": gen_types_h(model, args.prefix),
                 "introspection.h": gen_introspection_h(model, args.prefix),
                 "introspection.cc": gen_introspection_cc(model, args.prefix),
+                "field_text.h": gen_field_text_h(model, args.prefix),
+                "field_text.cc": gen_field_text_cc(model, args.prefix),
                 "fastdds_type_support.h": gen_type_support_h(),
                 "fastdds_type_support.cc": gen_type_support_cc(model, args.prefix),
                 "testing.h": gen_testing_h(model, args.prefix),

@@ -347,7 +347,7 @@ TEST(TopicCommand, ListShowsAPublishedTopicWithTypeAndCounts) {
   auto pub = MakeTransport(67, "pub");
   auto writer = pub->CreateWriter(Spec("listed_topic", ControlQos(), "front_left/test"));
   ASSERT_TRUE(writer);
-  const CommandResult r = Topic({"list", "--domain", "67", "--wait", "1.5"});
+  const CommandResult r = Topic({"list", "--domain", "67"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("listed_topic"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(std::string(kCommandType)), std::string::npos) << r.out;

@@ -15,7 +15,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: activedoor topic list [--wait S] | echo <topic> [--count N] [--wait S] | "
-    "hz <topic> [--window N] [--count N] [--wait S] | info <topic> [--wait S]  [--domain N]";
+    "hz <topic> [--window N] [--count N] [--wait S] | info <topic> [--wait S] | "
+    "pub <topic> '{field: value, ...}' | field=value ... [--rate HZ] [--count N] [--type T] "
+    "[--wait S]  [--domain N]";
 
 int Usage(std::ostream& err, const std::string& why) {
   err << "activedoor topic: " << why << "\n" << kUsage << "\n";
@@ -33,6 +35,14 @@ bool ParseSeconds(const std::string& text, std::chrono::milliseconds& value) {
   const double s = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !(s >= 0) || s > 86400) return false;
   value = std::chrono::milliseconds(static_cast<long>(s * 1000));
+  return true;
+}
+
+bool ParseRate(const std::string& text, double& value) {
+  char* end = nullptr;
+  const double hz = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(hz > 0) || hz > 10000) return false;
+  value = hz;
   return true;
 }
 
@@ -60,7 +70,7 @@ int TopicCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     out << kUsage << "\n";
     return 0;
   }
-  const bool takes_topic = sub == "echo" || sub == "hz" || sub == "info";
+  const bool takes_topic = sub == "echo" || sub == "hz" || sub == "info" || sub == "pub";
   if (!takes_topic && sub != "list") return Usage(err, "unknown subcommand '" + sub + "'");
 
   TopicArgs a;
@@ -71,12 +81,16 @@ int TopicCommand(const std::vector<std::string>& args, std::ostream& out, std::o
     }
     a.domain = static_cast<int>(d);
   }
-  if (takes_topic) a.wait = std::chrono::seconds(5);
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& word = args[i];
     if (word.rfind("--", 0) != 0) {
-      if (!takes_topic || !a.topic.empty()) return Usage(err, "unexpected argument '" + word + "'");
-      a.topic = word;
+      if (sub == "pub" && !a.topic.empty()) {
+        a.fields.push_back(word);
+      } else if (!takes_topic || !a.topic.empty()) {
+        return Usage(err, "unexpected argument '" + word + "'");
+      } else {
+        a.topic = word;
+      }
       continue;
     }
     if (i + 1 == args.size()) return Usage(err, word + " needs a value");
@@ -91,10 +105,15 @@ int TopicCommand(const std::vector<std::string>& args, std::ostream& out, std::o
       if (!ParseSeconds(value, a.wait)) {
         return Usage(err, "--wait '" + value + "' is not seconds >= 0");
       }
-    } else if (word == "--count" && (sub == "echo" || sub == "hz")) {
+    } else if (word == "--count" && (sub == "echo" || sub == "hz" || sub == "pub")) {
       if (!ParseLong(value, 1, a.count)) return Usage(err, "--count '" + value + "' is not >= 1");
     } else if (word == "--window" && sub == "hz") {
       if (!ParseLong(value, 2, a.window)) return Usage(err, "--window '" + value + "' is not >= 2");
+    } else if (word == "--rate" && sub == "pub") {
+      if (!ParseRate(value, a.rate))
+        return Usage(err, "--rate '" + value + "' is not 0 < Hz <= 10000");
+    } else if (word == "--type" && sub == "pub") {
+      a.type = value;
     } else {
       return Usage(err, "unknown option '" + word + "' for " + sub);
     }
@@ -104,6 +123,7 @@ int TopicCommand(const std::vector<std::string>& args, std::ostream& out, std::o
   if (sub == "list") return TopicList(a, out, err);
   if (sub == "info") return TopicInfo(a, out, err);
   InterruptScope interrupt;
+  if (sub == "pub") return TopicPub(a, out, err);
   return sub == "echo" ? TopicEcho(a, out, err) : TopicHz(a, out, err);
 }
 

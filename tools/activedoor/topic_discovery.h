@@ -4,16 +4,18 @@
 #include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "activedoor/runtime/fastdds_transport.h"
 #include "activedoor/runtime/qos.h"
 #include "activedoor/runtime/result.h"
+#include "topic_discovery_rules.h"
 
 namespace activedoor::tools {
 
@@ -28,8 +30,13 @@ struct DiscoveredEndpoint {
   runtime::QosProfile qos;              // as offered (writer) or requested (reader)
   int liveliness_kind = 0;              // 0 automatic, 1 manual by participant, 2 by topic
   std::string durability_name;          // the announced kind, also TRANSIENT / PERSISTENT
+  std::vector<std::string> partitions;  // of its publisher or subscriber; empty: the default
 };
 
+// The participant takes the discovery configuration the ECUs take: the XML profiles Fast DDS
+// loads (FASTRTPS_DEFAULT_PROFILES_FILE, DEFAULT_FASTRTPS_PROFILES.xml) and ROS_DISCOVERY_SERVER.
+// Where discovery goes through a discovery server it joins as a SUPER_CLIENT: a plain client
+// learns only of endpoints that match its own, and a tool has to see all of them.
 class DiscoveryWatcher final : private eprosima::fastdds::dds::DomainParticipantListener {
  public:
   static runtime::Expected<std::unique_ptr<DiscoveryWatcher>> Create(int domain);
@@ -41,10 +48,29 @@ class DiscoveryWatcher final : private eprosima::fastdds::dds::DomainParticipant
   std::vector<DiscoveredEndpoint> Endpoints() const;
   // Waits up to `timeout` for an endpoint (a writer, if `writer`) of `topic`; true when seen.
   bool WaitFor(const std::string& topic, bool writer, std::chrono::milliseconds timeout);
+  // Waits until discovery has settled by `rules`, counting from `since`; returns kSettled or
+  // kTimedOut (then the endpoints may be partial), kWatching only when interrupted by SIGINT.
+  DiscoverySettling::State WaitForSettled(const DiscoverySettling& rules,
+                                          std::chrono::steady_clock::time_point since);
+  // Waits up to `wait` for an endpoint of `topic`, then until discovery settles (at most 5 s
+  // more), so that the topic's other endpoints show as well.
+  struct TopicWatch {
+    bool found = false;    // an endpoint of the topic was discovered
+    bool settled = false;  // and discovery settled; if not, endpoints may be missing
+  };
+  TopicWatch WatchTopic(const std::string& topic, std::chrono::milliseconds wait);
+  // Whether any participant other than our own was discovered.
+  bool AnyParticipant() const;
+  // The discovery protocol the participant runs, e.g. "SIMPLE" or "SUPER_CLIENT".
+  std::string DiscoveryProtocol() const;
+
+  // A topic of `type_name` (a type of the IDL registry, registered on first use) in the
+  // participant; the caller deletes it. A participant holds one topic per name.
+  runtime::Expected<eprosima::fastdds::dds::Topic*> CreateTopic(const std::string& topic,
+                                                                const std::string& type_name);
 
   int domain() const { return domain_; }
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
-  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
 
  private:
   explicit DiscoveryWatcher(int domain) : domain_(domain) {}
@@ -59,9 +85,9 @@ class DiscoveryWatcher final : private eprosima::fastdds::dds::DomainParticipant
 
   int domain_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
-  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
+  std::optional<std::chrono::steady_clock::time_point> last_change_;
   std::map<std::string, std::string> participant_names_;  // guid prefix -> name
   std::map<std::string, std::pair<std::string, DiscoveredEndpoint>>
       endpoints_;  // guid -> (prefix, e)

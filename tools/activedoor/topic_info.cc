@@ -1,7 +1,7 @@
 // `topic info`: every endpoint of a topic with owner and QoS, and every writer x reader pair
 // checked with the runtime's request-versus-offered rules.
+#include <cstdio>
 #include <ostream>
-#include <thread>
 
 #include "topic_discovery.h"
 #include "topic_subcommands.h"
@@ -41,11 +41,14 @@ void PrintEndpoint(std::ostream& out, const DiscoveredEndpoint& e, int index) {
       << "    qos:         " << runtime::ToString(e.qos.reliability) << ", " << e.durability_name
       << ", keep_last " << (e.qos.depth > 0 ? std::to_string(e.qos.depth) : "?") << ", deadline "
       << Millis(e.qos.deadline) << ", liveliness " << LivelinessKind(e.liveliness_kind) << " lease "
-      << Millis(e.qos.liveliness_lease) << "\n";
+      << Millis(e.qos.liveliness_lease) << "\n"
+      << "    partition:   " << PartitionsText(e.partitions) << "\n";
 }
 
-// IncompatiblePolicies covers what a QosProfile can express; foreign endpoints may also use
-// manual liveliness, which ranks above automatic.
+// Why a pair does not match. IncompatiblePolicies covers what a QosProfile can express;
+// foreign endpoints may also use manual liveliness, which ranks above automatic, and
+// partitions (DDS does not count a partition mismatch as incompatible QoS, but the pair does
+// not match all the same).
 std::vector<std::string> Incompatibilities(const DiscoveredEndpoint& w,
                                            const DiscoveredEndpoint& r) {
   std::vector<std::string> why = runtime::IncompatiblePolicies(w.qos, r.qos);
@@ -53,6 +56,10 @@ std::vector<std::string> Incompatibilities(const DiscoveredEndpoint& w,
     why.push_back(std::string("liveliness kind: reader requests ") +
                   LivelinessKind(r.liveliness_kind) + ", writer offers " +
                   LivelinessKind(w.liveliness_kind));
+  }
+  if (!PartitionsMatch(w.partitions, r.partitions)) {
+    why.push_back("partition: writer in " + PartitionsText(w.partitions) + ", reader in " +
+                  PartitionsText(r.partitions) + ", none in common");
   }
   return why;
 }
@@ -65,14 +72,16 @@ int TopicInfo(const TopicArgs& args, std::ostream& out, std::ostream& err) {
     err << "activedoor topic info: " << watcher.message() << "\n";
     return 1;
   }
-  // Wait for the topic, then discover until 1.5 s have passed, so all its endpoints show.
-  const auto start = std::chrono::steady_clock::now();
-  if (!(*watcher)->WaitFor(args.topic, /*writer=*/false, args.wait)) {
+  const DiscoveryWatcher::TopicWatch watch = (*watcher)->WatchTopic(args.topic, args.wait);
+  if (!watch.found) {
     err << "activedoor topic info: topic '" << args.topic << "': not found on domain "
-        << args.domain << " (waited " << args.wait.count() << " ms)\n";
+        << args.domain << " (waited " << args.wait.count()
+        << " ms, discovery: " << (*watcher)->DiscoveryProtocol() << ")\n";
     return 1;
   }
-  std::this_thread::sleep_until(start + std::chrono::milliseconds(1500));
+  if (!watch.settled) {
+    err << "activedoor topic info: discovery had not settled; endpoints may be missing\n";
+  }
 
   std::vector<DiscoveredEndpoint> writers, readers;
   for (DiscoveredEndpoint& e : (*watcher)->Endpoints()) {

@@ -1,6 +1,7 @@
+// `topic list`: every topic discovered on the domain, once discovery has settled.
+#include <cstdio>
 #include <map>
 #include <ostream>
-#include <thread>
 
 #include "topic_discovery.h"
 #include "topic_subcommands.h"
@@ -13,7 +14,12 @@ int TopicList(const TopicArgs& args, std::ostream& out, std::ostream& err) {
     err << "activedoor topic list: " << watcher.message() << "\n";
     return 1;
   }
-  std::this_thread::sleep_for(args.wait);
+  const auto start = std::chrono::steady_clock::now();
+  DiscoverySettling rules;
+  rules.maximum = args.wait;
+  const auto state = (*watcher)->WaitForSettled(rules, start);
+  const double waited_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   struct Row {
     std::string type;
@@ -25,8 +31,20 @@ int TopicList(const TopicArgs& args, std::ostream& out, std::ostream& err) {
     if (row.type.empty() || e.is_writer) row.type = e.type_name;
     ++(e.is_writer ? row.writers : row.readers);
   }
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f s", waited_s);
+  if (state == DiscoverySettling::State::kTimedOut) {
+    err << "activedoor topic list: discovery had not settled after " << seconds
+        << "; the list may be partial (a longer --wait may show more)\n";
+  }
+  if (!(*watcher)->AnyParticipant()) {
+    err << "activedoor topic list: no participant discovered on domain " << args.domain
+        << " within " << seconds << " (discovery: " << (*watcher)->DiscoveryProtocol() << ")\n";
+    return 0;
+  }
   if (rows.empty()) {
-    err << "no topics discovered on domain " << args.domain << "\n";
+    err << "activedoor topic list: no topics discovered on domain " << args.domain
+        << " (only participants without endpoints)\n";
     return 0;
   }
   std::size_t topic_width = 0, type_width = 0;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "activedoor/runtime/result.h"
@@ -15,17 +16,32 @@
 
 namespace activedoor::tools {
 
+// One sample as the reader took it.
+struct ReceivedSample {
+  const void* data;  // valid during the callback only
+  // When the writer wrote it, on the writer's system clock; none if the writer did not say.
+  std::optional<std::chrono::nanoseconds> source_time;
+  std::string writer;  // tells the writers of a topic apart (not readable text)
+};
+
+struct SubscriptionOptions {
+  // Whether a transient-local writer's history arrives too (echo: the latest state at once).
+  // Without it the reader is volatile, and a writer sends it only what it writes from then on.
+  bool history = true;
+};
+
 class TopicSubscription final : private eprosima::fastdds::dds::DataReaderListener {
  public:
-  // Called on a Fast DDS thread; `sample` is valid during the call only.
-  using SampleCallback = std::function<void(const runtime::TopicType& type, const void* sample)>;
+  // Called on a Fast DDS thread.
+  using SampleCallback =
+      std::function<void(const runtime::TopicType& type, const ReceivedSample& sample)>;
 
   // Waits up to `wait` for a writer of `topic` (an endpoint of any kind is enough to learn the
-  // type), then reads with the reliability and durability every discovered writer offers, so a
-  // transient-local writer's history arrives too. Errors name the topic or the unknown type.
+  // type), then reads with the reliability every discovered writer offers and in every
+  // partition they write in. Errors name the topic or the unknown type.
   static runtime::Expected<std::unique_ptr<TopicSubscription>> Create(
       DiscoveryWatcher& watcher, const std::string& topic, std::chrono::milliseconds wait,
-      SampleCallback callback);
+      SubscriptionOptions options, SampleCallback callback);
   ~TopicSubscription() override;  // no callback runs after it returns
   TopicSubscription(const TopicSubscription&) = delete;
   TopicSubscription& operator=(const TopicSubscription&) = delete;
@@ -40,6 +56,7 @@ class TopicSubscription final : private eprosima::fastdds::dds::DataReaderListen
   SampleCallback callback_;
   void* sample_;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;  // in the writers' partitions
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   std::mutex callback_mutex_;
   bool active_ = true;

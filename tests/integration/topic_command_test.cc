@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -39,6 +40,7 @@
 #include "activedoor/msg/introspection.h"
 #include "activedoor/runtime/fastdds_transport.h"
 #include "child_process.h"
+#include "topic_subcommands.h"
 
 namespace activedoor::testing {
 namespace {
@@ -131,6 +133,35 @@ CommandResult TopicInChild(const ScratchDir& dir, const std::vector<std::string>
           ReadFile(prefix + ".err")};
 }
 
+// Interrupts a running echo or hz like Ctrl-C once `limit` has passed, so that a regression
+// fails the test instead of hanging it.
+class Watchdog {
+ public:
+  explicit Watchdog(std::chrono::seconds limit)
+      : thread_([this, limit] {
+          std::unique_lock lock(mutex_);
+          if (!cv_.wait_for(lock, limit, [this] { return done_; })) {
+            tools::topic_interrupted = true;
+          }
+        }) {}
+  ~Watchdog() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
 bool WaitForFile(const std::string& path, std::chrono::milliseconds limit) {
   const auto end = std::chrono::steady_clock::now() + limit;
   while (!std::filesystem::exists(path)) {
@@ -169,6 +200,7 @@ TEST(TopicHz, HistoryOfATransientLocalWriterIsNotCountedAsLiveSamples) {
   ASSERT_TRUE(writer.started());
   ASSERT_TRUE(WaitForFile(ready, 30s)) << "the writer did not write its history";
 
+  Watchdog watchdog(60s);
   const CommandResult r =
       Topic({"hz", "hz_history", "--domain", "150", "--count", "6", "--wait", "30"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -333,6 +365,7 @@ TEST(TopicEcho, ReadsAWriterInANonDefaultPartition) {
   dds::DataWriter* writer = left.Writer("partitioned_echo", {"left_door"}, "left/writer");
   ASSERT_NE(writer, nullptr);
   RawPeriodicWriter writing(writer, 20ms);
+  Watchdog watchdog(60s);  // without the writer's partition, echo would wait forever
   const CommandResult r =
       Topic({"echo", "partitioned_echo", "--domain", "160", "--count", "1", "--wait", "20"});
   EXPECT_EQ(r.code, 0) << r.err;

@@ -20,8 +20,8 @@ commands:
                         folder (summary, trace, plots, topic recording)
   launch <deployment.yaml> [--domain N] [--duration S]
                         start the components of one ECU configuration in this process
-  topic list | echo <topic> | hz <topic> | info <topic>  [--domain N]
-                        inspect a running system over DDS
+  topic list | echo <topic> | hz <topic> | info <topic> | pub <topic> <fields>  [--domain N]
+                        inspect a running system over DDS, or write to it
   can dump [--count N] [--timeout S] | send <Message.Signal=value ...> [--counter N]
                         read and write the door bus by name (DBC, E2E)  [--interface I] [--dbc F]
   component list | describe <type>

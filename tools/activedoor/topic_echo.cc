@@ -133,7 +133,7 @@ int TopicHz(const TopicArgs& args, std::ostream& out, std::ostream& err) {
     double rate = 0;
     int timed = 0;
     for (const auto& [id, w] : writers) {
-      if (w.intervals.empty()) continue;
+      if (w.intervals.empty() || w.Mean() <= 0) continue;  // all stamps alike: no rate
       all.insert(all.end(), w.intervals.begin(), w.intervals.end());
       rate += 1.0 / w.Mean();
       ++timed;

@@ -3,6 +3,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <set>
 #include <thread>
@@ -152,13 +153,15 @@ int TopicPub(const TopicArgs& args, std::ostream& out, std::ostream& err) {
                          "' is not a topic type of this build (one of: " + TypeNames() + ")");
     }
   }
-  // With the type known, bad fields are reported before any waiting.
-  auto check_fields = [&](const runtime::TopicType& t) {
-    OwnedSample probe(t);
-    return ApplyFields(t, probe.get(), args.fields, nullptr);
+  std::unique_ptr<OwnedSample> sample;
+  std::set<std::string> given;  // the fields set from the command line
+  auto build = [&](const runtime::TopicType& t) {
+    sample = std::make_unique<OwnedSample>(t);
+    return ApplyFields(t, sample->get(), args.fields, &given);
   };
+  // With the type known, bad fields are reported before any waiting.
   if (type != nullptr) {
-    if (auto s = check_fields(*type); !s) return fail(2, s.message());
+    if (auto s = build(*type); !s) return fail(2, s.message());
   }
 
   auto watcher = DiscoveryWatcher::Create(args.domain);
@@ -193,16 +196,10 @@ int TopicPub(const TopicArgs& args, std::ostream& out, std::ostream& err) {
       return fail(1, "topic '" + args.topic + "' has type '" + discovered_type +
                          "', which is not in this build's IDL type registry");
     }
-    if (auto s = check_fields(*type); !s) return fail(2, s.message());
+    if (auto s = build(*type); !s) return fail(2, s.message());
   } else if (found && discovered_type != type->name) {
     return fail(1, "topic '" + args.topic + "' has type '" + discovered_type + "', not '" +
                        std::string(type->name) + "'");
-  }
-
-  OwnedSample sample(*type);
-  std::set<std::string> given;
-  if (auto s = ApplyFields(*type, sample.get(), args.fields, &given); !s) {
-    return fail(2, s.message());
   }
 
   Publication pub(**watcher);
@@ -243,17 +240,17 @@ int TopicPub(const TopicArgs& args, std::ostream& out, std::ostream& err) {
     }
     const long n = published + 1;
     if (!given.contains("header.stamp_ns")) {
-      msg::SetField(type->name, sample.get(), "header.stamp_ns",
+      msg::SetField(type->name, sample->get(), "header.stamp_ns",
                     std::to_string(stamps.Now().count()));
     }
     if (!given.contains("header.sequence_number")) {
-      msg::SetField(type->name, sample.get(), "header.sequence_number", std::to_string(n));
+      msg::SetField(type->name, sample->get(), "header.sequence_number", std::to_string(n));
     }
     if (published == 0) {
-      type->print(out, sample.get(), 0);
+      type->print(out, sample->get(), 0);
       out << "---\n" << std::flush;
     }
-    if (!pub.writer->write(sample.get())) {
+    if (!pub.writer->write(sample->get())) {
       return fail(1, "topic '" + args.topic + "': write failed");
     }
     ++published;

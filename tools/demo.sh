@@ -17,7 +17,7 @@ trap cleanup EXIT
 sleep 3
 
 step() { printf '\n\033[1m$ activedoor %s\033[0m\n' "$*"; "$bin" "$@"; }
-step topic list --wait 3
+step topic list
 step topic info door_estimate
 step topic hz sensor_frame --count 2
 step topic echo door_estimate --count 1

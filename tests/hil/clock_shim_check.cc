@@ -1,8 +1,8 @@
 // Run inside tools/vcan-sandbox: the clocks a guest process reads agree with the guest kernel's.
 // In User-Mode Linux, tools/uml/clock_shim.c answers clock_gettime from the TSC; this checks
 // that it is the one answering, and that for 1.5 s (renewing its anchors 15 times)
-// CLOCK_MONOTONIC and CLOCK_REALTIME stay within 250 us of the kernel's clock (a read of which
-// takes ~60 us there) and never go backwards, in two threads at once. Natively (no shim) the
+// CLOCK_MONOTONIC stays within 250 us of the kernel's clock (a read of which takes ~60 us there)
+// and never goes backwards, and CLOCK_REALTIME is the same clock, in two threads at once. Natively (no shim) the
 // same checks hold against the vDSO.
 #include <dlfcn.h>
 #include <sys/syscall.h>
@@ -81,7 +81,12 @@ int main() {
   constexpr std::int64_t kTolerance = 250'000;
   check(mono.worst_gap_ns <= kTolerance, "CLOCK_MONOTONIC within 250 us of the kernel's, worst ns",
         mono.worst_gap_ns);
-  check(real.worst_gap_ns <= kTolerance, "CLOCK_REALTIME within 250 us of the kernel's, worst ns",
+  // The guest kernel steps its wall clock to the host's when a loaded guest has fallen behind,
+  // and the shim follows at its next anchor; nothing of the product times itself by the wall
+  // clock (the runtime's clock is CLOCK_MONOTONIC). So CLOCK_REALTIME only has to be the same
+  // clock: within 1 s.
+  constexpr std::int64_t kWallTolerance = 1'000'000'000;
+  check(real.worst_gap_ns <= kWallTolerance, "CLOCK_REALTIME within 1 s of the kernel's, worst ns",
         real.worst_gap_ns);
   check(mono.backwards == 0, "CLOCK_MONOTONIC never went backwards, times", mono.backwards);
   return failures == 0 ? 0 : 1;

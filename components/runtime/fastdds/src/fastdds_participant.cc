@@ -32,7 +32,9 @@ Expected<std::shared_ptr<Participant>> Participant::Create(const FastDdsOptions&
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.participant_name.empty() ? "activedoor" : options.participant_name);
-  if (!options.shared_memory) {  // see FastDdsOptions::shared_memory
+  // See FastDdsOptions::shared_memory. Transports an XML profile names (e.g. TCP to a discovery
+  // server) are the user's choice and stay.
+  if (!options.shared_memory && qos.transport().use_builtin_transports) {
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());

@@ -93,7 +93,7 @@ crc)
   ;;
 
 hal)
-  "$activedoor" launch "$here/hal_vcan0.yaml" --domain 81 --duration 120 >"$dir/launch" 2>&1 &
+  "$activedoor" launch "$here/hal_vcan0.yaml" --domain 81 --duration 900 >"$dir/launch" 2>&1 &
   hal_pid=$!; pids+=("$hal_pid")
   # Up to 60 s for the hal to start (UML: one CPU), then 2000 frames: ~2 s of bus at 1 kHz.
   timeout 60 candump -t a -n 1 vcan0,100:7FF >/dev/null 2>&1

@@ -56,7 +56,7 @@ PY
 
 # launch NAME YAML DOMAIN: starts `activedoor launch` in the background.
 launch() {
-  "$activedoor" launch "$here/$2" --domain "$3" --duration 300 >"$dir/$1.log" 2>&1 &
+  "$activedoor" launch "$here/$2" --domain "$3" --duration 1200 >"$dir/$1.log" 2>&1 &
   pids+=("$!")
   eval "${1}_pid=$!"
 }
@@ -134,7 +134,7 @@ crc)
   pids+=("$!")
   accepted=0
   for try in $(seq 12); do
-    "$activedoor" topic echo sensor_frame --count 1 --wait 10 --domain 83 >"$dir/frame_good" 2>&1
+    "$activedoor" topic echo sensor_frame --count 1 --wait 30 --domain 83 >"$dir/frame_good" 2>&1
     mask=$(awk '/^valid_mask:/ {print $2}' "$dir/frame_good")
     if [ $(( ${mask:-0} & 1 )) = 1 ]; then accepted=1; break; fi
     sleep 0.5

@@ -25,6 +25,12 @@ void DoorModeLogic::UpdateHold(const CycleInputs& in) {
 void DoorModeLogic::Enter(const Transition& row, const CycleInputs& in,
                           const DerivedSignals& signals) {
   const ModeParameters& p = parameters_;
+  if (row.to == Mode::kSafeState) {
+    ++safe_state_entries_;
+  } else if (view_.fault_latched) {
+    ++safe_state_recoveries_;
+  }
+  view_.fault_latched = row.to == Mode::kSafeState;
   view_.mode = row.to;
   view_.motion_since = in.time;
   view_.motion_held = false;

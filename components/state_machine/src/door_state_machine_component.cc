@@ -1,6 +1,7 @@
 #include "activedoor/state_machine/door_state_machine_component.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
@@ -64,6 +65,12 @@ std::vector<std::string> SplitNames(const std::string& text) {
   return names;
 }
 
+std::string FormatSeconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", s);
+  return text;
+}
+
 }  // namespace
 
 DoorStateMachineComponent::DoorStateMachineComponent(runtime::ComponentContext context)
@@ -118,6 +125,13 @@ runtime::Status DoorStateMachineComponent::OnConfigure() {
   p.clamping_warning_stops_short = clamping_warning_stops_short_;
   p.auto_reset = auto_reset_;
   p.reset_time = reset_time_;
+  p.recovery_time = recovery_time_;
+  if (p.recovery_time <= estimate_timeout_) {
+    return runtime::Error{
+        name() + ": parameter recovery_time = " + std::to_string(p.recovery_time) +
+        " s is not longer than estimate_timeout = " + std::to_string(estimate_timeout_.value()) +
+        " s; the end of one stale period would reset the latched safe state"};
+  }
   if (p.stall_time < p.standstill_dwell) {
     return runtime::Error{
         name() + ": parameter stall_time = " + std::to_string(p.stall_time) +
@@ -208,8 +222,14 @@ void DoorStateMachineComponent::Evaluate(bool heartbeat) {
   in.user_event = pending_event_;
   pending_event_.reset();
 
+  const bool was_latched = logic_->fault_latched();
   const CycleResult result = logic_->Step(in);
   const ModeOutputs& o = result.outputs;
+  if (logic_->fault_latched() && result.transition) {
+    ReportLatch();
+  } else if (was_latched && !logic_->fault_latched()) {
+    ClearFault(kFaultSafeStateLatched);
+  }
   const bool changed =
       !published_ || result.transition ||
       static_cast<int>(o.mode) != static_cast<int>(out_.state()) ||
@@ -221,6 +241,8 @@ void DoorStateMachineComponent::Evaluate(bool heartbeat) {
   out_.active_law(static_cast<msg::ControlLaw>(o.law));
   out_.lock_request(static_cast<msg::LockRequest>(o.lock));
   out_.target_position(o.goal ? std::vector<double>{*o.goal} : std::vector<double>{});
+  out_.safe_state_entries(logic_->safe_state_entries());
+  out_.safe_state_recoveries(logic_->safe_state_recoveries());
   if (result.transition) {
     const TransitionRecord& t = *result.transition;
     msg::ModeTransition mt;
@@ -240,6 +262,16 @@ void DoorStateMachineComponent::Evaluate(bool heartbeat) {
     out_.last_transition(mt);
   }
   if (door_mode_.Publish(out_)) published_ = true;
+}
+
+void DoorStateMachineComponent::ReportLatch() {
+  const ModeParameters& p = parameters_;
+  ReportFault(kFaultSafeStateLatched,
+              "SAFE_STATE latched (entry " + std::to_string(logic_->safe_state_entries()) + ", " +
+                  std::to_string(logic_->safe_state_recoveries()) + " recoveries): " +
+                  (p.auto_reset ? "leaves after " + FormatSeconds(p.recovery_time) +
+                                      " s of clean inputs or on a STOP request"
+                                : std::string("leaves on a STOP request once the fault is gone")));
 }
 
 }  // namespace activedoor::state_machine

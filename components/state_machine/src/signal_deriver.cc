@@ -90,8 +90,9 @@ DerivedSignals SignalDeriver::Derive(const CycleInputs& in, const ModeView& view
     if (signal == Signal::kAO) out.requested_target = in.user_event->target;
   }
 
+  const double hold = view.fault_latched ? parameters_.recovery_time : parameters_.reset_time;
   if (view.mode == Mode::kSafeState && parameters_.auto_reset && clean_since_ &&
-      in.time - *clean_since_ >= parameters_.reset_time && !out.Contains(Signal::kReset)) {
+      in.time - *clean_since_ >= hold && !out.Contains(Signal::kReset)) {
     out.Add(Signal::kReset);
   }
 

@@ -292,8 +292,51 @@ TEST(DoorModeLogic, FaultFromAnyModeGoesToSafeStateAndResetsOnlyOnceItIsGone) {
   door.Step();
   EXPECT_EQ(door.mode(), Mode::kSafeState);
   door.in.component_fault = false;
-  ASSERT_TRUE(door.RunUntilMode(Mode::kReady, 2 * P{}.reset_time));
+  ASSERT_TRUE(door.RunUntilMode(Mode::kReady, P{}.recovery_time + 0.002));
   EXPECT_EQ(door.transitions.back().signal, Signal::kReset);
+}
+
+// The safe state latches: after a FAULT, a short clean stretch (one stale period ending) does not
+// reset it; only recovery_time of clean inputs does. The start-up SAFE_STATE keeps reset_time.
+TEST(DoorModeLogic, SafeStateAfterAFaultLatchesForTheRecoveryTimeAndIsCounted) {
+  static_assert(P{}.recovery_time > 2 * P{}.reset_time);
+  SimpleDoor door = ReadyDoor();
+  EXPECT_EQ(door.logic.safe_state_entries(), 0u) << "the start-up SAFE_STATE is no entry";
+  EXPECT_FALSE(door.logic.fault_latched());
+  for (int stall = 0; stall < 5; ++stall) {
+    door.in.estimate_fresh = false;  // a deadline miss on a loaded host
+    door.Step();
+    EXPECT_EQ(door.mode(), Mode::kSafeState);
+    door.in.estimate_fresh = true;
+    // Clean for twice the start-up reset_time, still well short of recovery_time.
+    door.RunFor(2 * P{}.reset_time);
+    EXPECT_EQ(door.mode(), Mode::kSafeState) << "stall " << stall << ": the safe state latches";
+    EXPECT_TRUE(door.logic.fault_latched());
+  }
+  EXPECT_EQ(door.logic.safe_state_entries(), 1u) << "one entry: it never left";
+  EXPECT_EQ(door.logic.safe_state_recoveries(), 0u);
+  // Clean from now on: the reset fires recovery_time after the first clean cycle (1 ms steps;
+  // one step of slack for the rounding of the accumulated time).
+  const double clean_from = door.in.time - 2 * P{}.reset_time;
+  ASSERT_TRUE(door.RunUntilMode(Mode::kReady, P{}.recovery_time + 0.01));
+  EXPECT_NEAR(door.transitions.back().time - clean_from, P{}.recovery_time, SimpleDoor::kDt * 1.5);
+  EXPECT_EQ(door.transitions.back().signal, Signal::kReset);
+  EXPECT_FALSE(door.logic.fault_latched());
+  EXPECT_EQ(door.logic.safe_state_entries(), 1u);
+  EXPECT_EQ(door.logic.safe_state_recoveries(), 1u);
+}
+
+TEST(DoorModeLogic, StopRequestResetsTheLatchedSafeStateOnceTheFaultIsGone) {
+  SimpleDoor door = ReadyDoor();
+  door.in.component_fault = true;
+  door.Step();
+  ASSERT_EQ(door.mode(), Mode::kSafeState);
+  door.in.component_fault = false;
+  door.Step();
+  door.Request(Request::kStop);
+  door.Step();
+  EXPECT_EQ(door.mode(), Mode::kReady) << "the explicit reset needs no clean stretch";
+  EXPECT_EQ(door.logic.safe_state_recoveries(), 1u);
 }
 
 TEST(DoorModeLogic, WithoutAutoResetOnlyTheUsersStopRequestLeavesSafeState) {

@@ -208,7 +208,61 @@ TEST(DoorStateMachineComponent, AHalFaultIsSafeStateWithinOneEstimateCycle) {
   world.Run(500ms);
   EXPECT_EQ(world.Mode(), msg::MODE_SAFE_STATE) << "stays while the fault lasts";
   world.hal.faulty = false;
-  ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms)) << "the fault cleared: automatic reset";
+  // The safe state latches for recovery_time (0.5 s) of clean inputs after the fault is gone.
+  ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 600ms)) << "the fault cleared: automatic reset";
+}
+
+// A loaded host: every 150 ms the estimate stalls for 25 ms, past its 20 ms deadline. Each stall
+// is a FAULT; the 125 ms of clean estimates between two stalls are shorter than recovery_time
+// (0.5 s), so the door enters SAFE_STATE once and stays there instead of flapping to READY and
+// back after every stall. Once the stalls stop, it resets recovery_time after the last one.
+TEST(DoorStateMachineComponent, RepeatedEstimateStallsLatchTheSafeStateInsteadOfFlapping) {
+  World world;
+  ASSERT_TRUE(world.RunUntil(msg::MODE_READY, 300ms));
+  const std::size_t first = world.probe.modes.size() - 1;  // the READY sample
+  for (int stall = 0; stall < 10; ++stall) {
+    world.feeder.sending = false;
+    world.Run(25ms);
+    world.feeder.sending = true;
+    world.Run(125ms);
+  }
+  int entries = 0;
+  int recoveries = 0;
+  for (std::size_t i = first + 1; i < world.probe.modes.size(); ++i) {
+    const auto before = world.probe.modes[i - 1].state();
+    const auto now = world.probe.modes[i].state();
+    entries += before != msg::MODE_SAFE_STATE && now == msg::MODE_SAFE_STATE;
+    recoveries += before == msg::MODE_SAFE_STATE && now != msg::MODE_SAFE_STATE;
+  }
+  EXPECT_EQ(entries, 1) << "the first stall";
+  EXPECT_EQ(recoveries, 0) << "1.5 s of stalls: SAFE_STATE latched throughout";
+  EXPECT_EQ(world.Mode(), msg::MODE_SAFE_STATE);
+  EXPECT_EQ(world.probe.last().safe_state_entries(), 1u);
+  EXPECT_EQ(world.probe.last().safe_state_recoveries(), 0u);
+  const auto faults = world.machine.faults();
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_EQ(faults[0].code, DoorStateMachineComponent::kFaultSafeStateLatched);
+  EXPECT_NE(faults[0].message.find("SAFE_STATE latched (entry 1, 0 recoveries)"), std::string::npos)
+      << faults[0].message;
+
+  // The last stall ended 125 ms ago; the reset comes 0.5 s after it (+1 ms estimate period).
+  const auto took = world.RunUntil(msg::MODE_READY, 500ms);
+  ASSERT_TRUE(took);
+  EXPECT_NEAR(std::chrono::duration<double>(*took).count(), 0.5 - 0.125, 0.002);
+  EXPECT_EQ(world.probe.last().safe_state_entries(), 1u);
+  EXPECT_EQ(world.probe.last().safe_state_recoveries(), 1u);
+  EXPECT_TRUE(world.machine.faults().empty()) << "the latch's fault clears with the reset";
+}
+
+TEST(DoorStateMachineComponent, ARecoveryTimeNotLongerThanOneStalePeriodIsAConfigureError) {
+  LockstepWorld w;
+  auto c = std::make_unique<DoorStateMachineComponent>(
+      w.executor.MakeContext("state_machine", "front_left", {}, 1));
+  const runtime::Status s =
+      w.executor.Add(std::move(c), {{"recovery_time", "0.2"}, {"estimate_timeout", "0.2"}});
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("recovery_time"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("estimate_timeout"), std::string::npos) << s.message();
 }
 
 TEST(DoorStateMachineComponent, AFaultOfAComponentNotWatchedIsIgnored) {

@@ -16,11 +16,16 @@
 //   motion_hold  an opening that starts with the door in the latch (PRE_LATCH, MAIN_LATCH or
 //                RELEASING) waits for the latch to open; meanwhile the published goal is the
 //                position where it waits, so motion control holds the door there.
+//   safe state   the start-up SAFE_STATE resets after reset_time of clean inputs; a SAFE_STATE
+//                that a FAULT entered latches: it resets after recovery_time of clean inputs
+//                (or the user's STOP request once the fault is gone). Entries by a FAULT and the
+//                RESETs out of them are counted.
 //   lock         RELEASE while an opening waits for the latch; CINCH while the door sits in
 //                PRE_LATCH in READY, HAND_MODE, AUTO_CLOSE or AUTO_PUSH_CLOSE with no clamping
 //                warning (never pull a trapped body part into the lock); otherwise NONE.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "activedoor/state_machine/cycle_inputs.h"
@@ -63,6 +68,11 @@ class DoorModeLogic {
   Mode mode() const { return machine_.mode(); }
   const ModeOutputs& outputs() const { return outputs_; }
   const ModeParameters& parameters() const { return parameters_; }
+  // SAFE_STATE was entered by a FAULT and is not left yet (the latched safe state).
+  bool fault_latched() const { return view_.fault_latched; }
+  // FAULT transitions into SAFE_STATE, and RESETs out of such a SAFE_STATE, since construction.
+  std::uint32_t safe_state_entries() const { return safe_state_entries_; }
+  std::uint32_t safe_state_recoveries() const { return safe_state_recoveries_; }
 
  private:
   void Enter(const Transition& row, const CycleInputs& in, const DerivedSignals& signals);
@@ -75,6 +85,8 @@ class DoorModeLogic {
   ModeView view_;
   bool reverse_armed_ = false;
   double hold_position_ = 0.0;  // [rad]
+  std::uint32_t safe_state_entries_ = 0;
+  std::uint32_t safe_state_recoveries_ = 0;
   ModeOutputs outputs_;
 };
 

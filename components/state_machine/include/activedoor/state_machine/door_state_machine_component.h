@@ -16,7 +16,8 @@
 //                                  degradations listed in `tolerated_faults` (the runtime marks
 //                                  every fault ERROR, so severity alone cannot tell them apart)
 // Output
-//   door_mode        (state)       on every change and every 100 ms; last_transition filled.
+//   door_mode        (state)       on every change and every 100 ms; last_transition filled,
+//                                  safe_state_entries / safe_state_recoveries counted.
 //                                  target_position: 1 element in the automatic modes (while an
 //                                  opening waits for the latch: the position where it waits),
 //                                  empty otherwise
@@ -38,9 +39,13 @@
 
 namespace activedoor::state_machine {
 
+// Health: fault kFaultSafeStateLatched while a SAFE_STATE that a FAULT entered is latched; its
+// message names the entry and recovery counts and the way out.
 class DoorStateMachineComponent final : public runtime::Component {
  public:
   explicit DoorStateMachineComponent(runtime::ComponentContext context);
+
+  enum FaultCode : std::uint32_t { kFaultSafeStateLatched = 1 };
 
   // The instance names `fault_sources` lists, parsed on configure.
   const std::vector<std::string>& fault_sources() const { return fault_source_names_; }
@@ -68,6 +73,7 @@ class DoorStateMachineComponent final : public runtime::Component {
   void OnEstimateSilent(const char* why);
   // Runs one cycle of the logic; publishes when the outputs changed, or always on the heartbeat.
   void Evaluate(bool heartbeat);
+  void ReportLatch();
 
   runtime::Parameter<double> max_opening_{*this, {.name = "max_opening", .unit = "rad",
       .default_value = 1.2, .min = 0.1, .max = 2.0,
@@ -98,11 +104,15 @@ class DoorStateMachineComponent final : public runtime::Component {
       .description = "a clamping WARNING while closing brakes short (EMERGENCY_STOP) like a STOP "
                      "instead of a Regular Stop; for warnings that come too late for a smooth stop"}};
   runtime::Parameter<bool> auto_reset_{*this, {.name = "auto_reset", .default_value = true,
-      .description = "leave SAFE_STATE by itself once the inputs are clean for reset_time "
-                     "(otherwise only a STOP request resets)"}};
+      .description = "leave SAFE_STATE by itself once the inputs are clean for reset_time or "
+                     "recovery_time (otherwise only a STOP request resets)"}};
   runtime::Parameter<double> reset_time_{*this, {.name = "reset_time", .unit = "s",
       .default_value = 0.1, .min = 0.0, .max = 60.0,
-      .description = "inputs clean this long before the automatic reset"}};
+      .description = "start-up SAFE_STATE: inputs clean this long before the automatic reset"}};
+  runtime::Parameter<double> recovery_time_{*this, {.name = "recovery_time", .unit = "s",
+      .default_value = 0.5, .min = 0.1, .max = 60.0,
+      .description = "SAFE_STATE after a fault (latched): every input clean this long before "
+                     "the automatic reset; longer than one stale period (estimate_timeout)"}};
   runtime::Parameter<double> estimate_timeout_{*this, {.name = "estimate_timeout", .unit = "s",
       .default_value = 0.02, .min = 0.001, .max = 1.0,
       .description = "an estimate older than this is silent (checked on the heartbeat)"}};

@@ -16,7 +16,11 @@ struct ModeParameters {
   bool clamping_warning_stops_short = false;  // a clamping WARNING brakes like a STOP (when the
                                               // warning comes too late for a smooth stop)
   bool auto_reset = true;   // leave SAFE_STATE by itself once the inputs are clean
-  double reset_time = 0.1;  // [s] clean this long before the automatic RESET
+  double reset_time = 0.1;  // [s] start-up SAFE_STATE: clean this long before the automatic RESET
+  // [s] SAFE_STATE entered by a FAULT: clean this long before the automatic RESET. Longer than
+  // any single stale period, so a loaded host that misses deadlines now and then keeps the
+  // door latched in SAFE_STATE instead of flapping between it and READY.
+  double recovery_time = 0.5;
 };
 
 }  // namespace activedoor::state_machine

@@ -15,7 +15,8 @@
 //              active = false while its push mode runs.
 //   STOP       on the STOP request; in SAFE_STATE the STOP request is the RESET instead.
 //   RESET      also by itself in SAFE_STATE, when auto_reset is on and no fault was present for
-//              reset_time.
+//              reset_time (the start-up SAFE_STATE) or recovery_time (a SAFE_STATE a FAULT
+//              entered: it latches; the end of one stale period is never enough).
 //   TOUCH      on the rising edge of the touch sensor (a hand that stays on the door does not
 //              stop the reversal after clamping; FINISH's guard reads the level).
 //   FINISH     stop modes: at rest for standstill_dwell. Automatic motions: goal reached
@@ -56,6 +57,7 @@ struct ModeView {
   std::optional<double> goal;  // [rad] of an automatic motion
   bool motion_held = false;    // opening waits for the latch to release
   double held_since = 0.0;     // [s]
+  bool fault_latched = false;  // SAFE_STATE was entered by a FAULT (not the start-up one)
 };
 
 class SignalDeriver {

@@ -3,6 +3,7 @@
 add_library(activedoor_hal STATIC
   src/button_events.cc
   src/can_bus_parameters.cc
+  src/command_path_latch.cc
   src/command_selector.cc
   src/door_hal.cc
   src/latency_histogram.cc

@@ -49,4 +49,12 @@ CommandSelector::Selection CommandSelector::Select(msg::ControlLaw law, std::int
   return {};
 }
 
+std::optional<std::int64_t> CommandSelector::NewestAge(std::int64_t now_ns) const {
+  std::optional<std::int64_t> newest;
+  for (const auto& h : held_) {
+    if (h && (!newest || now_ns - h->received_ns < *newest)) newest = now_ns - h->received_ns;
+  }
+  return newest;
+}
+
 }  // namespace activedoor::hal

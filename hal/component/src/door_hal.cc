@@ -59,6 +59,13 @@ runtime::Expected<std::uint32_t> ParseModes(const std::string& text) {
   return mask;
 }
 
+const char* ModeName(msg::DoorModeState state) {
+  for (const auto& [name, mode] : kModeNames) {
+    if (mode == state) return name;
+  }
+  return "?";
+}
+
 std::string FormatMs(double ms) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", ms);
@@ -133,7 +140,12 @@ msg::GateDecision ToDecision(devices::GateReason reason) {
 
 }  // namespace
 
-DoorHal::DoorHal(runtime::ComponentContext context) : Component(std::move(context)) {}
+DoorHal::DoorHal(runtime::ComponentContext context) : Component(std::move(context)) {
+  // A killed control ECU: DDS reports its door_mode writer gone (lease or participant timeout);
+  // another writer still alive (a restarted state machine) keeps the source.
+  door_mode_.set_on_writer_lost(
+      [this] { door_mode_writer_lost_ = door_mode_.alive_writers() == 0; });
+}
 DoorHal::~DoorHal() = default;
 
 runtime::Status DoorHal::OnConfigure() {
@@ -207,6 +219,7 @@ runtime::Status DoorHal::OnConfigure() {
   auto gate = devices::SafetyGate::Create(gate_config);
   if (!gate) return gate.status();
   gate_.emplace(*gate);
+  command_path_ = CommandPathLatch(static_cast<std::int64_t>(command_recovery_time_ms_ * 1e6));
 
   auto bus = can_bus_.OpenBus();
   if (!bus) return bus.status();
@@ -274,6 +287,8 @@ runtime::Status DoorHal::ConfigureUltrasonic() {
 runtime::Status DoorHal::OnActivate() {
   activated_ns_ = Now().count();
   commands_.Clear();  // nothing from before this activation may reach the drives
+  command_path_.Reset();
+  door_mode_writer_lost_ = false;
   buttons_ = {};
   lock_request_sent_.reset();
   obstacles_sent_ns_ = 0;
@@ -344,42 +359,20 @@ void DoorHal::Cycle() {
   in.now_ns = now;
   in.sensors_valid = sensors_valid;
   in.drive_fault = drive_fault;
-  msg::ControlLaw law = msg::LAW_NONE;
-  if (const msg::DoorMode* mode = door_mode_.latest()) {
-    in.door_mode = static_cast<std::uint32_t>(mode->state());
-    in.have_door_mode = true;
-    law = mode->active_law();
-  }
-  const std::int64_t timeout_ns = static_cast<std::int64_t>(command_timeout_ms_ * 1e6);
-  const CommandSelector::Selection selection = commands_.Select(law, now, timeout_ns);
-  if (const msg::ActuatorCommand* cmd = selection.command) {
-    in.command_age_ns = selection.age_ns;
-    in.source_selected = !selection.wrong_source;
-    in.mode = cmd->mode() == msg::ACTUATOR_MODE_TORQUE  ? devices::RequestedMode::kTorque
-              : cmd->mode() == msg::ACTUATOR_MODE_BRAKE ? devices::RequestedMode::kBrake
-                                                        : devices::RequestedMode::kDisabled;
-    in.torque = cmd->torque();
-    in.torque_limit = cmd->torque_limit();
-  }
+  UpdateCommandPath(now, in);
   const devices::GateOutput out = gate_->Step(in);
   if (devices::IsBlocked(out.reason)) ++gate_rejections_;
-  if (out.reason == devices::GateReason::kBlockedStale && in.command_age_ns &&
-      !selection.awaiting_answer) {
-    ReportFault(kFaultCommandStale, "actuator_command older than " + FormatMs(command_timeout_ms_) +
-                                        " ms: zero torque, brake engaged");
-  } else if (out.reason != devices::GateReason::kBlockedStale) {
-    ClearFault(kFaultCommandStale);
-  }
   SendCommands(out);
   SendLockCommand(now);
 
   const std::size_t n = drives_.size();
   auto& st = status_sample_;
-  st.state(devices::IsBlocked(out.reason) && out.reason != devices::GateReason::kBlockedStale &&
-                   out.reason != devices::GateReason::kBlockedMode
-               ? msg::ACTUATOR_STATE_FAULT
-           : out.enable ? msg::ACTUATOR_STATE_ACTIVE
-                        : msg::ACTUATOR_STATE_STANDBY);
+  const bool gate_fault = devices::IsBlocked(out.reason) &&
+                          out.reason != devices::GateReason::kBlockedStale &&
+                          out.reason != devices::GateReason::kBlockedMode;
+  st.state(gate_fault || command_path_.latched() ? msg::ACTUATOR_STATE_FAULT
+           : out.enable                          ? msg::ACTUATOR_STATE_ACTIVE
+                                                 : msg::ACTUATOR_STATE_STANDBY);
   st.gate_decision(ToDecision(out.reason));
   st.applied_torque(std::vector<double>(out.torque.begin(), out.torque.begin() + n));
   std::vector<double> current(n), speed(n), temperature(n);
@@ -394,6 +387,63 @@ void DoorHal::Cycle() {
   st.gate_rejections(gate_rejections_);
   st.drive_fault_code(fault_code);
   (void)status_.Publish(st);
+}
+
+void DoorHal::UpdateCommandPath(std::int64_t now_ns, devices::GateInput& in) {
+  const msg::DoorMode* mode = door_mode_.latest();
+  const std::int64_t mode_timeout_ns = static_cast<std::int64_t>(door_mode_timeout_ms_ * 1e6);
+  const bool mode_stale = mode && now_ns - door_mode_.received_at().count() > mode_timeout_ns;
+  const bool mode_lost = mode && (mode_stale || door_mode_writer_lost_);
+  const bool mode_fresh = mode && !mode_lost;
+  const msg::ControlLaw law = mode_fresh ? mode->active_law() : msg::LAW_NONE;
+  const std::int64_t timeout_ns = static_cast<std::int64_t>(command_timeout_ms_ * 1e6);
+  const CommandSelector::Selection selection = commands_.Select(law, now_ns, timeout_ns);
+  const bool own = selection.command != nullptr && !selection.wrong_source;
+  command_path_.Step(
+      {.now_ns = now_ns,
+       .door_mode_lost = mode_lost,
+       .door_mode_fresh = mode_fresh,
+       .law = law,
+       .command_fresh = own && selection.age_ns <= timeout_ns,
+       .command_stale = own && selection.age_ns > timeout_ns && !selection.awaiting_answer});
+
+  if (command_path_.command_stale()) {
+    ReportFault(kFaultCommandStale, "actuator_command older than " + FormatMs(command_timeout_ms_) +
+                                        " ms: zero torque, brake engaged");
+  } else {
+    ClearFault(kFaultCommandStale);
+  }
+  if (command_path_.source_lost()) {
+    // Fixed text while the loss lasts (no ages), so health is not republished every cycle.
+    const std::optional<std::int64_t> newest = commands_.NewestAge(now_ns);
+    std::string why = !mode_lost   ? "door_mode back, awaiting recovery"
+                      : mode_stale ? "no door_mode for " + FormatMs(door_mode_timeout_ms_) + " ms"
+                                   : "the door_mode writer is gone";
+    if (mode_lost) {
+      why += std::string(" (last ") + ModeName(mode->state()) + ")";
+      why += newest && *newest <= timeout_ns ? ", actuator_command still fresh"
+                                             : ", actuator_command stale";
+    }
+    ReportFault(kFaultCommandSourceLost,
+                "command source lost: " + why + ": SAFE_STATE, no torque, brake");
+  } else {
+    ClearFault(kFaultCommandSourceLost);
+  }
+
+  if (mode) {
+    in.have_door_mode = true;
+    in.door_mode = static_cast<std::uint32_t>(mode_fresh ? mode->state() : msg::MODE_SAFE_STATE);
+  }
+  if (command_path_.latched()) return;  // the gate sees no command: kBlockedStale
+  if (const msg::ActuatorCommand* cmd = selection.command) {
+    in.command_age_ns = selection.age_ns;
+    in.source_selected = !selection.wrong_source;
+    in.mode = cmd->mode() == msg::ACTUATOR_MODE_TORQUE  ? devices::RequestedMode::kTorque
+              : cmd->mode() == msg::ACTUATOR_MODE_BRAKE ? devices::RequestedMode::kBrake
+                                                        : devices::RequestedMode::kDisabled;
+    in.torque = cmd->torque();
+    in.torque_limit = cmd->torque_limit();
+  }
 }
 
 void DoorHal::Drain(std::int64_t now_ns) {
@@ -558,7 +608,9 @@ void DoorHal::ReleaseHeldButtons() {
 
 void DoorHal::SendLockCommand(std::int64_t now_ns) {
   const msg::DoorMode* mode = door_mode_.latest();
-  const msg::LockRequest request = mode ? mode->lock_request() : msg::LOCK_REQUEST_NONE;
+  // A latched command path is the safe state: the lock is neither released nor cinched.
+  const msg::LockRequest request =
+      mode && !command_path_.latched() ? mode->lock_request() : msg::LOCK_REQUEST_NONE;
   const auto& m = lock_command_codec_->message();
   const std::int64_t period_ns = m.cycle_time_ms.value_or(20) * 1'000'000;
   const std::int64_t since = now_ns - lock_command_sent_ns_;

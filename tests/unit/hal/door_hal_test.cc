@@ -556,6 +556,168 @@ TEST(DoorHal, BrakeRequestOfTheSelectedSourceEngagesTheBrake) {
   EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_PASSED);  // asked for, not a rejection
 }
 
+// --- the command path: loss of the control ECU latches the safe state until a defined recovery.
+
+bool HasFaultCode(const msg::ComponentHealth& h, std::uint32_t code) {
+  for (const auto& f : h.faults()) {
+    if (f.code() == code) return true;
+  }
+  return false;
+}
+
+// A stale command in AUTO_OPEN faults (8). The state machine answers with SAFE_STATE, where no
+// law sends commands: the fault must clear there, or the state machine, watching the hal, would
+// never reset (the door stayed in its safe state for good after a control ECU restart).
+TEST(DoorHal, StaleCommandFaultClearsOnceTheStateMachineHoldsTheSafeState) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.Run(12ms);  // command_timeout 10 ms + one cycle + one for health
+  ASSERT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+  h.controller.mode = msg::MODE_SAFE_STATE;
+  h.controller.law = msg::LAW_NONE;
+  h.Run(3ms);  // door_mode sample, hal cycle, health
+  EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+
+  // The state machine's reset: READY selects impedance control, whose commands pass at once.
+  h.controller.mode = msg::MODE_READY;
+  h.controller.law = msg::LAW_IMPEDANCE_CONTROL;
+  h.controller.source = msg::COMMAND_SOURCE_IMPEDANCE_CONTROL;
+  h.controller.torque = -3.0;
+  h.controller.sending = true;
+  h.Run(3ms);
+  EXPECT_NEAR(h.ecu.last_command->torque, -3.0, 1e-9);
+  EXPECT_TRUE(h.ecu.last_command->enable);
+  EXPECT_TRUE(h.probe.health.back().faults().empty());
+}
+
+// The stale-command fault latches: commands that come back in the same mode (the state machine
+// did not pass SAFE_STATE) reach the drive only after command_recovery_time (20 ms) of fresh
+// commands, one per 1 ms cycle; until then zero torque and brake.
+TEST(DoorHal, CommandsThatComeBackPassOnlyAfterTheRecoveryTime) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.Run(15ms);
+  ASSERT_EQ(h.ecu.last_command->torque, 0.0);
+  h.controller.sending = true;
+  h.Run(15ms);  // fresh again for 15 ms < 20 ms
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0) << "still latched";
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+  EXPECT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+  h.Run(8ms);  // 20 ms of fresh commands + one cycle + one for the frame
+  EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_ACTIVE);
+  EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+}
+
+// The control ECU dies in AUTO_OPEN: commands and door_mode stop. The hal must not go on
+// believing AUTO_OPEN: after door_mode_timeout (300 ms; the state machine repeats its mode every
+// 100 ms) it reports the lost command source, naming the last mode, and treats the door as in
+// SAFE_STATE; actuator_status says FAULT from the stale command on (10 ms).
+TEST(DoorHal, ControlEcuThatDiesIsACommandSourceLostFaultAndTheSafeState) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  h.controller.sending = false;
+  h.controller.publishes_mode = false;
+  h.Run(12ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_STALE_INPUT);
+  h.Run(285ms);  // 297 ms since the last door_mode
+  EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandSourceLost));
+  h.Run(5ms);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "command source lost: no door_mode for 300 ms (last AUTO_OPEN), "
+                       "actuator_command stale: SAFE_STATE, no torque, brake"))
+      << h.probe.health.back().faults().back().message().to_string();
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_STALE_INPUT);
+  EXPECT_FALSE(h.ecu.last_command->enable);
+}
+
+// A door_mode writer that leaves (the process ends, or DDS declares it lost) is a lost source at
+// once, without waiting for door_mode_timeout.
+TEST(DoorHal, DoorModeWriterThatLeavesIsACommandSourceLostAtOnce) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.Shutdown();  // its writers leave
+  h.Run(3ms);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "command source lost: the door_mode writer is gone (last AUTO_OPEN)"));
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+}
+
+// The restart of the control ECU, the defined way back: the new state machine starts in
+// SAFE_STATE (a fresh door mode without a law) and clears the hal's latch; then it resets to
+// READY and impedance control's commands pass. The old state machine's last AUTO_OPEN never
+// comes back to life on its own.
+TEST(DoorHal, RestartedControlEcuBringsTheDoorBackThroughSafeStateAndReady) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.controller.publishes_mode = false;
+  h.Run(400ms);
+  ASSERT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandSourceLost));
+  ASSERT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+
+  h.controller.publishes_mode = true;  // restarted: SAFE_STATE, no law, no commands yet
+  h.controller.mode = msg::MODE_SAFE_STATE;
+  h.controller.law = msg::LAW_NONE;
+  h.Run(3ms);
+  EXPECT_TRUE(h.probe.health.back().faults().empty())
+      << h.probe.health.back().faults()[0].message().to_string();
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_STANDBY);
+
+  h.controller.mode = msg::MODE_READY;  // its reset, after its own recovery time
+  h.controller.law = msg::LAW_IMPEDANCE_CONTROL;
+  h.controller.source = msg::COMMAND_SOURCE_IMPEDANCE_CONTROL;
+  h.controller.torque = -3.0;
+  h.controller.sending = true;
+  h.Run(3ms);
+  EXPECT_NEAR(h.ecu.last_command->torque, -3.0, 1e-9);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_ACTIVE);
+}
+
+// A door mode back from a stall that still says AUTO_OPEN does not unlatch by itself.
+TEST(DoorHal, DoorModeBackFromAStallNeedsFreshCommandsForTheRecoveryTime) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  h.controller.lock_request = msg::LOCK_REQUEST_CINCH;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.controller.publishes_mode = false;
+  h.Run(400ms);
+  h.controller.publishes_mode = true;  // AUTO_OPEN again, commands still missing
+  h.Run(50ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "command source lost: door_mode back"));
+  EXPECT_EQ(h.ecu.lock_requests.back(), devices::LockRequestCode::kNone)
+      << "a latched command path neither cinches nor releases";
+  h.controller.sending = true;
+  h.Run(23ms);  // command_recovery_time 20 ms + a cycle + the frame
+  EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  EXPECT_TRUE(h.probe.health.back().faults().empty());
+}
+
 // --- the door lock: DoorLock_Status -> latch_state, lock_request -> DoorLock_Command.
 
 constexpr std::uint32_t Bit(msg::SensorSignal s) { return 1u << static_cast<unsigned>(s); }

@@ -44,6 +44,8 @@ class CommandSelector {
   // source's stale command (the gate blocks it as stale); else nothing. A `law` other than the
   // previous call's begins at now_ns.
   Selection Select(msg::ControlLaw law, std::int64_t now_ns, std::int64_t timeout_ns);
+  // Age of the newest command of any source; nullopt when none is held.
+  std::optional<std::int64_t> NewestAge(std::int64_t now_ns) const;
   // Forgets every command and the law (the next activation starts without any).
   void Clear() {
     held_ = {};

@@ -28,7 +28,18 @@
 // 1/2 reports a fault, 7 CAN send/receive error, 8 command stale, 9 DoorLock_Status invalid
 // (from start-up if door_lock is set, else once it was valid), 10 RemoteControl_Buttons
 // invalid after it was valid once (the remote control is optional), 11 Ultrasonic_Distance
-// invalid after it was valid once, 12 the ultrasonic array reports Blind or Fault.
+// invalid after it was valid once, 12 the ultrasonic array reports Blind or Fault, 13 command
+// source lost (door_mode stale or its writer gone: the control ECU died or stalls).
+//
+// Recovery. Faults 1..7 and 9..12 last as long as their cause: they clear with the first valid
+// frame (the state machine's latched SAFE_STATE keeps the door safe meanwhile). Faults 8 and
+// 13 latch the command path (command_path_latch.h): the loss of the control ECU must not end
+// with whichever sample arrives next. While latched the door counts as in SAFE_STATE: no law,
+// zero torque and brake, lock request NONE, actuator_status FAULT with GATE_BLOCKED_STALE_INPUT.
+// They clear together, only with a fresh door_mode: at once when it selects no law (SAFE_STATE;
+// the state machine's reset then leads out), or after command_recovery_time of fresh commands
+// from the law it selects. A restarted control ECU's state machine starts in SAFE_STATE, so it
+// clears them, resets to READY, and impedance control's commands pass again.
 //
 // The ultrasonic array (optional; parameter `ultrasonic`): Ultrasonic_Distance, E2E-checked
 // (a 20 ms frame: stale after slow_frame_timeout_cycles) -> obstacle_set on every released
@@ -59,6 +70,7 @@
 #include "activedoor/devices/ultrasonic.h"
 #include "activedoor/devices/ultrasonic_array.h"
 #include "activedoor/hal/can_bus_parameters.h"
+#include "activedoor/hal/command_path_latch.h"
 #include "activedoor/hal/command_selector.h"
 #include "activedoor/hal/latency_histogram.h"
 #include "activedoor/msg/actuator.h"
@@ -92,6 +104,7 @@ class DoorHal final : public runtime::Component {
     kFaultButtons = 10,
     kFaultUltrasonic = 11,
     kFaultUltrasonicStatus = 12,
+    kFaultCommandSourceLost = 13,
   };
 
  private:
@@ -125,6 +138,8 @@ class DoorHal final : public runtime::Component {
   void OnUltrasonic(const can::Frame& frame, std::int64_t now_ns);
   void PublishObstacles(const devices::UltrasonicDistances* distances, std::int64_t now_ns);
   void WatchUltrasonic(std::int64_t now_ns);
+  // The door mode the drives obey this cycle, the command to gate, and faults 8 and 13.
+  void UpdateCommandPath(std::int64_t now_ns, devices::GateInput& in);
   runtime::Status ConfigurePeripherals();
   runtime::Status ConfigureUltrasonic();
 
@@ -167,6 +182,26 @@ class DoorHal final : public runtime::Component {
        .min = 1.0,
        .max = 1000.0,
        .description = "an actuator command older than this gives zero torque and brake"}};
+  // The state machine publishes door_mode on every change and every 100 ms (reliable): three
+  // heartbeats without one means it is gone, long before anybody would trust its mode again.
+  runtime::Parameter<double> door_mode_timeout_ms_{
+      *this,
+      {.name = "door_mode_timeout",
+       .unit = "ms",
+       .default_value = 300.0,
+       .min = 1.0,
+       .max = 10000.0,
+       .description = "a door_mode older than this (or without a writer) is lost: the door "
+                      "counts as in SAFE_STATE, fault 13, until the command path recovers"}};
+  runtime::Parameter<double> command_recovery_time_ms_{
+      *this,
+      {.name = "command_recovery_time",
+       .unit = "ms",
+       .default_value = 20.0,
+       .min = 0.0,
+       .max = 1000.0,
+       .description = "after a lost command path (faults 8, 13): fresh commands of the selected "
+                      "law for this long before the gate passes them (SAFE_STATE clears at once)"}};
   // Stale sensor data must reach the safe state within 2 control cycles: with 1 ms frames a
   // 1.5 ms timeout holds the last value over one lost frame and blocks on the second.
   runtime::Parameter<double> sensor_timeout_ms_{
@@ -252,7 +287,9 @@ class DoorHal final : public runtime::Component {
   runtime::Input<msg::ActuatorCommand> command_{
       *this, "actuator_command", "control",
       [this](const msg::ActuatorCommand& c) { OnCommand(c); }};
-  runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state"};
+  runtime::Input<msg::DoorMode> door_mode_{
+      *this, "door_mode", "state",
+      [this](const msg::DoorMode&) { door_mode_writer_lost_ = false; }};
   runtime::Output<msg::SensorFrame> sensor_frame_{*this, "sensor_frame", "control"};
   runtime::Output<msg::ActuatorStatus> status_{*this, "actuator_status", "control"};
   runtime::Output<msg::UserCommand> user_command_{*this, "user_command", "command"};
@@ -275,6 +312,8 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::ProtectedReceiver> slow_rx_;
   std::optional<devices::SafetyGate> gate_;
   CommandSelector commands_;
+  CommandPathLatch command_path_;
+  bool door_mode_writer_lost_ = false;  // since the last door_mode sample
   LatencyHistogram command_age_;
   std::optional<devices::DoorLockStatusCodec> lock_status_codec_;
   std::optional<devices::DoorLockCommandCodec> lock_command_codec_;

@@ -16,6 +16,7 @@
 #include "activedoor/hal/in_process_buses.h"
 #include "activedoor/hal/register.h"
 #include "activedoor/msg/health.h"
+#include "activedoor/state_machine/door_state_machine_component.h"
 #include "test_components.h"
 
 namespace activedoor::hal {
@@ -716,6 +717,112 @@ TEST(DoorHal, DoorModeBackFromAStallNeedsFreshCommandsForTheRecoveryTime) {
   h.Run(23ms);  // command_recovery_time 20 ms + a cycle + the frame
   EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
   EXPECT_TRUE(h.probe.health.back().faults().empty());
+}
+
+// --- a control ECU that dies and restarts, with the real state machine in lock-step.
+
+// The estimator's stand-in: the hal's sensor_frame as a valid estimate of a door at rest.
+class FakeEstimator final : public runtime::Component {
+ public:
+  explicit FakeEstimator(runtime::ComponentContext c) : Component(std::move(c)) {}
+
+ private:
+  void OnFrame(const msg::SensorFrame& f) {
+    msg::DoorEstimate e;
+    e.valid((f.valid_mask() & (1u << msg::SENSOR_POTENTIOMETER)) != 0 && !f.joint_angle().empty());
+    e.position({f.joint_angle().empty() ? 0.0 : f.joint_angle()[0]});
+    e.velocity({0.0});
+    (void)estimate_.Publish(e);
+  }
+  runtime::Input<msg::SensorFrame> frames_{*this, "sensor_frame", "control",
+                                           [this](const msg::SensorFrame& f) { OnFrame(f); }};
+  runtime::Output<msg::DoorEstimate> estimate_{*this, "door_estimate", "control"};
+};
+
+// Impedance control's stand-in: a holding torque on every estimate while its law is selected,
+// nothing otherwise (like the real one).
+class FakeImpedance final : public runtime::Component {
+ public:
+  explicit FakeImpedance(runtime::ComponentContext c) : Component(std::move(c)) {}
+  static constexpr double kTorque = -3.0;
+
+ private:
+  void OnEstimate(const msg::DoorEstimate&) {
+    const msg::DoorMode* m = mode_.latest();
+    if (m == nullptr || m->active_law() != msg::LAW_IMPEDANCE_CONTROL) return;
+    msg::ActuatorCommand c;
+    c.mode(msg::ACTUATOR_MODE_TORQUE);
+    c.source(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL);
+    c.torque({kTorque});
+    (void)command_.Publish(c);
+  }
+  runtime::Input<msg::DoorMode> mode_{*this, "door_mode", "state"};
+  runtime::Input<msg::DoorEstimate> estimates_{
+      *this, "door_estimate", "control", [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
+  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
+};
+
+struct ControlEcuWorld {
+  HalWorld h;
+  struct Ecu {
+    state_machine::DoorStateMachineComponent* machine = nullptr;
+    std::vector<std::string> owners;  // transport owners "<ecu>/<component>", for Silence
+  };
+  ControlEcuWorld() {
+    h.controller.sending = false;  // the real control ECU below stands in for it
+    h.controller.publishes_mode = false;
+  }
+  // Starts one instance of the control ECU; `generation` keeps the names apart.
+  Ecu Start(int generation) {
+    const std::string suffix = generation == 0 ? "" : "_" + std::to_string(generation);
+    Ecu ecu;
+    h.w.Add<FakeEstimator>("estimator" + suffix);
+    ecu.machine = &h.w.Add<state_machine::DoorStateMachineComponent>("state_machine" + suffix);
+    h.w.Add<FakeImpedance>("impedance_control" + suffix);
+    for (const char* name : {"estimator", "state_machine", "impedance_control"}) {
+      ecu.owners.push_back("test_ecu/" + std::string(name) + suffix);
+    }
+    return ecu;
+  }
+  // A killed process: its writers fall silent; nobody hears it leave.
+  void Kill(const Ecu& ecu) {
+    for (const auto& owner : ecu.owners) h.w.transport.Silence(owner);
+  }
+};
+
+// Kill and restart of the control ECU, in lock-step so the timing is the model's, not the host's.
+// Bounds: the state machine's start-up reset needs reset_time (0.1 s) of clean inputs; the hal
+// clears its latch on the first SAFE_STATE door_mode of the new state machine (1 ms after its
+// first estimate) and the holding torque reaches CAN 2 cycles after READY. 0.15 s leaves margin.
+TEST(DoorHal, KilledAndRestartedControlEcuBringsTheDoorBackToReady) {
+  ControlEcuWorld world;
+  HalWorld& h = world.h;
+  const auto first = world.Start(0);
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(300ms);
+  ASSERT_NEAR(h.ecu.last_command->torque, FakeImpedance::kTorque, 1e-9) << "READY holds the door";
+
+  world.Kill(first);
+  h.Run(350ms);  // past door_mode_timeout (300 ms)
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "command source lost: no door_mode for 300 ms "
+                       "(last READY), actuator_command stale"));
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+
+  for (int restart = 1; restart <= 3; ++restart) {  // every restart, not one in three
+    const auto next = world.Start(restart);
+    ASSERT_TRUE(h.w.executor.ActivateAll());
+    h.Run(150ms);
+    EXPECT_NEAR(h.ecu.last_command->torque, FakeImpedance::kTorque, 1e-9) << "restart " << restart;
+    EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_ACTIVE) << "restart " << restart;
+    EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+    EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandSourceLost));
+    world.Kill(next);
+    h.Run(350ms);
+    EXPECT_EQ(h.ecu.last_command->torque, 0.0) << "restart " << restart;
+  }
 }
 
 // --- the door lock: DoorLock_Status -> latch_state, lock_request -> DoorLock_Command.

@@ -16,6 +16,7 @@
 #include "activedoor/hal/in_process_buses.h"
 #include "activedoor/hal/register.h"
 #include "activedoor/msg/health.h"
+#include "activedoor/state_machine/door_state_machine_component.h"
 #include "test_components.h"
 
 namespace activedoor::hal {
@@ -554,6 +555,274 @@ TEST(DoorHal, BrakeRequestOfTheSelectedSourceEngagesTheBrake) {
   EXPECT_EQ(h.ecu.last_command->torque, 0.0);
   EXPECT_FALSE(h.ecu.last_command->brake_release);
   EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_PASSED);  // asked for, not a rejection
+}
+
+// --- the command path: loss of the control ECU latches the safe state until a defined recovery.
+
+bool HasFaultCode(const msg::ComponentHealth& h, std::uint32_t code) {
+  for (const auto& f : h.faults()) {
+    if (f.code() == code) return true;
+  }
+  return false;
+}
+
+// A stale command in AUTO_OPEN faults (8). The state machine answers with SAFE_STATE, where no
+// law sends commands: the fault must clear there, or the state machine, watching the hal, would
+// never reset (the door stayed in its safe state for good after a control ECU restart).
+TEST(DoorHal, StaleCommandFaultClearsOnceTheStateMachineHoldsTheSafeState) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.Run(12ms);  // command_timeout 10 ms + one cycle + one for health
+  ASSERT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+  h.controller.mode = msg::MODE_SAFE_STATE;
+  h.controller.law = msg::LAW_NONE;
+  h.Run(3ms);  // door_mode sample, hal cycle, health
+  EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+
+  // The state machine's reset: READY selects impedance control, whose commands pass at once.
+  h.controller.mode = msg::MODE_READY;
+  h.controller.law = msg::LAW_IMPEDANCE_CONTROL;
+  h.controller.source = msg::COMMAND_SOURCE_IMPEDANCE_CONTROL;
+  h.controller.torque = -3.0;
+  h.controller.sending = true;
+  h.Run(3ms);
+  EXPECT_NEAR(h.ecu.last_command->torque, -3.0, 1e-9);
+  EXPECT_TRUE(h.ecu.last_command->enable);
+  EXPECT_TRUE(h.probe.health.back().faults().empty());
+}
+
+// The stale-command fault latches: commands that come back in the same mode (the state machine
+// did not pass SAFE_STATE) reach the drive only after command_recovery_time (20 ms) of fresh
+// commands, one per 1 ms cycle; until then zero torque and brake.
+TEST(DoorHal, CommandsThatComeBackPassOnlyAfterTheRecoveryTime) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.Run(15ms);
+  ASSERT_EQ(h.ecu.last_command->torque, 0.0);
+  h.controller.sending = true;
+  h.Run(15ms);  // fresh again for 15 ms < 20 ms
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0) << "still latched";
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+  EXPECT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+  h.Run(8ms);  // 20 ms of fresh commands + one cycle + one for the frame
+  EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_ACTIVE);
+  EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+}
+
+// The control ECU dies in AUTO_OPEN: commands and door_mode stop. The hal must not go on
+// believing AUTO_OPEN: after door_mode_timeout (300 ms; the state machine repeats its mode every
+// 100 ms) it reports the lost command source, naming the last mode, and treats the door as in
+// SAFE_STATE; actuator_status says FAULT from the stale command on (10 ms).
+TEST(DoorHal, ControlEcuThatDiesIsACommandSourceLostFaultAndTheSafeState) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  h.controller.sending = false;
+  h.controller.publishes_mode = false;
+  h.Run(12ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_STALE_INPUT);
+  h.Run(285ms);  // 297 ms since the last door_mode
+  EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandSourceLost));
+  h.Run(5ms);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "command source lost: no door_mode for 300 ms (last AUTO_OPEN), "
+                       "actuator_command stale: SAFE_STATE, no torque, brake"))
+      << h.probe.health.back().faults().back().message().to_string();
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_STALE_INPUT);
+  EXPECT_FALSE(h.ecu.last_command->enable);
+}
+
+// A door_mode writer that leaves (the process ends, or DDS declares it lost) is a lost source at
+// once, without waiting for door_mode_timeout.
+TEST(DoorHal, DoorModeWriterThatLeavesIsACommandSourceLostAtOnce) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.Shutdown();  // its writers leave
+  h.Run(3ms);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "command source lost: the door_mode writer is gone (last AUTO_OPEN)"));
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+}
+
+// The restart of the control ECU, the defined way back: the new state machine starts in
+// SAFE_STATE (a fresh door mode without a law) and clears the hal's latch; then it resets to
+// READY and impedance control's commands pass. The old state machine's last AUTO_OPEN never
+// comes back to life on its own.
+TEST(DoorHal, RestartedControlEcuBringsTheDoorBackThroughSafeStateAndReady) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.controller.publishes_mode = false;
+  h.Run(400ms);
+  ASSERT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandSourceLost));
+  ASSERT_TRUE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+
+  h.controller.publishes_mode = true;  // restarted: SAFE_STATE, no law, no commands yet
+  h.controller.mode = msg::MODE_SAFE_STATE;
+  h.controller.law = msg::LAW_NONE;
+  h.Run(3ms);
+  EXPECT_TRUE(h.probe.health.back().faults().empty())
+      << h.probe.health.back().faults()[0].message().to_string();
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_STANDBY);
+
+  h.controller.mode = msg::MODE_READY;  // its reset, after its own recovery time
+  h.controller.law = msg::LAW_IMPEDANCE_CONTROL;
+  h.controller.source = msg::COMMAND_SOURCE_IMPEDANCE_CONTROL;
+  h.controller.torque = -3.0;
+  h.controller.sending = true;
+  h.Run(3ms);
+  EXPECT_NEAR(h.ecu.last_command->torque, -3.0, 1e-9);
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_ACTIVE);
+}
+
+// A door mode back from a stall that still says AUTO_OPEN does not unlatch by itself.
+TEST(DoorHal, DoorModeBackFromAStallNeedsFreshCommandsForTheRecoveryTime) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  h.controller.lock_request = msg::LOCK_REQUEST_CINCH;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.controller.sending = false;
+  h.controller.publishes_mode = false;
+  h.Run(400ms);
+  h.controller.publishes_mode = true;  // AUTO_OPEN again, commands still missing
+  h.Run(50ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "command source lost: door_mode back"));
+  EXPECT_EQ(h.ecu.lock_requests.back(), devices::LockRequestCode::kNone)
+      << "a latched command path neither cinches nor releases";
+  h.controller.sending = true;
+  h.Run(23ms);  // command_recovery_time 20 ms + a cycle + the frame
+  EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  EXPECT_TRUE(h.probe.health.back().faults().empty());
+}
+
+// --- a control ECU that dies and restarts, with the real state machine in lock-step.
+
+// The estimator's stand-in: the hal's sensor_frame as a valid estimate of a door at rest.
+class FakeEstimator final : public runtime::Component {
+ public:
+  explicit FakeEstimator(runtime::ComponentContext c) : Component(std::move(c)) {}
+
+ private:
+  void OnFrame(const msg::SensorFrame& f) {
+    msg::DoorEstimate e;
+    e.valid((f.valid_mask() & (1u << msg::SENSOR_POTENTIOMETER)) != 0 && !f.joint_angle().empty());
+    e.position({f.joint_angle().empty() ? 0.0 : f.joint_angle()[0]});
+    e.velocity({0.0});
+    (void)estimate_.Publish(e);
+  }
+  runtime::Input<msg::SensorFrame> frames_{*this, "sensor_frame", "control",
+                                           [this](const msg::SensorFrame& f) { OnFrame(f); }};
+  runtime::Output<msg::DoorEstimate> estimate_{*this, "door_estimate", "control"};
+};
+
+// Impedance control's stand-in: a holding torque on every estimate while its law is selected,
+// nothing otherwise (like the real one).
+class FakeImpedance final : public runtime::Component {
+ public:
+  explicit FakeImpedance(runtime::ComponentContext c) : Component(std::move(c)) {}
+  static constexpr double kTorque = -3.0;
+
+ private:
+  void OnEstimate(const msg::DoorEstimate&) {
+    const msg::DoorMode* m = mode_.latest();
+    if (m == nullptr || m->active_law() != msg::LAW_IMPEDANCE_CONTROL) return;
+    msg::ActuatorCommand c;
+    c.mode(msg::ACTUATOR_MODE_TORQUE);
+    c.source(msg::COMMAND_SOURCE_IMPEDANCE_CONTROL);
+    c.torque({kTorque});
+    (void)command_.Publish(c);
+  }
+  runtime::Input<msg::DoorMode> mode_{*this, "door_mode", "state"};
+  runtime::Input<msg::DoorEstimate> estimates_{
+      *this, "door_estimate", "control", [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
+  runtime::Output<msg::ActuatorCommand> command_{*this, "actuator_command", "control"};
+};
+
+struct ControlEcuWorld {
+  HalWorld h;
+  struct Ecu {
+    state_machine::DoorStateMachineComponent* machine = nullptr;
+    std::vector<std::string> owners;  // transport owners "<ecu>/<component>", for Silence
+  };
+  ControlEcuWorld() {
+    h.controller.sending = false;  // the real control ECU below stands in for it
+    h.controller.publishes_mode = false;
+  }
+  // Starts one instance of the control ECU; `generation` keeps the names apart.
+  Ecu Start(int generation) {
+    const std::string suffix = generation == 0 ? "" : "_" + std::to_string(generation);
+    Ecu ecu;
+    h.w.Add<FakeEstimator>("estimator" + suffix);
+    ecu.machine = &h.w.Add<state_machine::DoorStateMachineComponent>("state_machine" + suffix);
+    h.w.Add<FakeImpedance>("impedance_control" + suffix);
+    for (const char* name : {"estimator", "state_machine", "impedance_control"}) {
+      ecu.owners.push_back("test_ecu/" + std::string(name) + suffix);
+    }
+    return ecu;
+  }
+  // A killed process: its writers fall silent; nobody hears it leave.
+  void Kill(const Ecu& ecu) {
+    for (const auto& owner : ecu.owners) h.w.transport.Silence(owner);
+  }
+};
+
+// Kill and restart of the control ECU, in lock-step so the timing is the model's, not the host's.
+// Bounds: the state machine's start-up reset needs reset_time (0.1 s) of clean inputs; the hal
+// clears its latch on the first SAFE_STATE door_mode of the new state machine (1 ms after its
+// first estimate) and the holding torque reaches CAN 2 cycles after READY. 0.15 s leaves margin.
+TEST(DoorHal, KilledAndRestartedControlEcuBringsTheDoorBackToReady) {
+  ControlEcuWorld world;
+  HalWorld& h = world.h;
+  const auto first = world.Start(0);
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(300ms);
+  ASSERT_NEAR(h.ecu.last_command->torque, FakeImpedance::kTorque, 1e-9) << "READY holds the door";
+
+  world.Kill(first);
+  h.Run(350ms);  // past door_mode_timeout (300 ms)
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_FALSE(h.ecu.last_command->brake_release);
+  EXPECT_TRUE(HasFault(h.probe.health.back(),
+                       "command source lost: no door_mode for 300 ms "
+                       "(last READY), actuator_command stale"));
+  EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_FAULT);
+
+  for (int restart = 1; restart <= 3; ++restart) {  // every restart, not one in three
+    const auto next = world.Start(restart);
+    ASSERT_TRUE(h.w.executor.ActivateAll());
+    h.Run(150ms);
+    EXPECT_NEAR(h.ecu.last_command->torque, FakeImpedance::kTorque, 1e-9) << "restart " << restart;
+    EXPECT_EQ(h.probe.status->state(), msg::ACTUATOR_STATE_ACTIVE) << "restart " << restart;
+    EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandStale));
+    EXPECT_FALSE(HasFaultCode(h.probe.health.back(), DoorHal::kFaultCommandSourceLost));
+    world.Kill(next);
+    h.Run(350ms);
+    EXPECT_EQ(h.ecu.last_command->torque, 0.0) << "restart " << restart;
+  }
 }
 
 // --- the door lock: DoorLock_Status -> latch_state, lock_request -> DoorLock_Command.

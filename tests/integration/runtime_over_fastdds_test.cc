@@ -2,9 +2,12 @@
 // components in this test process receive; a SIGKILLed publisher is detected and reported.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
+#include "activedoor/msg/door_estimate.h"
 #include "activedoor/msg/health.h"
 #include "activedoor/runtime/fastdds_transport.h"
 #include "activedoor/runtime/realtime_loop.h"
@@ -77,9 +80,29 @@ class HealthProbe final : public runtime::Component {
                                            }};
 };
 
+// Counts the door estimates of the demo control ECU: proof that it is up and writing.
+class EstimateProbe final : public runtime::Component {
+ public:
+  explicit EstimateProbe(runtime::ComponentContext c) : Component(std::move(c)) {}
+  std::atomic<int> received{0};
+
+ private:
+  runtime::Input<msg::DoorEstimate> in_{*this, "door_estimate", "control",
+                                        [this](const msg::DoorEstimate&) { ++received; }};
+};
+
+std::vector<std::string> LaunchEcu(const std::string& deployment, int domain, const char* seconds) {
+  return {ACTIVEDOOR_CLI,
+          "launch",
+          ACTIVEDOOR_SOURCE_DIR "/deployment/" + deployment,
+          "--domain",
+          std::to_string(domain),
+          "--duration",
+          seconds};
+}
+
 std::vector<std::string> LaunchSensorEcu(int domain, const char* seconds) {
-  return {ACTIVEDOOR_CLI, "launch", ACTIVEDOOR_SOURCE_DIR "/deployment/demo_sensor_ecu.yaml",
-          "--domain", std::to_string(domain), "--duration", seconds};
+  return LaunchEcu("demo_sensor_ecu.yaml", domain, seconds);
 }
 
 TEST(RuntimeOverFastDds, SamplesFromAnotherProcessArriveInOrderWithTheirStamps) {
@@ -108,8 +131,8 @@ TEST(RuntimeOverFastDds, KilledPublisherIsReportedAsDeadlineMissAndLostWriterInH
   auto& probe = world.Add<HealthProbe>("probe");
   ChildProcess sensor_ecu(LaunchSensorEcu(52, "60"));
   world.Start();
-  ASSERT_TRUE(world.WaitFor([&] { return listener.received_count > 10; },
-                            std::chrono::seconds(10)));
+  ASSERT_TRUE(
+      world.WaitFor([&] { return listener.received_count > 10; }, std::chrono::seconds(10)));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(listener.health().liveliness_lost, 0u);
   sensor_ecu.Signal(SIGKILL);
@@ -133,6 +156,52 @@ TEST(RuntimeOverFastDds, KilledPublisherIsReportedAsDeadlineMissAndLostWriterInH
   world.Stop();
   EXPECT_GE(listener.writer_lost_callbacks, 1);
   EXPECT_GE(listener.deadline_callbacks, 1);
+}
+
+// A door runs several ECUs. With one of them SIGKILLed and the others alive, the readers of the
+// dead ECU's topics must see its writers lost within the control profile's liveliness lease
+// (500 ms), not only when Fast DDS drops the whole participant (its lease was 20 s), and count
+// the loss on component_health. Domain 170.
+TEST(RuntimeOverFastDds, KilledEcuIsReportedLostWithinTheLeaseWhileAnotherEcuLivesOn) {
+  RealtimeWorld world(170);
+  auto& listener = world.Add<Listener>("listener");
+  auto& estimates = world.Add<EstimateProbe>("estimates");
+  auto& probe = world.Add<HealthProbe>("probe");
+  ChildProcess sensor_ecu(LaunchEcu("demo_sensor_ecu.yaml", 170, "60"));
+  ChildProcess control_ecu(LaunchEcu("demo_control_ecu.yaml", 170, "60"));
+  ASSERT_TRUE(sensor_ecu.started() && control_ecu.started());
+  world.Start();
+  ASSERT_TRUE(world.WaitFor([&] { return listener.received_count > 10 && estimates.received > 10; },
+                            std::chrono::seconds(15)));
+  ASSERT_EQ(listener.health().liveliness_lost, 0u);
+
+  sensor_ecu.Signal(SIGKILL);
+  sensor_ecu.Wait();
+  const auto killed_at = std::chrono::steady_clock::now();
+  // Lease 500 ms plus the reader's polling here and a loaded machine's scheduling: 10 s is a
+  // generous bound, and still half the 20 s after which Fast DDS drops a silent participant by
+  // default, so only the liveliness lease can make it.
+  const bool noticed = world.WaitFor([&] { return listener.health().liveliness_lost > 0; },
+                                     std::chrono::seconds(10));
+  const auto after = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::steady_clock::now() - killed_at);
+  std::printf("SIGKILLed ECU noticed after %lld ms (control lease 500 ms)\n",
+              static_cast<long long>(after.count()));
+  RecordProperty("writer_lost_after_ms", static_cast<int>(after.count()));
+  ASSERT_TRUE(noticed) << "no liveliness loss within 10 s of the SIGKILL";
+  EXPECT_EQ(listener.health().liveliness_lost, 1u);
+  // component_health is published once a second.
+  EXPECT_TRUE(world.WaitFor(
+      [&] {
+        std::lock_guard lock(probe.mutex);
+        for (const auto& h : probe.seen) {
+          if (h.component_name() == "listener" && h.liveliness_losses() == 1) return true;
+        }
+        return false;
+      },
+      std::chrono::seconds(3)));
+  world.Stop();
+  EXPECT_EQ(listener.writer_lost_callbacks, 1);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "activedoor/msg/fastdds_type_support.h"
+#include "fastdds_qos.h"
 
 namespace activedoor::runtime::fastdds {
 namespace dds = eprosima::fastdds::dds;
@@ -32,6 +33,17 @@ Expected<std::shared_ptr<Participant>> Participant::Create(const FastDdsOptions&
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.participant_name.empty() ? "activedoor" : options.participant_name);
+  // See FastDdsOptions::participant_lease: announcements every third of it, so that two may
+  // be lost before the peers drop this participant. A lease an XML profile sets stays.
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  const dds::DomainParticipantQos library_qos;  // Fast DDS's own defaults, without XML
+  const auto& library_default = library_qos.wire_protocol().builtin.discovery_config;
+  if (discovery.leaseDuration == library_default.leaseDuration &&
+      discovery.leaseDuration_announcementperiod ==
+          library_default.leaseDuration_announcementperiod) {
+    discovery.leaseDuration = ToDuration(options.participant_lease);
+    discovery.leaseDuration_announcementperiod = ToDuration(options.participant_lease / 3);
+  }
   // See FastDdsOptions::shared_memory. Transports an XML profile names (e.g. TCP to a discovery
   // server) are the user's choice and stay.
   if (!options.shared_memory && qos.transport().use_builtin_transports) {

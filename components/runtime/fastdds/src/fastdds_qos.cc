@@ -32,11 +32,10 @@ void ApplyCommon(const TopicSpec& spec, Qos& qos) {
   qos.resource_limits().allocated_samples =
       std::min(qos.resource_limits().allocated_samples, depth * kMaxInstances);
   qos.deadline().period = ToDuration(p.deadline);
-  qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  // Manual by topic, asserted by every write: see fastdds_transport.h for why not automatic.
+  // The announcement period only serves the other two kinds and stays at its default.
+  qos.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = ToDuration(p.liveliness_lease);
-  qos.liveliness().announcement_period = p.liveliness_lease.count() == 0
-                                             ? ToDuration(Duration{0})
-                                             : ToDuration(p.liveliness_lease / 3);
   // Our types are never plain (the header holds a string), so data sharing would be off anyway;
   // say so, so that delivery always goes through the transports.
   qos.data_sharing().off();

@@ -1,5 +1,5 @@
 // The Fast DDS binding through the Transport interface only, and `activedoor topic` against it.
-// Every test uses a domain of its own (61-69), so ctest runs them in parallel.
+// Every test uses a domain of its own (61-69, 171), so ctest runs them in parallel.
 //
 // The binary doubles as the writer process of the SIGKILL test:
 //   fastdds_transport_test --role=writer <domain> <topic>
@@ -262,6 +262,29 @@ TEST(FastDdsTransport, LivelinessLostReportedWhenWriterProcessIsKilled) {
   std::printf("liveliness loss of a SIGKILLed writer detected after %lld ms (lease %lld ms)\n",
               static_cast<long long>(detected.count()), static_cast<long long>(kLease.count()));
   EXPECT_LE(detected, 5 * kLease);
+}
+
+// A hung component: its process and participant live on, but its writer writes no more. The
+// reader sees the writer lost one lease after the last sample (liveliness is asserted by
+// writing, see fastdds_transport.h), and alive again with the next sample. Domain 171.
+TEST(FastDdsTransport, WriterThatStopsWritingIsReportedLostAndRevivedByItsNextSample) {
+  auto pub = MakeTransport(171, "pub");
+  auto sub = MakeTransport(171, "sub");
+  RecordingListener listener(CommandType());
+  constexpr auto kLease = 200ms;
+  auto reader = sub->CreateReader(Spec("hung", ControlQos(kLease), "test/sub"), listener);
+  auto writer = pub->CreateWriter(Spec("hung", ControlQos(kLease), "test/pub"));
+  ASSERT_TRUE(reader && writer);
+  Sample sample(CommandType(), 1);
+  {
+    PeriodicWriter writing(**writer, sample.get(), 10ms);
+    ASSERT_TRUE(listener.WaitFor(10s, [](auto& l) { return l.samples > 0 && l.alive == 1; }));
+  }
+  // The writer still exists; only its writes stopped. 10 leases: a bound a loaded machine keeps.
+  EXPECT_TRUE(
+      listener.WaitFor(10 * kLease, [](auto& l) { return l.liveliness_lost && l.alive == 0; }));
+  PeriodicWriter writing_again(**writer, sample.get(), 10ms);
+  EXPECT_TRUE(listener.WaitFor(10 * kLease, [](auto& l) { return l.alive == 1; }));
 }
 
 TEST(FastDdsTransport, IncompatibleQosDoesNotDeliver) {

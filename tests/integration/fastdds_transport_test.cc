@@ -1,8 +1,9 @@
 // The Fast DDS binding through the Transport interface only, and `activedoor topic` against it.
-// Every test uses a domain of its own (61-69, 171), so ctest runs them in parallel.
+// Every test uses a domain of its own (61-69, 171, 172), so ctest runs them in parallel.
 //
 // The binary doubles as the writer process of the SIGKILL test:
-//   fastdds_transport_test --role=writer <domain> <topic>
+//   fastdds_transport_test --role=writer <domain> <topic>           (control QoS, 200 ms lease)
+//   fastdds_transport_test --role=command-writer <domain> <topic>   (reliable, no lease)
 #include "activedoor/runtime/fastdds_transport.h"
 
 #include <gtest/gtest.h>
@@ -431,10 +432,51 @@ TEST(TopicCommand, UsageErrorsExitWithTwo) {
   EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
 }
 
-// The child of LivelinessLostReportedWhenWriterProcessIsKilled: writes until killed.
-int RunWriter(int domain, const std::string& topic) {
+QosProfile CommandQos() {
+  return Profile(Reliability::kReliable, Durability::kVolatile, 16, 0ms, 0ms);
+}
+
+int MatchedReaders(const runtime::Transport& transport, const std::string& topic) {
+  for (const runtime::EndpointMatch& e : transport.Endpoints()) {
+    if (e.is_reader && e.topic == topic) return e.matched;
+  }
+  return -1;
+}
+
+// Without a liveliness lease only the participant lease tells that a writer's process is gone:
+// its writers are unmatched after FastDdsOptions::participant_lease (3 s), not after Fast DDS's
+// default 20 s. Domain 172.
+TEST(FastDdsTransport, KilledWriterOfATopicWithoutLeaseIsUnmatchedWithinTheParticipantLease) {
+  ChildProcess child({"/proc/self/exe", "--role=command-writer", "172", "no_lease"});
+  ASSERT_TRUE(child.started());
+  auto sub = MakeTransport(172, "sub");
+  RecordingListener listener(CommandType());
+  auto reader = sub->CreateReader(Spec("no_lease", CommandQos(), "test/sub"), listener);
+  ASSERT_TRUE(reader);
+  ASSERT_TRUE(listener.WaitFor(15s, [](auto& l) { return l.samples > 0; }));
+  ASSERT_EQ(MatchedReaders(*sub, "no_lease"), 1);
+
+  child.Signal(SIGKILL);
+  child.Wait();
+  // The lease runs from the last announcement heard, so the writer is dropped at most 3 s after
+  // the kill; 10 s is a generous bound and still half of Fast DDS's default 20 s.
+  const auto killed_at = std::chrono::steady_clock::now();
+  const auto end = killed_at + 10s;
+  while (MatchedReaders(*sub, "no_lease") != 0 && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(50ms);
+  }
+  std::printf("writer of a SIGKILLed process unmatched after %lld ms\n",
+              static_cast<long long>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                         std::chrono::steady_clock::now() - killed_at)
+                                         .count()));
+  EXPECT_EQ(MatchedReaders(*sub, "no_lease"), 0);
+}
+
+// The child of LivelinessLostReportedWhenWriterProcessIsKilled and of
+// KilledWriterOfATopicWithoutLeaseIsUnmatchedWithinTheParticipantLease: writes until killed.
+int RunWriter(int domain, const std::string& topic, const QosProfile& qos) {
   auto transport = MakeTransport(domain, "killed_writer");
-  auto writer = transport->CreateWriter(Spec(topic, ControlQos(), "test/child"));
+  auto writer = transport->CreateWriter(Spec(topic, qos, "test/child"));
   if (!writer) {
     std::fprintf(stderr, "%s\n", writer.message().c_str());
     return 1;
@@ -451,7 +493,12 @@ int RunWriter(int domain, const std::string& topic) {
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::strcmp(argv[1], "--role=writer") == 0) {
-    return activedoor::testing::RunWriter(std::atoi(argv[2]), argv[3]);
+    return activedoor::testing::RunWriter(std::atoi(argv[2]), argv[3],
+                                          activedoor::testing::ControlQos());
+  }
+  if (argc == 4 && std::strcmp(argv[1], "--role=command-writer") == 0) {
+    return activedoor::testing::RunWriter(std::atoi(argv[2]), argv[3],
+                                          activedoor::testing::CommandQos());
   }
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -53,7 +53,8 @@ struct FastDdsOptions {
   // How long peers keep this participant without hearing from it (Fast DDS's default: 20 s).
   // A few seconds: well beyond the control profile's 500 ms liveliness lease, which notices a
   // dead or hung writer first, and beyond a loaded machine's scheduling delays, yet short
-  // enough that a dead ECU's command and state writers are dropped in seconds, not in 20.
+  // enough that a dead ECU's command and state writers are dropped in seconds, not in 20. A
+  // lease the XML profile of the process sets (FASTRTPS_DEFAULT_PROFILES_FILE) wins.
   Duration participant_lease = std::chrono::seconds(3);
 };
 

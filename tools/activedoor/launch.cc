@@ -108,7 +108,10 @@ int RunSimulatedClock(const Deployment& d, const runtime::ComponentRegistry& reg
   DeploymentBuses buses(d);
   runtime::SharedClockLoop loop;
   auto inner = runtime::CreateFastDdsTransport(
-      {.domain_id = d.domain, .participant_name = d.ecu, .source_clock = &loop.clock()});
+      {.domain_id = d.domain,
+       .participant_name = d.ecu,
+       .source_clock = &loop.clock(),
+       .participant_lease = runtime::kSimulatedClockLease});
   if (!inner) {
     err << "activedoor launch: " << inner.message() << "\n";
     return 1;

@@ -212,7 +212,7 @@ runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
   runtime::SharedClockLoop loop;
   auto inner = runtime::CreateFastDdsTransport({.domain_id = deployment->domain,
                                                 .participant_name = deployment->ecu,
-                                                .source_clock = &loop.clock()});
+                                                .source_clock = &loop.clock(), .participant_lease = runtime::kSimulatedClockLease});
   if (!inner) return runtime::Error{inner.message()};
   runtime::ClockedTransport transport(**inner, loop);
   runtime::Executor executor(loop, transport, deployment->qos, deployment->ecu);

@@ -27,6 +27,10 @@ namespace activedoor::runtime {
 
 inline constexpr const char* kClockTopic = "sim_clock";
 inline constexpr const char* kClockReportTopic = "sim_clock_report";
+// The DDS participant lease of processes on the shared clock: a process that dies stops the
+// clock anyway, and a guest that stalls for seconds on a loaded host must not be dropped by its
+// peers meanwhile (its samples would be lost, and the run would no longer repeat).
+inline constexpr Duration kSimulatedClockLease = std::chrono::seconds(60);
 
 struct ClockStatistics {
   std::uint64_t instants = 0;

@@ -210,9 +210,11 @@ runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
   }
   DeploymentBuses buses(*deployment);
   runtime::SharedClockLoop loop;
-  auto inner = runtime::CreateFastDdsTransport({.domain_id = deployment->domain,
-                                                .participant_name = deployment->ecu,
-                                                .source_clock = &loop.clock(), .participant_lease = runtime::kSimulatedClockLease});
+  auto inner =
+      runtime::CreateFastDdsTransport({.domain_id = deployment->domain,
+                                       .participant_name = deployment->ecu,
+                                       .source_clock = &loop.clock(),
+                                       .participant_lease = runtime::kSimulatedClockLease});
   if (!inner) return runtime::Error{inner.message()};
   runtime::ClockedTransport transport(**inner, loop);
   runtime::Executor executor(loop, transport, deployment->qos, deployment->ecu);
@@ -232,7 +234,7 @@ runtime::Expected<ScenarioRun> RunSimulatedClock(const HilRunOptions& options,
   };
   if (runtime::Status s = executor.ActivateAll(); !s) return runtime::Error{s.message()};
   auto alive = [&] { return AllRunning(*ecus); };
-  if (runtime::Status s = (*leader)->WaitForFollowers(std::chrono::seconds(120), alive); !s) {
+  if (runtime::Status s = (*leader)->WaitForFollowers(std::chrono::seconds(300), alive); !s) {
     return fail(s.message());
   }
   const auto wall_start = std::chrono::steady_clock::now();

@@ -2,8 +2,8 @@
 // In User-Mode Linux, tools/uml/clock_shim.c answers clock_gettime from the TSC; this checks
 // that it is the one answering, and that for 1.5 s (renewing its anchors 15 times)
 // CLOCK_MONOTONIC stays within 250 us of the kernel's clock (a read of which takes ~60 us there)
-// and never goes backwards, and CLOCK_REALTIME is the same clock, in two threads at once. Natively (no shim) the
-// same checks hold against the vDSO.
+// and never goes backwards, and CLOCK_REALTIME is the same clock, in two threads at once. Natively
+// (no shim) the same checks hold against the vDSO.
 #include <dlfcn.h>
 #include <sys/syscall.h>
 #include <unistd.h>

@@ -61,9 +61,9 @@ struct HilRunOptions {
   // on the simulated clock (discovery completes before its time 0), as in lock-step.
   std::optional<double> start_delay;
   // The door's ECUs, each its own process (`activedoor launch`), and the world's deployment.
-  std::vector<std::string> ecu_deployments = {
-      ACTIVEDOOR_SOURCE_DIR "/deployment/door_hal_ecu.yaml",
-      ACTIVEDOOR_SOURCE_DIR "/deployment/door_control_ecu.yaml"};
+  std::vector<std::string> ecu_deployments = {ACTIVEDOOR_SOURCE_DIR "/deployment/door_hal_ecu.yaml",
+                                              ACTIVEDOOR_SOURCE_DIR
+                                              "/deployment/door_control_ecu.yaml"};
   std::string world_deployment = ACTIVEDOOR_SOURCE_DIR "/deployment/sim_1dof_hil_world.yaml";
 };
 

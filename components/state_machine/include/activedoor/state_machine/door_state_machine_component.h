@@ -75,6 +75,7 @@ class DoorStateMachineComponent final : public runtime::Component {
   void Evaluate(bool heartbeat);
   void ReportLatch();
 
+  // clang-format off
   runtime::Parameter<double> max_opening_{*this, {.name = "max_opening", .unit = "rad",
       .default_value = 1.2, .min = 0.1, .max = 2.0,
       .description = "fully open: goal of auto open without a target and of push open"}};
@@ -125,18 +126,21 @@ class DoorStateMachineComponent final : public runtime::Component {
       .description = "comma-separated component:code faults that are degradations, not a FAULT "
                      "(hal 2: inclination invalid, 9: latch state unknown, 10: buttons lost, "
                      "11: ultrasonic array lost, 12: ultrasonic array blind or faulty)"}};
+  // clang-format on
 
-  runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control",
-      [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
-  runtime::Input<msg::UserCommand> user_command_{*this, "user_command", "command",
-      [this](const msg::UserCommand& c) { OnUserCommand(c); }};
+  runtime::Input<msg::DoorEstimate> estimate_{
+      *this, "door_estimate", "control", [this](const msg::DoorEstimate& e) { OnEstimate(e); }};
+  runtime::Input<msg::UserCommand> user_command_{
+      *this, "user_command", "command", [this](const msg::UserCommand& c) { OnUserCommand(c); }};
   runtime::Input<msg::SensorFrame> sensor_frame_{*this, "sensor_frame", "control"};
   runtime::Input<msg::ClampingWarning> clamping_{*this, "clamping_warning", "control"};
   runtime::Input<msg::CollisionState> collision_{*this, "collision_state", "control"};
-  runtime::Input<msg::ComponentHealth> health_{*this, "component_health", "diagnostics",
+  runtime::Input<msg::ComponentHealth> health_{
+      *this, "component_health", "diagnostics",
       [this](const msg::ComponentHealth& h) { OnHealth(h); }};
   runtime::Output<msg::DoorMode> door_mode_{*this, "door_mode", "state"};
-  runtime::Timer heartbeat_{*this, "heartbeat", std::chrono::milliseconds(100), [this] { Evaluate(true); }};
+  runtime::Timer heartbeat_{*this, "heartbeat", std::chrono::milliseconds(100),
+                            [this] { Evaluate(true); }};
 
   ModeParameters parameters_;
   std::unique_ptr<DoorModeLogic> logic_;

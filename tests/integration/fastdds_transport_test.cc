@@ -19,7 +19,7 @@
 
 #include "activedoor/msg/testing.h"
 #include "child_process.h"
-#include "topic_command.h"
+#include "topic_command_runner.h"
 
 namespace activedoor::testing {
 namespace {
@@ -355,17 +355,6 @@ TEST(EndpointUserData, RoundTripsOwnerAndDepthAndToleratesForeignText) {
 }
 
 // --- activedoor topic against a transport of this process ------------------------------
-
-struct CommandResult {
-  int code;
-  std::string out, err;
-};
-
-CommandResult Topic(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = tools::TopicCommand(args, out, err);
-  return {code, out.str(), err.str()};
-}
 
 TEST(TopicCommand, ListShowsAPublishedTopicWithTypeAndCounts) {
   auto pub = MakeTransport(67, "pub");

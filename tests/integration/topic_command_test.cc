@@ -5,7 +5,7 @@
 //   topic_command_test --role=writer <domain> <topic>
 //   topic_command_test --role=history-writer <domain> <topic> <history> <period_ms> <ready_file>
 //   topic_command_test --role=topic <output_prefix> <topic subcommand words...>
-#include "topic_command.h"
+#include "topic_command_runner.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <gtest/gtest.h>
@@ -63,17 +63,6 @@ std::unique_ptr<runtime::Transport> MakeTransport(int domain, const std::string&
 
 runtime::TopicSpec Spec(const std::string& topic, QosProfile qos, const std::string& owner) {
   return {topic, &CommandType(), std::move(qos), owner};
-}
-
-struct CommandResult {
-  int code;
-  std::string out, err;
-};
-
-CommandResult Topic(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = tools::TopicCommand(args, out, err);
-  return {code, out.str(), err.str()};
 }
 
 bool Contains(const std::string& text, const std::string& part) {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <optional>
 #include <thread>
@@ -21,6 +22,38 @@ namespace activedoor::tools {
 namespace {
 
 using runtime::Status;
+
+// Blocks SIGINT and SIGTERM in this thread and every thread started after it (DDS threads
+// inherit the mask), so that only a StopWaiter receives them.
+sigset_t BlockStopSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+// Calls `stop` from its own thread when a stop signal arrives; when destroyed first (the run
+// ended by itself), it wakes and ends that thread.
+class StopWaiter {
+ public:
+  StopWaiter(sigset_t signals, std::function<void()> stop)
+      : thread_([signals, stop = std::move(stop)] {
+          int signal = 0;
+          sigwait(&signals, &signal);
+          stop();
+        }) {}
+  ~StopWaiter() {
+    pthread_kill(thread_.native_handle(), SIGTERM);
+    thread_.join();
+  }
+  StopWaiter(const StopWaiter&) = delete;
+  StopWaiter& operator=(const StopWaiter&) = delete;
+
+ private:
+  std::thread thread_;
+};
 
 // The deployment's components, configured and activated.
 Status StartComponents(const Deployment& d, const runtime::ComponentRegistry& registry,
@@ -57,12 +90,7 @@ int RunLockstep(const Deployment& d, const runtime::ComponentRegistry& registry,
 
 int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry, std::ostream& out,
                 std::ostream& err) {
-  // Block the stop signals in every thread (DDS threads inherit the mask); one thread waits.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = BlockStopSignals();
 
   DeploymentBuses buses(d);
   auto transport = runtime::CreateFastDdsTransport({d.domain, d.ecu});
@@ -80,16 +108,12 @@ int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
   for (const auto& c : executor.components()) out << c->name() << " ";
   out << "\n" << std::flush;
 
-  std::thread waiter([&] {
-    int signal = 0;
-    sigwait(&stop_signals, &signal);
-    loop.Stop();
-  });
-  loop.Run(d.duration_s ? std::chrono::duration_cast<runtime::Duration>(
-                              std::chrono::duration<double>(*d.duration_s))
-                        : runtime::Duration::max());
-  pthread_kill(waiter.native_handle(), SIGTERM);  // wakes the waiter when the duration ran out
-  waiter.join();
+  {
+    StopWaiter waiter(stop_signals, [&] { loop.Stop(); });
+    loop.Run(d.duration_s ? std::chrono::duration_cast<runtime::Duration>(
+                                std::chrono::duration<double>(*d.duration_s))
+                          : runtime::Duration::max());
+  }
   executor.ShutdownAll();
   out << "stopped " << d.ecu << "\n";
   return 0;
@@ -99,19 +123,15 @@ int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
 // real Fast DDS (and, for the hal, real SocketCAN). Ends when the world finishes the run.
 int RunSimulatedClock(const Deployment& d, const runtime::ComponentRegistry& registry,
                       std::ostream& out, std::ostream& err) {
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = BlockStopSignals();
 
   DeploymentBuses buses(d);
   runtime::SharedClockLoop loop;
-  auto inner = runtime::CreateFastDdsTransport(
-      {.domain_id = d.domain,
-       .participant_name = d.ecu,
-       .source_clock = &loop.clock(),
-       .participant_lease = runtime::kSimulatedClockLease});
+  auto inner =
+      runtime::CreateFastDdsTransport({.domain_id = d.domain,
+                                       .participant_name = d.ecu,
+                                       .source_clock = &loop.clock(),
+                                       .participant_lease = runtime::kSimulatedClockLease});
   if (!inner) {
     err << "activedoor launch: " << inner.message() << "\n";
     return 1;
@@ -132,15 +152,12 @@ int RunSimulatedClock(const Deployment& d, const runtime::ComponentRegistry& reg
   for (const auto& c : executor.components()) out << c->name() << " ";
   out << "\n" << std::flush;
 
-  std::thread waiter([&] {
-    int signal = 0;
-    sigwait(&stop_signals, &signal);
-    (*follower)->Stop();
-  });
-  // The world steps at least once a second of wall time unless it is gone or stopped.
-  const Status s = (*follower)->Run(std::chrono::seconds(60));
-  pthread_kill(waiter.native_handle(), SIGTERM);
-  waiter.join();
+  Status s;
+  {
+    StopWaiter waiter(stop_signals, [&] { (*follower)->Stop(); });
+    // The world steps at least once a second of wall time unless it is gone or stopped.
+    s = (*follower)->Run(std::chrono::seconds(60));
+  }
   executor.ShutdownAll();
   if (!s) {
     err << "activedoor launch: " << d.ecu << ": " << s.message() << "\n";

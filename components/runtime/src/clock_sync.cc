@@ -89,8 +89,6 @@ QosProfile ProfileOf(const EndpointMatch& e) {
   return p;
 }
 
-double Seconds(Time t) { return ToSeconds(t); }
-
 }  // namespace
 
 std::vector<std::string> UnmatchedEndpoints(const std::vector<EndpointMatch>& all) {
@@ -241,11 +239,11 @@ Status ClockLeader::RunUntil(Time end, const std::function<bool()>& alive) {
       if (m.loop.NextClockMessage(kPoll)) continue;
       m.Publish(msg::CLOCK_TICK_RUN, t);  // lost on the way, or just slow: the same tick again
       if (!alive()) {
-        return Error{"an ECU process stopped at t = " + std::to_string(Seconds(t)) + " s"};
+        return Error{"an ECU process stopped at t = " + std::to_string(ToSeconds(t)) + " s"};
       }
       if (WallClock::now() - sent > kSilenceLimit) {
         return Error{"no report from " + m.Missing(false) +
-                     " for 60 s at t = " + std::to_string(Seconds(t)) + " s"};
+                     " for 60 s at t = " + std::to_string(ToSeconds(t)) + " s"};
       }
     }
   }

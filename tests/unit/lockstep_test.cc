@@ -37,7 +37,7 @@ TEST(Lockstep, SamplesArriveStampedWithDoorTimeAndSequence) {
 
 TEST(Lockstep, BestEffortWriterDoesNotReachReliableReader) {
   LockstepWorld w;
-  w.Add<Talker>("talker", {}, 1, "control");   // best effort
+  w.Add<Talker>("talker", {}, 1, "control");                       // best effort
   auto& listener = w.Add<Listener>("listener", {}, 1, "command");  // reliable
   ASSERT_TRUE(w.executor.ActivateAll());
   w.loop.RunFor(100ms);
@@ -142,8 +142,9 @@ class HealthProbe final : public runtime::Component {
   std::vector<msg::ComponentHealth> seen;
 
  private:
-  runtime::Input<msg::ComponentHealth> in_{*this, "component_health", "diagnostics",
-                                           [this](const msg::ComponentHealth& h) { seen.push_back(h); }};
+  runtime::Input<msg::ComponentHealth> in_{
+      *this, "component_health", "diagnostics",
+      [this](const msg::ComponentHealth& h) { seen.push_back(h); }};
 };
 
 TEST(Lockstep, HealthIsPublishedEverySecondWithLifecycleAndDeadlineMisses) {
@@ -165,8 +166,38 @@ TEST(Lockstep, HealthIsPublishedEverySecondWithLifecycleAndDeadlineMisses) {
   }
   ASSERT_NE(last, nullptr);
   EXPECT_EQ(last->lifecycle(), msg::LIFECYCLE_ACTIVE);
-  EXPECT_EQ(last->heartbeat(), 3u);  // t = 0, 1, 2 s
+  EXPECT_EQ(last->heartbeat(), 3u);         // t = 0, 1, 2 s
   EXPECT_EQ(last->deadline_misses(), 37u);  // 0.54, 0.58 .. 1.98 s: seen by the report at 2 s
+}
+
+// Counts an event every 300 ms of its tick, as a state machine counts its safe-state entries.
+class EventCounter final : public runtime::Component {
+ public:
+  explicit EventCounter(runtime::ComponentContext c) : Component(std::move(c)) {}
+
+ private:
+  std::uint64_t trips_ = 0;
+  runtime::Timer tick_{*this, "tick", 300ms, [this] { SetEventCount("trips", ++trips_); }};
+};
+
+TEST(Lockstep, AnEventCountReachesTheHealthTopicAtOnceWhenItChanges) {
+  LockstepWorld w;
+  auto& counter = w.Add<EventCounter>("counter");
+  auto& probe = w.Add<HealthProbe>("probe");
+  ASSERT_TRUE(w.executor.ActivateAll());
+  w.loop.RunFor(650ms);  // ticks at 300 and 600 ms; the periodic report comes only at 1 s
+  std::vector<std::pair<std::int64_t, std::uint64_t>> counts;  // (stamp ms, trips)
+  for (const auto& h : probe.seen) {
+    if (h.component_name() != "counter" || h.events().empty()) continue;
+    ASSERT_EQ(h.events().size(), 1u);
+    EXPECT_EQ(h.events()[0].name(), "trips");
+    counts.emplace_back(static_cast<std::int64_t>(h.header().stamp_ns() / 1000000),
+                        h.events()[0].count());
+  }
+  const std::vector<std::pair<std::int64_t, std::uint64_t>> expected{{300, 1}, {600, 2}};
+  EXPECT_EQ(counts, expected);
+  ASSERT_EQ(counter.event_counts().size(), 1u);
+  EXPECT_EQ(counter.event_counts()[0].count, 2u);
 }
 
 // Runs talker + listener for 2 s and returns every received sample as text with doubles in

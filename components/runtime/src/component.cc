@@ -9,10 +9,14 @@ namespace activedoor::runtime {
 
 std::string ToString(LifecycleState s) {
   switch (s) {
-    case LifecycleState::kUnconfigured: return "unconfigured";
-    case LifecycleState::kInactive: return "inactive";
-    case LifecycleState::kActive: return "active";
-    default: return "finalized";
+    case LifecycleState::kUnconfigured:
+      return "unconfigured";
+    case LifecycleState::kInactive:
+      return "inactive";
+    case LifecycleState::kActive:
+      return "active";
+    default:
+      return "finalized";
   }
 }
 
@@ -48,6 +52,11 @@ ComponentHealthCounters Component::health() const {
 std::vector<Fault> Component::faults() const {
   std::lock_guard lock(mutex_);
   return faults_;
+}
+
+std::vector<EventCount> Component::event_counts() const {
+  std::lock_guard lock(mutex_);
+  return event_counts_;
 }
 
 void Component::AddParameter(ParameterSpec spec, void* parameter, ParameterSetter setter) {
@@ -159,18 +168,35 @@ void Component::UnbindPorts() {
 }
 
 void Component::ReportFault(std::uint32_t code, std::string message) {
-  auto it = std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
+  auto it =
+      std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
   if (it != faults_.end() && it->message == message) return;
   logger_.Warn("fault " + std::to_string(code) + ": " + message);
-  if (it != faults_.end()) it->message = std::move(message);
-  else faults_.push_back({code, std::move(message)});
+  if (it != faults_.end())
+    it->message = std::move(message);
+  else
+    faults_.push_back({code, std::move(message)});
   if (health_) health_->PublishLocked();
 }
 
 void Component::ClearFault(std::uint32_t code) {
-  auto it = std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
+  auto it =
+      std::find_if(faults_.begin(), faults_.end(), [&](const Fault& f) { return f.code == code; });
   if (it == faults_.end()) return;
   faults_.erase(it);
+  if (health_) health_->PublishLocked();
+}
+
+void Component::SetEventCount(std::string_view name, std::uint64_t count) {
+  auto it = std::find_if(event_counts_.begin(), event_counts_.end(),
+                         [&](const EventCount& e) { return e.name == name; });
+  if (it == event_counts_.end()) {
+    event_counts_.push_back({std::string(name), count});
+  } else if (it->count != count) {
+    it->count = count;
+  } else {
+    return;
+  }
   if (health_) health_->PublishLocked();
 }
 

@@ -15,10 +15,14 @@ struct HealthReporter::Impl {
 namespace {
 msg::LifecycleState ToMessage(LifecycleState s) {
   switch (s) {
-    case LifecycleState::kUnconfigured: return msg::LIFECYCLE_UNCONFIGURED;
-    case LifecycleState::kInactive: return msg::LIFECYCLE_INACTIVE;
-    case LifecycleState::kActive: return msg::LIFECYCLE_ACTIVE;
-    default: return msg::LIFECYCLE_FINALIZED;
+    case LifecycleState::kUnconfigured:
+      return msg::LIFECYCLE_UNCONFIGURED;
+    case LifecycleState::kInactive:
+      return msg::LIFECYCLE_INACTIVE;
+    case LifecycleState::kActive:
+      return msg::LIFECYCLE_ACTIVE;
+    default:
+      return msg::LIFECYCLE_FINALIZED;
   }
 }
 }  // namespace
@@ -71,6 +75,14 @@ void HealthReporter::PublishLocked() {
     out.severity(msg::SEVERITY_ERROR);
     out.message(f.message.substr(0, 127));
     h.faults().push_back(out);
+  }
+  h.events().clear();
+  for (const EventCount& e : c.event_counts_) {
+    if (h.events().size() == 8) break;  // the IDL bound
+    msg::EventCount out;
+    out.name(e.name.substr(0, 31));
+    out.count(e.count);
+    h.events().push_back(out);
   }
   (void)impl_->writer->Write(&h);
 }

@@ -243,6 +243,8 @@ void DoorStateMachineComponent::Evaluate(bool heartbeat) {
   out_.target_position(o.goal ? std::vector<double>{*o.goal} : std::vector<double>{});
   out_.safe_state_entries(logic_->safe_state_entries());
   out_.safe_state_recoveries(logic_->safe_state_recoveries());
+  SetEventCount("safe_state_entries", logic_->safe_state_entries());
+  SetEventCount("safe_state_recoveries", logic_->safe_state_recoveries());
   if (result.transition) {
     const TransitionRecord& t = *result.transition;
     msg::ModeTransition mt;

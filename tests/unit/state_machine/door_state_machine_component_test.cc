@@ -251,6 +251,12 @@ TEST(DoorStateMachineComponent, RepeatedEstimateStallsLatchTheSafeStateInsteadOf
   EXPECT_NEAR(std::chrono::duration<double>(*took).count(), 0.5 - 0.125, 0.002);
   EXPECT_EQ(world.probe.last().safe_state_entries(), 1u);
   EXPECT_EQ(world.probe.last().safe_state_recoveries(), 1u);
+  const std::vector<runtime::EventCount> health = world.machine.event_counts();
+  ASSERT_EQ(health.size(), 2u) << "the counts on component_health";
+  EXPECT_EQ(health[0].name, "safe_state_entries");
+  EXPECT_EQ(health[0].count, 1u);
+  EXPECT_EQ(health[1].name, "safe_state_recoveries");
+  EXPECT_EQ(health[1].count, 1u);
   EXPECT_TRUE(world.machine.faults().empty()) << "the latch's fault clears with the reset";
 }
 

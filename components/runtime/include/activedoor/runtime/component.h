@@ -13,6 +13,7 @@
 #include <mutex>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "activedoor/runtime/clock.h"
@@ -88,6 +89,11 @@ struct Fault {
   std::string message;
 };
 
+struct EventCount {
+  std::string name;  // at most 31 characters, the IDL bound
+  std::uint64_t count = 0;
+};
+
 class Component {
  public:
   explicit Component(ComponentContext context);
@@ -112,6 +118,7 @@ class Component {
   const std::vector<detail::PortBase*>& ports() const { return ports_; }
   ComponentHealthCounters health() const;
   std::vector<Fault> faults() const;
+  std::vector<EventCount> event_counts() const;
 
  protected:
   // Hooks for the concrete component; called under the component's mutex.
@@ -123,15 +130,21 @@ class Component {
   // A fault stays on the health topic until cleared; reporting one publishes health at once.
   void ReportFault(std::uint32_t code, std::string message);
   void ClearFault(std::uint32_t code);
+  // A count of an event the component keeps (at most 8 names reach the health topic); a change
+  // publishes health at once, so count rare events only (entries into a safe state, not frames).
+  void SetEventCount(std::string_view name, std::uint64_t count);
   // Seeded from the context, so lock-step runs repeat.
   std::mt19937_64& random() { return random_; }
 
  private:
   friend class detail::PortBase;
   friend class detail::TimerBase;
-  template <class T> friend class Input;
-  template <class T> friend class Output;
-  template <class T> friend class Parameter;
+  template <class T>
+  friend class Input;
+  template <class T>
+  friend class Output;
+  template <class T>
+  friend class Parameter;
   friend class HealthReporter;
 
   void AddPort(detail::PortBase* port) { ports_.push_back(port); }
@@ -159,6 +172,7 @@ class Component {
   std::vector<ParameterSlot> parameter_slots_;
   ComponentHealthCounters counters_;
   std::vector<Fault> faults_;
+  std::vector<EventCount> event_counts_;
   std::mt19937_64 random_;
   std::unique_ptr<HealthReporter> health_;
 };

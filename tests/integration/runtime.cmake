@@ -6,3 +6,9 @@ target_compile_definitions(runtime_over_fastdds_test PRIVATE
 add_dependencies(runtime_over_fastdds_test activedoor)
 activedoor_warnings(runtime_over_fastdds_test)
 gtest_discover_tests(runtime_over_fastdds_test PROPERTIES LABELS integration)
+
+# SIGKILL and restart of the control ECU as a separate process beside the world and hal process.
+add_test(NAME control_ecu_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/control_ecu_restart.sh $<TARGET_FILE:activedoor>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/control-ecu-restart 86)
+set_tests_properties(control_ecu_restart PROPERTIES LABELS integration TIMEOUT 900)

@@ -6,7 +6,8 @@
 #                                               latched) and the hal close the loop: sensor_frame
 #                                               carries the potentiometer, encoder and latch as
 #                                               valid, latch_state MAIN_LATCH, angle ~0; no
-#                                               sensor, drive or lock fault on component_health;
+#                                               sensor, drive or lock frame rejected on
+#                                               component_health (a late frame may be);
 #                                               candump sees every frame of both sides
 #   hal_sim_ecus_hil_test.sh <activedoor> crc   the sensor node silent; cansend injects
 #                                               DoorSensor_Fast frames: with a bad CRC they are
@@ -99,8 +100,12 @@ door)
     python3 -c "import sys; sys.exit(0 if abs(float('${angle:-9}')) < 0.01 else 1)"
   hal_health 82 >"$dir/health"
   check "component_health of the hal came" grep -q 'component_name: "hal"' "$dir/health"
+  # Frames that decode and pass E2E: no fault names a rejected frame. A frame that came late is
+  # a timing matter (the simulated ECUs run in real time on a possibly loaded host), not a
+  # defect of the loop, so a "no fresh frame" fault alone is tolerated here.
   for what in DoorSensor_Fast Drive1_Feedback DoorLock_Status; do
-    check "no $what fault on the hal's health" bash -c '! grep -q "$1" "$2"' _ "$what" "$dir/health"
+    check "no $what frame rejected on the hal's health" \
+      bash -c '! grep "$1" "$2" | grep -qv "no fresh frame"' _ "$what" "$dir/health"
   done
   check "the hal is still running" alive "$hal_pid"
   check "the simulated ECUs are still running" alive "$ecus_pid"

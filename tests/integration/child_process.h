@@ -6,7 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace activedoor::testing {
@@ -41,6 +44,21 @@ class ChildProcess {
     int status = 0;
     if (!reaped_) waitpid(pid_, &status, 0);
     reaped_ = true;
+    return status;
+  }
+  // Waits up to `limit` for the exit: the raw status from waitpid, or nullopt if the process
+  // still runs (the destructor kills it).
+  std::optional<int> WaitFor(std::chrono::milliseconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    int status = 0;
+    while (!reaped_) {
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        reaped_ = true;
+        return status;
+      }
+      if (std::chrono::steady_clock::now() >= end) return std::nullopt;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     return status;
   }
 

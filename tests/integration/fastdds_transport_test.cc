@@ -1,9 +1,13 @@
 // The Fast DDS binding through the Transport interface only, and `activedoor topic` against it.
-// Every test uses a domain of its own (61-69, 171, 172), so ctest runs them in parallel.
+// Every test uses a domain of its own (61-69, 171-173), so ctest runs them in parallel.
 //
 // The binary doubles as the writer process of the SIGKILL test:
 //   fastdds_transport_test --role=writer <domain> <topic>           (control QoS, 200 ms lease)
 //   fastdds_transport_test --role=command-writer <domain> <topic>   (reliable, no lease)
+// and of the shared-memory SIGKILL test, where the survivor is a process of its own as well, so
+// that a hang or a crash of its teardown shows as its exit status:
+//   fastdds_transport_test --role=shm-survivor <domain> <topic>
+//   fastdds_transport_test --role=shm-peer <domain> <topic>      (writes <topic>, reads <topic>_back)
 #include "activedoor/runtime/fastdds_transport.h"
 
 #include <gtest/gtest.h>
@@ -47,8 +51,11 @@ QosProfile ControlQos(std::chrono::milliseconds lease = 200ms) {
   return Profile(Reliability::kBestEffort, Durability::kVolatile, 1, 50ms, lease);
 }
 
-std::unique_ptr<runtime::Transport> MakeTransport(int domain, const std::string& name) {
-  auto t = runtime::CreateFastDdsTransport({domain, name});
+std::unique_ptr<runtime::Transport> MakeTransport(int domain, const std::string& name,
+                                                 bool shared_memory = false) {
+  runtime::FastDdsOptions options{domain, name};
+  options.shared_memory = shared_memory;
+  auto t = runtime::CreateFastDdsTransport(options);
   if (!t) throw std::runtime_error(t.message());
   return std::move(*t);
 }
@@ -461,6 +468,22 @@ TEST(FastDdsTransport, KilledWriterOfATopicWithoutLeaseIsUnmatchedWithinTheParti
   EXPECT_EQ(MatchedReaders(*sub, "no_lease"), 0);
 }
 
+// Two ECUs on one host over shared memory; one is SIGKILLed mid-stream in both directions (it
+// writes to the survivor and reads what the survivor writes). The survivor must notice the loss,
+// hear a peer started afterwards, and delete its participant right after killing that second
+// peer, without a hang or a crash. All of that runs in a child (--role=shm-survivor) whose exit
+// code names the step that failed; this test only judges the exit. Domain 173.
+TEST(FastDdsTransport, SurvivorOfASigkilledSharedMemoryPeerNoticesTheLossAndShutsDownCleanly) {
+  ChildProcess survivor({"/proc/self/exe", "--role=shm-survivor", "173", "shm_killed"});
+  ASSERT_TRUE(survivor.started());
+  // Discovery of two peers, two leases and the teardown take seconds; 90 s only tells a hang.
+  const std::optional<int> status = survivor.WaitFor(90s);
+  ASSERT_TRUE(status.has_value()) << "the survivor hung (killed after 90 s)";
+  ASSERT_FALSE(WIFSIGNALED(*status)) << "the survivor died from signal " << WTERMSIG(*status);
+  ASSERT_TRUE(WIFEXITED(*status));
+  EXPECT_EQ(WEXITSTATUS(*status), 0) << "see RunSharedMemorySurvivor for what the code means";
+}
+
 // The child of LivelinessLostReportedWhenWriterProcessIsKilled and of
 // KilledWriterOfATopicWithoutLeaseIsUnmatchedWithinTheParticipantLease: writes until killed.
 int RunWriter(int domain, const std::string& topic, const QosProfile& qos) {
@@ -477,6 +500,70 @@ int RunWriter(int domain, const std::string& topic, const QosProfile& qos) {
   }
 }
 
+// The peer of the shared-memory SIGKILL test: writes `topic` (control QoS) at 1 kHz, the rate
+// of a control loop, and reads `topic`_back until killed.
+int RunSharedMemoryPeer(int domain, const std::string& topic) {
+  auto transport = MakeTransport(domain, "shm_peer", true);
+  RecordingListener listener(CommandType());
+  auto reader = transport->CreateReader(Spec(topic + "_back", ControlQos(), "test/peer"), listener);
+  auto writer = transport->CreateWriter(Spec(topic, ControlQos(), "test/peer"));
+  if (!reader || !writer) return 1;
+  Sample sample(CommandType(), 1);
+  for (;;) {
+    (void)(*writer)->Write(sample.get());
+    std::this_thread::sleep_for(1ms);
+  }
+}
+
+// The survivor of the shared-memory SIGKILL test. Exit codes: 0 all well; 2 no child process;
+// 3 no reader or writer; 10 + 10 * round: no sample from that round's peer; 11 + 10 * round:
+// its loss not noticed. The teardown at the end must simply return (a hang or a crash is judged
+// by the parent).
+int RunSharedMemorySurvivor(int domain, const std::string& topic) {
+  constexpr int kRounds = 4;  // the last peer is killed just before this process shuts down
+  // The first peer is forked before this process starts Fast DDS threads; later ones exec at
+  // once after fork (see child_process.h), which is safe in a process with threads.
+  auto peer = std::make_unique<ChildProcess>(std::vector<std::string>{
+      "/proc/self/exe", "--role=shm-peer", std::to_string(domain), topic});
+  auto transport = MakeTransport(domain, "shm_survivor", true);
+  RecordingListener listener(CommandType());
+  constexpr auto kLease = 200ms;
+  auto reader = transport->CreateReader(Spec(topic, ControlQos(kLease), "test/survivor"), listener);
+  auto writer = transport->CreateWriter(Spec(topic + "_back", ControlQos(), "test/survivor"));
+  if (!reader || !writer) return 3;
+  Sample sample(CommandType(), 2);
+  auto writing = std::make_unique<PeriodicWriter>(**writer, sample.get(), 1ms);
+  for (int round = 0; round < kRounds; ++round) {
+    if (round > 0) {
+      peer = std::make_unique<ChildProcess>(std::vector<std::string>{
+          "/proc/self/exe", "--role=shm-peer", std::to_string(domain), topic});
+    }
+    if (!peer->started()) return 2;
+    // Still working after the earlier kills: the new peer is heard over the same transport.
+    const int heard_before = listener.Locked([](auto& l) { return l.samples; });
+    if (!listener.WaitFor(15s, [&](auto& l) { return l.samples > heard_before && l.alive == 1; })) {
+      return 10 + 10 * round;
+    }
+    std::this_thread::sleep_for(100ms);  // both directions streaming
+    peer->Signal(SIGKILL);
+    peer->Wait();
+    if (round == kRounds - 1) break;
+    // Ten leases: a bound a loaded host keeps (the lease itself is 200 ms).
+    if (!listener.WaitFor(10 * kLease,
+                          [](auto& l) { return l.liveliness_lost && l.alive == 0; })) {
+      return 11 + 10 * round;
+    }
+    listener.Locked([](auto& l) { l.liveliness_lost = false; });
+  }
+  // The last peer was killed while both directions streamed, and the participant goes at once:
+  // the case that hung or crashed Fast DDS 2.9's shared-memory transport (delete_input_channel).
+  writing.reset();
+  reader->reset();
+  writer->reset();
+  transport.reset();
+  return 0;
+}
+
 }  // namespace
 }  // namespace activedoor::testing
 
@@ -488,6 +575,12 @@ int main(int argc, char** argv) {
   if (argc == 4 && std::strcmp(argv[1], "--role=command-writer") == 0) {
     return activedoor::testing::RunWriter(std::atoi(argv[2]), argv[3],
                                           activedoor::testing::CommandQos());
+  }
+  if (argc == 4 && std::strcmp(argv[1], "--role=shm-peer") == 0) {
+    return activedoor::testing::RunSharedMemoryPeer(std::atoi(argv[2]), argv[3]);
+  }
+  if (argc == 4 && std::strcmp(argv[1], "--role=shm-survivor") == 0) {
+    return activedoor::testing::RunSharedMemorySurvivor(std::atoi(argv[2]), argv[3]);
   }
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -7,6 +7,7 @@ add_library(activedoor_runtime STATIC
   src/health_reporter.cc
   src/lockstep.cc
   src/logger.cc
+  src/loop_delivery.cc
   src/parameter.cc
   src/qos.cc
   src/realtime_loop.cc

@@ -62,8 +62,8 @@ constexpr int kWarmupSamples = 200;
 constexpr std::chrono::milliseconds kPublishPeriod{1};  // 1 kHz
 
 // Raw Fast DDS, no runtime: an ActuatorCommand with the "control" QoS (best effort, keep last 1,
-// deadline 20 ms, automatic liveliness with 500 ms lease, intraprocess delivery off) over UDPv4
-// loopback like the runtime's default, or over Fast DDS's shared-memory transport. This process
+// deadline 20 ms, automatic liveliness with 500 ms lease) over UDPv4 loopback only, or over
+// Fast DDS's shared-memory transport beside UDPv4, as the runtime's default. This process
 // reads; a child started as `<self> --role pub --domain D --samples N [--shm]` writes at 1 kHz.
 LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory = false,
                                std::vector<double>* latencies_out = nullptr);

@@ -1,7 +1,7 @@
 // One-way latency of raw Fast DDS between two processes at 1 kHz (see latency_common.h).
 //   latency_raw_fastdds [--samples N] [--domain D] [--shm]
-// prints median, p99 and max in microseconds over UDPv4 loopback (the runtime's default) and,
-// with --shm, over the shared-memory transport as well. `--role pub` is the child it starts.
+// prints median, p99 and max in microseconds over UDPv4 loopback (the runtime on a shared clock)
+// and, with --shm, over the shared-memory transport as well. `--role pub` is the child it starts.
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>

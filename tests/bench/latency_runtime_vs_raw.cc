@@ -1,7 +1,8 @@
 // One-way latency of a small control sample between two processes at 1 kHz: through the
 // component runtime (Fast DDS binding) beside raw Fast DDS with the same type and QoS, in the
-// same run. The two paths alternate in rounds, so load from elsewhere on the host falls on
-// both alike. Prints median, p99 and max in µs over all rounds and the ratio runtime/raw.
+// same run, both with same-host delivery on (Fast DDS's shared-memory transport, the runtime's
+// default). The two paths alternate in rounds, so load from elsewhere on the host falls on
+// both alike. Prints median, p99 and max in µs over all rounds and the ratios runtime/raw.
 //   latency_runtime_vs_raw [--samples N] [--rounds R] [--domain D]
 // `--role pub|runtime-pub` are the child processes it starts.
 #include <cstdlib>
@@ -11,6 +12,11 @@
 
 #include "latency_common.h"
 
+namespace {
+// As FastDdsOptions::shared_memory: the raw pair is configured like the runtime's participants.
+constexpr bool kSharedMemory = true;
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace activedoor::bench;
   int samples = 5000;
@@ -19,10 +25,14 @@ int main(int argc, char** argv) {
   std::string role;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
-    if (arg == "--samples") samples = std::atoi(argv[i + 1]);
-    else if (arg == "--rounds") rounds = std::atoi(argv[i + 1]);
-    else if (arg == "--domain") domain = std::atoi(argv[i + 1]);
-    else if (arg == "--role") role = argv[i + 1];
+    if (arg == "--samples")
+      samples = std::atoi(argv[i + 1]);
+    else if (arg == "--rounds")
+      rounds = std::atoi(argv[i + 1]);
+    else if (arg == "--domain")
+      domain = std::atoi(argv[i + 1]);
+    else if (arg == "--role")
+      role = argv[i + 1];
     else {
       std::cerr << "usage: " << argv[0] << " [--samples N] [--rounds R] [--domain D]\n";
       return 2;
@@ -33,14 +43,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   // The raw pair uses `domain`, the runtime pair `domain + 1`, so they cannot hear each other.
-  if (role == "pub") return RunRawFastDdsPublisher(samples, domain, false);
+  if (role == "pub") return RunRawFastDdsPublisher(samples, domain, kSharedMemory);
   if (role == "runtime-pub") return RunRuntimePublisher(samples, domain);
 
   const int per_round = std::max(1, samples / rounds);
   std::vector<double> raw_us;
   std::vector<double> runtime_us;
   for (int r = 0; r < rounds; ++r) {
-    MeasureRawFastDds(per_round, domain, false, &raw_us);
+    MeasureRawFastDds(per_round, domain, kSharedMemory, &raw_us);
     MeasureRuntime(per_round, domain + 1, &runtime_us);
   }
   const int asked = per_round * rounds;

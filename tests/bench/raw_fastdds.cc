@@ -1,7 +1,5 @@
 // MeasureRawFastDds: Fast DDS DCPS API directly, no runtime in the path.
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/attributes/LibrarySettingsAttributes.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <atomic>
 #include <cstdio>
@@ -52,11 +50,8 @@ class RawParticipant {
   RawParticipant(int domain, bool shared_memory) {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     factory->load_profiles();
-    eprosima::fastrtps::LibrarySettingsAttributes settings;
-    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
     dds::DomainParticipantQos qos = factory->get_default_participant_qos();
-    if (!shared_memory) {  // UDPv4 only, as the runtime's default (FastDdsOptions)
+    if (!shared_memory) {  // UDPv4 only, as the runtime's shared-clock mode (FastDdsOptions)
       qos.transport().use_builtin_transports = false;
       qos.transport().user_transports.push_back(
           std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
@@ -145,7 +140,8 @@ LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory,
   reader->set_listener(nullptr);
   subscriber->delete_datareader(reader);
   std::vector<double> latencies = listener.Latencies();
-  if (latencies_out != nullptr) latencies_out->insert(latencies_out->end(), latencies.begin(), latencies.end());
+  if (latencies_out != nullptr)
+    latencies_out->insert(latencies_out->end(), latencies.begin(), latencies.end());
   return Summarize(latencies);
 }
 

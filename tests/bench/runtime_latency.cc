@@ -1,6 +1,8 @@
 // MeasureRuntime: the same sample, rate and QoS as MeasureRawFastDds, but through the component
 // runtime: a publishing component on a real-time executor in a child process, a receiving
-// component in this one, both over the Fast DDS binding.
+// component in this one, both over the Fast DDS binding with its defaults (shared memory on).
+// The receiver's callback runs on its executor's loop thread, as every component callback
+// does, so the figure includes the hand-over from the Fast DDS thread to the loop.
 #include <atomic>
 #include <thread>
 
@@ -80,6 +82,7 @@ LatencyStats MeasureRuntime(int samples, int domain, std::vector<double>* latenc
                                                     latencies_us, samples);
   CommandReceiver& r = *receiver;
   if (!executor.Add(std::move(receiver)) || !executor.ActivateAll()) return {};
+  std::thread loop_thread([&loop] { loop.Run(); });
   ChildProcess publisher =
       ChildProcess::SpawnSelf({"--role", "runtime-pub", "--samples", std::to_string(samples),
                                "--domain", std::to_string(domain)});
@@ -88,6 +91,8 @@ LatencyStats MeasureRuntime(int samples, int domain, std::vector<double>* latenc
   while (!r.done && std::chrono::steady_clock::now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  loop.Stop();
+  loop_thread.join();
   executor.DeactivateAll();  // no callback touches latencies_us after this
   executor.ShutdownAll();
   if (latencies_out != nullptr) {

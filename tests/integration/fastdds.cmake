@@ -1,6 +1,8 @@
 # The Fast DDS binding and `activedoor topic` (included by tests/integration/CMakeLists.txt).
 add_executable(fastdds_transport_test ${CMAKE_CURRENT_LIST_DIR}/fastdds_transport_test.cc)
-target_include_directories(fastdds_transport_test PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+# The binding's src/ for zombie_segments.h, a plain function tested on a directory of its own.
+target_include_directories(fastdds_transport_test PRIVATE ${CMAKE_CURRENT_LIST_DIR}
+                           ${PROJECT_SOURCE_DIR}/components/runtime/fastdds/src)
 target_link_libraries(fastdds_transport_test PRIVATE
   activedoor_runtime_fastdds activedoor_topic_command activedoor_msgs_testing GTest::gtest)
 activedoor_warnings(fastdds_transport_test)

@@ -7,15 +7,23 @@
 // and of the shared-memory SIGKILL test, where the survivor is a process of its own as well, so
 // that a hang or a crash of its teardown shows as its exit status:
 //   fastdds_transport_test --role=shm-survivor <domain> <topic>
-//   fastdds_transport_test --role=shm-peer <domain> <topic>      (writes <topic>, reads <topic>_back)
+//   fastdds_transport_test --role=shm-peer <domain> <topic>      (writes <topic>, reads
+//   <topic>_back)
 #include "activedoor/runtime/fastdds_transport.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <utime.h>
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -24,6 +32,7 @@
 #include "activedoor/msg/testing.h"
 #include "child_process.h"
 #include "topic_command_runner.h"
+#include "zombie_segments.h"
 
 namespace activedoor::testing {
 namespace {
@@ -52,7 +61,7 @@ QosProfile ControlQos(std::chrono::milliseconds lease = 200ms) {
 }
 
 std::unique_ptr<runtime::Transport> MakeTransport(int domain, const std::string& name,
-                                                 bool shared_memory = false) {
+                                                  bool shared_memory = false) {
   runtime::FastDdsOptions options{domain, name};
   options.shared_memory = shared_memory;
   auto t = runtime::CreateFastDdsTransport(options);
@@ -177,9 +186,10 @@ TEST(FastDdsTransport, WriterToReaderDeliversGeneratedSampleUnchanged) {
   EXPECT_TRUE(listener.Locked([&](auto& l) { return CommandType().equal(l.last, sample.get()); }));
 }
 
-TEST(FastDdsTransport, ReaderInSameParticipantIsCalledOffTheWritersThread) {
-  // Intraprocess delivery is off: the listener never runs inside Write (no deadlock between
-  // two components' mutexes in one process).
+TEST(FastDdsTransport, ReaderInSameProcessIsCalledInsideWriteOnTheWritersThread) {
+  // Intraprocess delivery is on: a reader of the same process gets the sample inside Write,
+  // without the network. That is why the executor posts reader callbacks to its loop
+  // (loop_delivery.h) instead of letting them take a component's mutex here.
   auto transport = MakeTransport(61, "both");
   const auto qos = Profile(Reliability::kReliable, Durability::kVolatile, 4, 0ms, 0ms);
   RecordingListener listener(CommandType());
@@ -195,7 +205,7 @@ TEST(FastDdsTransport, ReaderInSameParticipantIsCalledOffTheWritersThread) {
   }
   listener.Locked([](auto& l) {
     ASSERT_GT(l.samples, 0);
-    for (auto id : l.sample_threads) EXPECT_NE(id, std::this_thread::get_id());
+    for (auto id : l.sample_threads) EXPECT_EQ(id, std::this_thread::get_id());
   });
 }
 
@@ -349,6 +359,47 @@ TEST(FastDdsTransport, NoCallbackRunsAfterReaderIsDestroyed) {
     std::this_thread::sleep_for(20ms);
     EXPECT_EQ(listener.late, 0) << "round " << round;
   }
+}
+
+// What a killed process leaves in /dev/shm is removed; what a live one holds is not. A
+// directory of the test's own stands for /dev/shm; a lock file is "held" by an flock on an
+// open file description of this process, which conflicts with the one the function takes.
+TEST(ZombieSegments, RemovesSegmentsWhoseLockIsFreeAndOldAndNothingElse) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("activedoor_zombie_segments_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto make = [&](const std::string& name, bool old) {
+    std::ofstream(dir / name).put('x');
+    if (old) {
+      const utimbuf an_hour_ago{std::time(nullptr) - 3600, std::time(nullptr) - 3600};
+      ::utime((dir / name).c_str(), &an_hour_ago);
+    }
+  };
+  make("fastrtps_0123456789abcdef", true);  // dead owner: lock free, old
+  make("fastrtps_0123456789abcdef_el", true);
+  make("fastrtps_fedcba9876543210", true);  // live owner: lock held
+  make("fastrtps_fedcba9876543210_el", true);
+  make("fastrtps_00000000000000aa", false);  // just created, not locked yet
+  make("fastrtps_00000000000000aa_el", false);
+  make("fastrtps_port7411", true);  // ports are Fast DDS's own business
+  make("fastrtps_port7411_el", true);
+  make("other_segment", true);
+  const int held = ::open((dir / "fastrtps_fedcba9876543210_el").c_str(), O_RDONLY);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX | LOCK_NB), 0);
+
+  EXPECT_EQ(runtime::fastdds::RemoveZombieSegments(dir.string(), std::chrono::seconds(10)), 1);
+  ::close(held);
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_0123456789abcdef"));
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_0123456789abcdef_el"));
+  for (const char* kept : {"fastrtps_fedcba9876543210", "fastrtps_fedcba9876543210_el",
+                           "fastrtps_00000000000000aa", "fastrtps_00000000000000aa_el",
+                           "fastrtps_port7411", "fastrtps_port7411_el", "other_segment"}) {
+    EXPECT_TRUE(fs::exists(dir / kept)) << kept;
+  }
+  fs::remove_all(dir);
 }
 
 TEST(EndpointUserData, RoundTripsOwnerAndDepthAndToleratesForeignText) {
@@ -523,8 +574,8 @@ int RunSharedMemorySurvivor(int domain, const std::string& topic) {
   constexpr int kRounds = 4;  // the last peer is killed just before this process shuts down
   // The first peer is forked before this process starts Fast DDS threads; later ones exec at
   // once after fork (see child_process.h), which is safe in a process with threads.
-  auto peer = std::make_unique<ChildProcess>(std::vector<std::string>{
-      "/proc/self/exe", "--role=shm-peer", std::to_string(domain), topic});
+  auto peer = std::make_unique<ChildProcess>(
+      std::vector<std::string>{"/proc/self/exe", "--role=shm-peer", std::to_string(domain), topic});
   auto transport = MakeTransport(domain, "shm_survivor", true);
   RecordingListener listener(CommandType());
   constexpr auto kLease = 200ms;
@@ -549,8 +600,7 @@ int RunSharedMemorySurvivor(int domain, const std::string& topic) {
     peer->Wait();
     if (round == kRounds - 1) break;
     // Ten leases: a bound a loaded host keeps (the lease itself is 200 ms).
-    if (!listener.WaitFor(10 * kLease,
-                          [](auto& l) { return l.liveliness_lost && l.alive == 0; })) {
+    if (!listener.WaitFor(10 * kLease, [](auto& l) { return l.liveliness_lost && l.alive == 0; })) {
       return 11 + 10 * round;
     }
     listener.Locked([](auto& l) { l.liveliness_lost = false; });

@@ -5,8 +5,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
+#include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_estimate.h"
 #include "activedoor/msg/health.h"
 #include "activedoor/runtime/fastdds_transport.h"
@@ -43,6 +45,7 @@ class RealtimeWorld {
   void Start() {
     thread_ = std::thread([this] { loop_.Run(); });
   }
+  std::thread::id loop_thread() const { return thread_.get_id(); }
   // Polls `done`, which must only read thread-safe state (atomics, Component::health()).
   template <class F>
   bool WaitFor(F done, std::chrono::milliseconds limit) {
@@ -202,6 +205,77 @@ TEST(RuntimeOverFastDds, KilledEcuIsReportedLostWithinTheLeaseWhileAnotherEcuLiv
       std::chrono::seconds(3)));
   world.Stop();
   EXPECT_EQ(listener.writer_lost_callbacks, 1);
+}
+
+// Two components of one process on one Fast DDS transport, intraprocess delivery on: the pinger's
+// timer publishes a ping under the pinger's mutex; Fast DDS hands it to the ponger's reader
+// inside that write, on the same thread; the ponger answers with a pong under its own mutex,
+// which reaches the pinger's reader inside that write. Had a reader callback taken its
+// component's mutex there, the pinger's thread would wait for the mutex it holds. The executor
+// posts every callback to the loop instead, so the exchange goes on and every callback runs on
+// the loop thread. Domain 53.
+class Pinger final : public runtime::Component {
+ public:
+  explicit Pinger(runtime::ComponentContext c) : Component(std::move(c)) {}
+  std::atomic<int> pongs{0};
+  std::atomic<int> off_loop_callbacks{0};
+  std::atomic<std::thread::id> loop_thread{};
+
+ private:
+  void Tick() {
+    if (std::this_thread::get_id() != loop_thread.load()) ++off_loop_callbacks;
+    ping_.torque({static_cast<double>(pings_sent_++)});
+    (void)out_.Publish(ping_);
+  }
+  void OnPong(const msg::ActuatorCommand&) {
+    if (std::this_thread::get_id() != loop_thread.load()) ++off_loop_callbacks;
+    ++pongs;
+  }
+  runtime::Output<msg::ActuatorCommand> out_{*this, "intraprocess_ping", "command"};
+  runtime::Input<msg::ActuatorCommand> in_{*this, "intraprocess_pong", "command",
+                                           [this](const msg::ActuatorCommand& c) { OnPong(c); }};
+  runtime::Timer tick_{*this, "tick", std::chrono::milliseconds(2), [this] { Tick(); }};
+  msg::ActuatorCommand ping_;
+  int pings_sent_ = 0;
+};
+
+class Ponger final : public runtime::Component {
+ public:
+  explicit Ponger(runtime::ComponentContext c) : Component(std::move(c)) {}
+  std::atomic<int> off_loop_callbacks{0};
+  std::atomic<std::thread::id> loop_thread{};
+
+ private:
+  void OnPing(const msg::ActuatorCommand& ping) {
+    if (std::this_thread::get_id() != loop_thread.load()) ++off_loop_callbacks;
+    pong_.torque(ping.torque());
+    (void)out_.Publish(pong_);
+  }
+  runtime::Input<msg::ActuatorCommand> in_{*this, "intraprocess_ping", "command",
+                                           [this](const msg::ActuatorCommand& c) { OnPing(c); }};
+  runtime::Output<msg::ActuatorCommand> out_{*this, "intraprocess_pong", "command"};
+  msg::ActuatorCommand pong_;
+};
+
+TEST(RuntimeOverFastDds, TwoComponentsOfOneProcessExchangeSamplesIntraprocessWithoutDeadlock) {
+  RealtimeWorld world(53);
+  auto& pinger = world.Add<Pinger>("pinger");
+  auto& ponger = world.Add<Ponger>("ponger");
+  world.Start();
+  pinger.loop_thread = world.loop_thread();
+  ponger.loop_thread = world.loop_thread();
+  // 500 pings a second; 200 answers take well under a second once the readers matched, and the
+  // in-process match takes no network discovery. 20 s only tells a stuck exchange.
+  if (!world.WaitFor([&] { return pinger.pongs > 200; }, std::chrono::seconds(20))) {
+    // A deadlocked loop thread would also hang the world's teardown: report and leave now.
+    std::printf("FAILED: %d pongs in 20 s: the ping-pong between two components is stuck\n",
+                pinger.pongs.load());
+    std::fflush(stdout);
+    std::_Exit(1);
+  }
+  world.Stop();
+  // The first tick may run before the test has told the components the loop's thread id.
+  EXPECT_LE(pinger.off_loop_callbacks + ponger.off_loop_callbacks, 1);
 }
 
 }  // namespace

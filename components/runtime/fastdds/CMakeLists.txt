@@ -4,6 +4,7 @@ add_library(activedoor_runtime_fastdds STATIC
   src/fastdds_participant.cc
   src/fastdds_ports.cc
   src/fastdds_qos.cc
+  src/zombie_segments.cc
 )
 target_include_directories(activedoor_runtime_fastdds PUBLIC include PRIVATE src)
 target_link_libraries(activedoor_runtime_fastdds

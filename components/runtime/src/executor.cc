@@ -1,9 +1,24 @@
 #include "activedoor/runtime/executor.h"
 
+#include "activedoor/runtime/loop_delivery.h"
+
 namespace activedoor::runtime {
 
+namespace {
+
+std::unique_ptr<Transport> LoopDeliveryIfNeeded(Transport& transport, EventLoop& loop) {
+  if (!transport.calls_listeners_on_own_threads()) return nullptr;
+  return std::make_unique<LoopDeliveryTransport>(transport, loop);
+}
+
+}  // namespace
+
 Executor::Executor(EventLoop& loop, Transport& transport, QosTable qos, std::string ecu)
-    : loop_(loop), transport_(transport), qos_(std::move(qos)), ecu_(std::move(ecu)) {}
+    : loop_(loop),
+      loop_delivery_(LoopDeliveryIfNeeded(transport, loop)),
+      transport_(loop_delivery_ ? *loop_delivery_ : transport),
+      qos_(std::move(qos)),
+      ecu_(std::move(ecu)) {}
 
 Executor::~Executor() { ShutdownAll(); }
 

@@ -1,16 +1,17 @@
 #include "fastdds_participant.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/attributes/LibrarySettingsAttributes.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <mutex>
 
 #include "activedoor/msg/fastdds_type_support.h"
+#include "activedoor/runtime/logger.h"
 #include "fastdds_qos.h"
+#include "zombie_segments.h"
 
 namespace activedoor::runtime::fastdds {
 namespace dds = eprosima::fastdds::dds;
@@ -18,19 +19,27 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
-// See fastdds_transport.h: intraprocess delivery would run reader listeners on writer threads.
-void TurnOffIntraprocessDelivery() {
-  dds::DomainParticipantFactory::get_instance()->load_profiles();
-  eprosima::fastrtps::LibrarySettingsAttributes settings;
-  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+// See FastDdsOptions::shared_memory: on a simulated clock shared by processes, UDP only.
+bool UsesSharedMemory(const FastDdsOptions& options) {
+  return options.shared_memory && options.source_clock == nullptr;
+}
+
+// Once per process, before its first shared-memory participant (see zombie_segments.h).
+void RemoveZombieSegmentsOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (const int n = RemoveZombieSegments(); n > 0) {
+      Logger("fastdds").Info("removed " + std::to_string(n) +
+                             " shared-memory segment(s) of Fast DDS processes that died");
+    }
+  });
 }
 
 }  // namespace
 
 Expected<std::shared_ptr<Participant>> Participant::Create(const FastDdsOptions& options) {
-  TurnOffIntraprocessDelivery();
   auto* factory = dds::DomainParticipantFactory::get_instance();
+  factory->load_profiles();  // FASTRTPS_DEFAULT_PROFILES_FILE, before the defaults are read
   dds::DomainParticipantQos qos = factory->get_default_participant_qos();
   qos.name(options.participant_name.empty() ? "activedoor" : options.participant_name);
   // See FastDdsOptions::participant_lease: announcements every third of it, so that two may
@@ -45,8 +54,11 @@ Expected<std::shared_ptr<Participant>> Participant::Create(const FastDdsOptions&
     discovery.leaseDuration_announcementperiod = ToDuration(options.participant_lease / 3);
   }
   // See FastDdsOptions::shared_memory. Transports an XML profile names (e.g. TCP to a discovery
-  // server) are the user's choice and stay.
-  if (!options.shared_memory && qos.transport().use_builtin_transports) {
+  // server) are the user's choice and stay. The builtin transports are shared memory and UDPv4;
+  // Fast DDS sends to a peer on this host through the first and to others through the second.
+  const bool shared_memory = UsesSharedMemory(options);
+  if (shared_memory && qos.transport().use_builtin_transports) RemoveZombieSegmentsOnce();
+  if (!shared_memory && qos.transport().use_builtin_transports) {
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
@@ -154,6 +166,8 @@ class FastDdsTransport final : public Transport {
     return fastdds::CreateReader(participant_, spec, listener);
   }
   std::vector<EndpointMatch> Endpoints() const override { return participant_->Endpoints(); }
+  // Fast DDS threads, and with intraprocess delivery the writer's thread inside Write.
+  bool calls_listeners_on_own_threads() const override { return true; }
 
  private:
   std::shared_ptr<Participant> participant_;

@@ -1,5 +1,7 @@
 // Hosts several components in one process on one event loop and one transport, and drives
-// their lifecycle together.
+// their lifecycle together. Every callback of its components runs on the loop's thread: reader
+// callbacks of a transport that calls its listeners on its own threads (Fast DDS) are posted to
+// the loop (loop_delivery.h).
 #pragma once
 
 #include <memory>
@@ -33,7 +35,8 @@ class Executor {
 
  private:
   EventLoop& loop_;
-  Transport& transport_;
+  std::unique_ptr<Transport> loop_delivery_;  // set when the transport needs one
+  Transport& transport_;                      // what components use: loop_delivery_ or given
   QosTable qos_;
   std::string ecu_;
   std::vector<std::unique_ptr<Component>> components_;

@@ -1,6 +1,5 @@
-// The real-time event loop: runs timers and deferred tasks on one thread against the steady
-// clock. Sample callbacks of the Fast DDS binding run on its own threads, serialised per
-// component by the component's mutex.
+// The real-time event loop: runs timers, deferred tasks and, posted by the executor, the reader
+// callbacks of the Fast DDS binding on one thread against the steady clock (loop_delivery.h).
 #pragma once
 
 #include <condition_variable>

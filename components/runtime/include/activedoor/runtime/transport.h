@@ -22,8 +22,8 @@ struct TopicSpec {
   std::string owner;  // "<ecu>/<component>", shown by `activedoor topic info`
 };
 
-// Receives what a reader sees. Called on the transport's threads (lock-step: the loop thread);
-// `sample` is valid only during the call.
+// Receives what a reader sees. Called on the transport's threads (lock-step: the loop thread;
+// see Transport::calls_listeners_on_own_threads); `sample` is valid only during the call.
 class ReaderListener {
  public:
   virtual void OnSample(const void* sample) = 0;
@@ -70,6 +70,10 @@ class Transport {
                                                              ReaderListener& listener) = 0;
   // Every endpoint the transport has created; empty where matching is immediate (lock-step).
   virtual std::vector<EndpointMatch> Endpoints() const { return {}; }
+  // True when listeners run on the transport's own threads (and possibly inside Write, on the
+  // writer's thread), not on the event loop: the executor then puts a LoopDeliveryTransport
+  // (loop_delivery.h) between it and the components.
+  virtual bool calls_listeners_on_own_threads() const { return false; }
 };
 
 }  // namespace activedoor::runtime

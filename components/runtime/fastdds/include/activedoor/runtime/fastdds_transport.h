@@ -25,9 +25,30 @@
 // the backstop for topics without a liveliness lease: after it, a dead process's participant,
 // its reliable writers and their resources are dropped and match counts fall.
 //
-// Fast DDS intraprocess delivery is switched off for the whole process: with it, a write would
-// run the listener of a reader in the same process on the writer's thread, while the writing
-// component's mutex is held, and two components in one process could deadlock.
+// Same-host delivery. Between processes of one host samples go through Fast DDS's
+// shared-memory transport (FastDdsOptions::shared_memory); within one process Fast DDS's
+// intraprocess delivery hands a sample to the readers of the process inside Write, on the
+// writer's thread, with no transport at all. Listeners therefore run on Fast DDS threads and on
+// writer threads, where the writing component may hold its mutex: the transport says so
+// (calls_listeners_on_own_threads), and the executor posts every reader callback to its loop
+// (loop_delivery.h), so that no component lock is ever taken on those threads.
+//
+// Shared memory and a SIGKILLed peer. Fast DDS 2.9 was seen to hang or crash in
+// SharedMemTransport::delete_input_channel, deleting a participant whose peer had been
+// SIGKILLed. The test FastDdsTransport.SurvivorOfASigkilledSharedMemoryPeer... kills four peers
+// at 1 kHz in both directions and deletes the survivor's participant right after the last kill;
+// with Fast DDS 2.9.1 it passes, before and after this binding's measures, so the failure was not
+// reproduced. What is done so that a killed peer stays a case the survivor rides out:
+//   * Loss is noticed through liveliness asserted by writing (above), per writer, whichever
+//     transport carried the samples, and the participant lease drops the rest.
+//   * Data sharing stays off (fastdds_qos.cc): it needs plain types, and ours hold strings.
+//   * A killed process leaves its segment in /dev/shm. The first shared-memory participant of a
+//     process removes such dead segments (zombie_segments.h, the rule `fastdds shm clean` uses),
+//     so an ECU restarted again and again does not fill /dev/shm. Ports are shared by every
+//     participant and are left to Fast DDS, which health-checks a port on open and rebuilds one
+//     a dead process left unusable.
+//   * FastDdsOptions::shared_memory = false goes back to UDPv4 only, for a host where shared
+//     memory misbehaves (the SIGKILL test is the check to run there).
 #pragma once
 
 #include <memory>
@@ -43,10 +64,12 @@ namespace activedoor::runtime {
 struct FastDdsOptions {
   int domain_id = 42;
   std::string participant_name;  // shown by discovery tools; empty: "activedoor"
-  // Fast DDS's shared-memory transport besides UDPv4. Off by default: in Fast DDS 2.9 a process
-  // whose SHM peer was SIGKILLed can hang or crash when it deletes its participant
-  // (SharedMemTransport::delete_input_channel), and a killed peer is a case we must survive.
-  bool shared_memory = false;
+  // Fast DDS's shared-memory transport beside UDPv4, for peers on the same host (see above for
+  // a SIGKILLed peer). Ignored, UDPv4 only, when source_clock is set: the ordering argument of a
+  // simulated clock shared by processes (shared_clock.h) rests on one in-order path per
+  // participant, which UDP gives; with shared memory beside it a peer's packets could take two
+  // paths (shared memory for data, UDP for what is sent before the peer is known as local).
+  bool shared_memory = true;
   // Stamps every write with this clock as the DDS source timestamp (null: Fast DDS stamps with
   // the wall clock). A simulated clock shared by processes orders deliveries by it.
   const Clock* source_clock = nullptr;

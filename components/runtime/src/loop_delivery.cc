@@ -1,0 +1,77 @@
+#include "activedoor/runtime/loop_delivery.h"
+
+#include <mutex>
+
+namespace activedoor::runtime {
+namespace {
+
+// Where a reader's posted callbacks go. The reader clears `listener` when it goes away; a
+// delivery holds `mutex` while it runs, so the reader's destructor waits for one in progress.
+struct Target {
+  std::mutex mutex;
+  ReaderListener* listener = nullptr;
+
+  template <class F>
+  void Deliver(F f) {
+    std::lock_guard lock(mutex);
+    if (listener != nullptr) f(*listener);
+  }
+};
+
+class PostingReader final : public ReaderPort, private ReaderListener {
+ public:
+  PostingReader(const TopicSpec& spec, ReaderListener& listener, EventLoop& loop)
+      : type_(*spec.type), target_(std::make_shared<Target>()), loop_(loop) {
+    target_->listener = &listener;
+  }
+  ~PostingReader() override {
+    inner_.reset();  // no transport callback after this
+    std::lock_guard lock(target_->mutex);
+    target_->listener = nullptr;
+  }
+
+  Status Bind(Transport& inner, const TopicSpec& spec) {
+    auto reader = inner.CreateReader(spec, *this);
+    if (!reader) return Error{reader.message()};
+    inner_ = std::move(*reader);
+    return {};
+  }
+
+ private:
+  // Transport threads: nothing here takes a lock a component holds (the loop's own mutex only).
+  void OnSample(const void* sample) override { OnSampleAt(sample, Time::min()); }
+  void OnSampleAt(const void* sample, Time written) override {
+    const TopicType* type = &type_;
+    std::shared_ptr<void> copy(type->create(), [type](void* s) { type->destroy(s); });
+    type->copy(sample, copy.get());
+    Post([copy, written](ReaderListener& l) { l.OnSampleAt(copy.get(), written); });
+  }
+  void OnDeadlineMissed(std::uint32_t total) override {
+    Post([total](ReaderListener& l) { l.OnDeadlineMissed(total); });
+  }
+  void OnLivelinessChanged(int alive_writers, bool lost) override {
+    Post([alive_writers, lost](ReaderListener& l) { l.OnLivelinessChanged(alive_writers, lost); });
+  }
+
+  template <class F>
+  void Post(F f) {
+    loop_.ScheduleAt(loop_.clock().Now(),
+                     [target = target_, f = std::move(f)] { target->Deliver(f); });
+  }
+
+  const TopicType& type_;
+  std::shared_ptr<Target> target_;
+  EventLoop& loop_;
+  std::unique_ptr<ReaderPort> inner_;
+};
+
+}  // namespace
+
+Expected<std::unique_ptr<ReaderPort>> LoopDeliveryTransport::CreateReader(
+    const TopicSpec& spec, ReaderListener& listener) {
+  auto reader = std::make_unique<PostingReader>(spec, listener, loop_);
+  if (Status s = reader->Bind(inner_, spec); !s) return Error{s.message()};
+  return std::unique_ptr<ReaderPort>(std::move(reader));
+}
+
+}  // namespace activedoor::runtime

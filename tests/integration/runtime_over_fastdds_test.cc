@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include "activedoor/msg/actuator.h"
@@ -214,21 +216,37 @@ TEST(RuntimeOverFastDds, KilledEcuIsReportedLostWithinTheLeaseWhileAnotherEcuLiv
 // component's mutex there, the pinger's thread would wait for the mutex it holds. The executor
 // posts every callback to the loop instead, so the exchange goes on and every callback runs on
 // the loop thread. Domain 53.
+// The threads a component's callbacks ran on.
+class ThreadLog {
+ public:
+  void Record() {
+    std::lock_guard lock(mutex_);
+    threads_.insert(std::this_thread::get_id());
+  }
+  std::set<std::thread::id> threads() const {
+    std::lock_guard lock(mutex_);
+    return threads_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<std::thread::id> threads_;
+};
+
 class Pinger final : public runtime::Component {
  public:
   explicit Pinger(runtime::ComponentContext c) : Component(std::move(c)) {}
   std::atomic<int> pongs{0};
-  std::atomic<int> off_loop_callbacks{0};
-  std::atomic<std::thread::id> loop_thread{};
+  ThreadLog callback_threads;
 
  private:
   void Tick() {
-    if (std::this_thread::get_id() != loop_thread.load()) ++off_loop_callbacks;
+    callback_threads.Record();
     ping_.torque({static_cast<double>(pings_sent_++)});
     (void)out_.Publish(ping_);
   }
   void OnPong(const msg::ActuatorCommand&) {
-    if (std::this_thread::get_id() != loop_thread.load()) ++off_loop_callbacks;
+    callback_threads.Record();
     ++pongs;
   }
   runtime::Output<msg::ActuatorCommand> out_{*this, "intraprocess_ping", "command"};
@@ -242,12 +260,11 @@ class Pinger final : public runtime::Component {
 class Ponger final : public runtime::Component {
  public:
   explicit Ponger(runtime::ComponentContext c) : Component(std::move(c)) {}
-  std::atomic<int> off_loop_callbacks{0};
-  std::atomic<std::thread::id> loop_thread{};
+  ThreadLog callback_threads;
 
  private:
   void OnPing(const msg::ActuatorCommand& ping) {
-    if (std::this_thread::get_id() != loop_thread.load()) ++off_loop_callbacks;
+    callback_threads.Record();
     pong_.torque(ping.torque());
     (void)out_.Publish(pong_);
   }
@@ -262,8 +279,7 @@ TEST(RuntimeOverFastDds, TwoComponentsOfOneProcessExchangeSamplesIntraprocessWit
   auto& pinger = world.Add<Pinger>("pinger");
   auto& ponger = world.Add<Ponger>("ponger");
   world.Start();
-  pinger.loop_thread = world.loop_thread();
-  ponger.loop_thread = world.loop_thread();
+  const std::thread::id loop_thread = world.loop_thread();
   // 500 pings a second; 200 answers take well under a second once the readers matched, and the
   // in-process match takes no network discovery. 20 s only tells a stuck exchange.
   if (!world.WaitFor([&] { return pinger.pongs > 200; }, std::chrono::seconds(20))) {
@@ -274,8 +290,9 @@ TEST(RuntimeOverFastDds, TwoComponentsOfOneProcessExchangeSamplesIntraprocessWit
     std::_Exit(1);
   }
   world.Stop();
-  // The first tick may run before the test has told the components the loop's thread id.
-  EXPECT_LE(pinger.off_loop_callbacks + ponger.off_loop_callbacks, 1);
+  const std::set<std::thread::id> only_the_loop{loop_thread};
+  EXPECT_EQ(pinger.callback_threads.threads(), only_the_loop);
+  EXPECT_EQ(ponger.callback_threads.threads(), only_the_loop);
 }
 
 }  // namespace

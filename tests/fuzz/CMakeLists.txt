@@ -5,12 +5,14 @@
 # decode error names the message and where it is defined.
 #
 # With Clang, also libFuzzer entry points for open-ended runs, e.g.
-#   build/tests/fuzz/dbc_fuzzer -max_total_time=600 hal/
+#   build/tests/fuzz/dbc_fuzzer -max_total_time=600 corpus/ hal/ tests/fuzz/dbc_seeds/
 add_executable(can_fuzz_tests
   dbc_mutation_fuzz_test.cc
   frame_decode_fuzz_test.cc
 )
-target_compile_definitions(can_fuzz_tests PRIVATE ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")
+target_compile_definitions(can_fuzz_tests PRIVATE
+  ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
+  ACTIVEDOOR_DBC_SEEDS="${PROJECT_SOURCE_DIR}/tests/fuzz/dbc_seeds")
 target_link_libraries(can_fuzz_tests PRIVATE activedoor_can GTest::gtest_main)
 activedoor_warnings(can_fuzz_tests)
 gtest_discover_tests(can_fuzz_tests PROPERTIES LABELS unit)

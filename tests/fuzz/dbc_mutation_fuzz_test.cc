@@ -1,9 +1,11 @@
-// Mutation fuzzing of the DBC parser from hal/door.dbc: fixed seed, bounded iterations.
-// Every outcome is either a database or an error naming file:line; successful parses are
-// then exercised through the codec.
+// Mutation fuzzing of the DBC parser from hal/door.dbc and the seeds in tests/fuzz/dbc_seeds
+// (the constructs only the tolerant mode reads): fixed seed, bounded iterations. Every outcome
+// is either a database or an error naming file:line, every warning names file:line; parsed
+// databases are then exercised through the codec.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -158,6 +160,12 @@ void Exercise(const Database& db, fuzz::Random& random) {
   }
 }
 
+std::size_t SignalCount(const Database& db) {
+  std::size_t n = 0;
+  for (const Message& m : db.messages()) n += m.signals.size();
+  return n;
+}
+
 TEST(DbcMutationFuzzTest, MutatedDoorDatabaseNeverCrashesAndErrorsNameFileAndLine) {
   const std::string original = fuzz::ReadFile(ACTIVEDOOR_DOOR_DBC);
   ASSERT_FALSE(original.empty());
@@ -165,7 +173,7 @@ TEST(DbcMutationFuzzTest, MutatedDoorDatabaseNeverCrashesAndErrorsNameFileAndLin
   int parsed = 0, refused = 0;
   for (int i = 0; i < kIterations; ++i) {
     const std::string text = Mutate(original, random);
-    Expected<Database> db = ParseDbc(text, "door.dbc");
+    Expected<Database> db = ParseDbc(text, "door.dbc", {.strict = true});
     if (db) {
       ++parsed;
       for (const std::string& warning : db->warnings()) {
@@ -185,14 +193,70 @@ TEST(DbcMutationFuzzTest, MutatedDoorDatabaseNeverCrashesAndErrorsNameFileAndLin
               refused);
 }
 
+std::vector<std::string> Seeds() {
+  std::vector<std::string> seeds{fuzz::ReadFile(ACTIVEDOOR_DOOR_DBC)};
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(ACTIVEDOOR_DBC_SEEDS)) {
+    if (entry.path().extension() == ".dbc") paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());  // directory order is not fixed; the run must be
+  for (const auto& path : paths) seeds.push_back(fuzz::ReadFile(path.string()));
+  return seeds;
+}
+
+// The tolerant mode on the same kind of input: it reads a superset of what strict mode
+// reads (a text that loads strictly loads tolerantly, identically and without warnings), its
+// warnings name file:line, and what it keeps is safe to push through the codec.
+TEST(DbcMutationFuzzTest, TolerantLoadOfMutatedSeedsNeverCrashesAndReadsASuperset) {
+  const std::vector<std::string> seeds = Seeds();
+  ASSERT_GE(seeds.size(), 5u) << ACTIVEDOOR_DBC_SEEDS;
+  fuzz::Random random(kSeed + 2);
+  int strict_parsed = 0, tolerant_parsed = 0;
+  for (int i = 0; i < kIterations; ++i) {
+    const std::string text = Mutate(seeds[random.Below(seeds.size())], random);
+    Expected<Database> tolerant = ParseDbc(text, "car.dbc");
+    Expected<Database> strict = ParseDbc(text, "car.dbc", {.strict = true});
+    if (strict) {
+      ++strict_parsed;
+      ASSERT_TRUE(tolerant) << "iteration " << i << ": " << tolerant.message();
+      ASSERT_TRUE(tolerant->warnings().empty()) << tolerant->warnings().front();
+      ASSERT_EQ(tolerant->messages().size(), strict->messages().size());
+      ASSERT_EQ(SignalCount(*tolerant), SignalCount(*strict));
+    } else {
+      ASSERT_TRUE(fuzz::NamesFileAndLine(strict.message(), "car.dbc", LineCount(text)))
+          << "iteration " << i;
+    }
+    if (!tolerant) {
+      ASSERT_TRUE(fuzz::NamesFileAndLine(tolerant.message(), "car.dbc", LineCount(text)))
+          << "iteration " << i;
+      continue;
+    }
+    ++tolerant_parsed;
+    for (const std::string& warning : tolerant->warnings()) {
+      ASSERT_TRUE(fuzz::NamesFileAndLine(warning, "car.dbc", LineCount(text))) << "iteration " << i;
+    }
+    Exercise(*tolerant, random);
+  }
+  EXPECT_GT(tolerant_parsed, strict_parsed);
+  std::printf("dbc tolerant fuzz: %d iterations, %d loaded tolerantly, %d strictly\n", kIterations,
+              tolerant_parsed, strict_parsed);
+}
+
 TEST(DbcMutationFuzzTest, RandomBytesNeverCrashTheParser) {
   fuzz::Random random(kSeed + 1);
   for (int i = 0; i < 2000; ++i) {
     std::string text(random.Below(256), '\0');
     for (char& c : text) c = static_cast<char>(random.Byte());
-    Expected<Database> db = ParseDbc(text, "noise.dbc");
-    if (!db) {
-      ASSERT_TRUE(fuzz::NamesFileAndLine(db.message(), "noise.dbc", LineCount(text)));
+    for (const bool strict : {false, true}) {
+      Expected<Database> db = ParseDbc(text, "noise.dbc", {.strict = strict});
+      if (!db) {
+        ASSERT_TRUE(fuzz::NamesFileAndLine(db.message(), "noise.dbc", LineCount(text)));
+        continue;
+      }
+      for (const std::string& warning : db->warnings()) {
+        ASSERT_TRUE(fuzz::NamesFileAndLine(warning, "noise.dbc", LineCount(text)));
+      }
+      Exercise(*db, random);
     }
   }
 }

@@ -22,9 +22,18 @@ target_link_libraries(activedoor_all_components PUBLIC activedoor_runtime
           activedoor_motion_control_component activedoor_impedance_control_component)
 activedoor_warnings(activedoor_all_components)
 
-add_executable(activedoor main.cc launch.cc component_command.cc can_command.cc sim_command.cc)
+# `activedoor can ...` (dump, send, check): a library of its own for its tests.
+add_library(activedoor_can_command STATIC can_command.cc)
+target_include_directories(activedoor_can_command PUBLIC .)
+target_link_libraries(activedoor_can_command PUBLIC activedoor_can)
+target_compile_definitions(activedoor_can_command PRIVATE
+  ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")
+activedoor_warnings(activedoor_can_command)
+
+add_executable(activedoor main.cc launch.cc component_command.cc sim_command.cc)
 target_link_libraries(activedoor PRIVATE activedoor_deployment activedoor_runtime_fastdds
-                      activedoor_topic_command activedoor_can activedoor_sim_run activedoor_all_components)
+                      activedoor_topic_command activedoor_can activedoor_can_command
+                      activedoor_sim_run activedoor_all_components)
 activedoor_warnings(activedoor)
 target_compile_definitions(activedoor PRIVATE
   ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")

@@ -3,6 +3,7 @@
 #include <poll.h>
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -28,7 +29,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: activedoor can dump [--interface I] [--dbc F] [--count N] [--timeout S]\n"
     "       activedoor can send <Message.Signal=value ...> [--interface I] [--dbc F] "
-    "[--counter N]";
+    "[--counter N]\n"
+    "       activedoor can check <FILE.dbc> [--strict]";
 
 struct CanArgs {
   std::string interface = "vcan0";
@@ -36,7 +38,8 @@ struct CanArgs {
   long count = 0;                   // dump: 0 = unlimited
   std::optional<double> timeout_s;  // dump
   long counter = 0;                 // send: E2E alive counter
-  std::vector<std::string> words;   // send: assignments and message names
+  std::vector<std::string> words;   // send: assignments and message names; check: the file
+  bool strict = false;              // check: every warning is an error
 };
 
 int Usage(std::ostream& err, const std::string& why) {
@@ -84,11 +87,25 @@ std::span<const std::uint8_t> Payload(const can::Frame& frame) {
   return {frame.data.data(), frame.size};
 }
 
-// "DoorSensorFast_HingeAngle" -> "HingeAngle": the message prefix adds nothing on one line.
-std::string_view ShortName(std::string_view name) {
+std::string_view Prefix(std::string_view name) {
   const auto underscore = name.find('_');
-  if (underscore == std::string_view::npos || underscore + 1 == name.size()) return name;
-  return name.substr(underscore + 1);
+  if (underscore == std::string_view::npos || underscore + 1 == name.size()) return {};
+  return name.substr(0, underscore + 1);
+}
+
+// "DoorSensorFast_HingeAngle" -> "HingeAngle": a CamelCase prefix that every signal of the
+// message shares (the door database's convention) adds nothing on one line. Other databases
+// keep full names ("STEER_ANGLE" stays).
+std::string_view ShortName(const can::Message& message, std::string_view name) {
+  const std::string_view prefix = Prefix(name);
+  if (prefix.empty() ||
+      std::none_of(prefix.begin(), prefix.end(), [](char c) { return c >= 'a' && c <= 'z'; })) {
+    return name;
+  }
+  for (const can::Signal& s : message.signals) {
+    if (Prefix(s.name) != prefix) return name;
+  }
+  return name.substr(prefix.size());
 }
 
 // The first two signals of a protected message are its CRC and counter (ValidateE2eLayout).
@@ -130,8 +147,76 @@ std::string E2eText(const can::Message& message, const can::Frame& frame,
   return "E2E ok (counter " + std::to_string(counter) + ")";
 }
 
-std::string FormatFrame(const can::Database& db, const can::Frame& frame,
-                        can::DecodedMessage& decoded, std::map<std::uint64_t, std::uint8_t>& last) {
+// Raw bits of a fitting signal -> physical value, without the codec's range and label checks.
+double PhysicalOf(const can::Signal& signal, std::uint64_t raw) {
+  double value = 0;
+  switch (signal.value_type) {
+    case can::ValueType::kFloat32:
+      value = static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(raw)));
+      break;
+    case can::ValueType::kFloat64:
+      value = std::bit_cast<double>(raw);
+      break;
+    case can::ValueType::kInteger:
+      if (signal.is_signed && signal.length < 64 && ((raw >> (signal.length - 1)) & 1) != 0) {
+        value = static_cast<double>(static_cast<std::int64_t>(raw | (~0ull << signal.length)));
+      } else {
+        value = signal.is_signed ? static_cast<double>(static_cast<std::int64_t>(raw))
+                                 : static_cast<double>(raw);
+      }
+      break;
+  }
+  return value * signal.factor + signal.offset;
+}
+
+std::string SignalText(const can::Message& message, const can::Signal& signal, double value) {
+  std::string text = " " + std::string(ShortName(message, signal.name)) + "=" + Number(value);
+  if (!signal.unit.empty()) text += " " + signal.unit;
+  if (signal.factor != 0) {
+    const double raw = std::nearbyint((value - signal.offset) / signal.factor);
+    if (std::abs(raw) < 9e18) {
+      if (const can::ValueLabel* label = signal.FindLabel(static_cast<std::int64_t>(raw))) {
+        text += " (" + label->label + ")";
+      }
+    }
+  }
+  return text;
+}
+
+// A frame the codec refuses (a value outside the DBC's range, a raw value VAL_ does not name, a
+// multiplexor value that selects nothing): every readable signal anyway, the refused ones
+// marked, so that a production bus can be read with an imperfect database.
+std::string LenientSignals(const can::Message& message, const can::Frame& frame) {
+  const std::span<const std::uint8_t> data(frame.data.data(), frame.size);
+  std::optional<std::uint64_t> mux_raw;
+  if (message.multiplexor) {
+    mux_raw = can::ExtractRaw(message.signals[*message.multiplexor], data);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < message.signals.size(); ++i) {
+    const can::Signal& signal = message.signals[i];
+    if (IsE2eField(message, i)) continue;
+    if (signal.mux_role == can::MuxRole::kMultiplexed &&
+        (!mux_raw || *mux_raw != signal.mux_value)) {
+      continue;
+    }
+    if (!can::SignalFits(signal, frame.size)) {
+      text += " " + std::string(ShortName(message, signal.name)) + "=? (not in the frame)";
+      continue;
+    }
+    const double value = PhysicalOf(signal, can::ExtractRaw(signal, data));
+    text += SignalText(message, signal, value);
+    if (value < signal.minimum || value > signal.maximum) {
+      text += " (outside [" + Number(signal.minimum) + "|" + Number(signal.maximum) + "])";
+    }
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string DumpLine(const can::Database& db, const can::Frame& frame,
+                     std::map<std::uint64_t, std::uint8_t>& e2e_last) {
   std::string line = can::FormatId(frame.id, frame.extended);
   const can::Message* message = db.FindMessage(frame.id, frame.extended);
   if (message == nullptr) {
@@ -142,24 +227,23 @@ std::string FormatFrame(const can::Database& db, const can::Frame& frame,
     line += std::string(frame.fd ? "[FD frame" : "[classic frame") + ", the DBC says " +
             (message->fd ? "FD]" : "classic]");
   }
-  if (auto s = can::Decode(*message, frame, decoded); !s) {
-    line += " [" + std::to_string(frame.size) + "] " + Hex(Payload(frame)) +
-            "  decode error: " + s.message();
+  can::DecodedMessage decoded;
+  if (frame.size != message->size) {
+    line += " [" + std::to_string(frame.size) + "] " + Hex(Payload(frame)) + "  (the DBC says " +
+            std::to_string(message->size) + " bytes)";
+  } else if (auto s = can::Decode(*message, frame, decoded); !s) {
+    line += LenientSignals(*message, frame) + "  [" + s.message() + "]";
   } else {
     for (std::size_t i = 0; i < message->signals.size(); ++i) {
       if (!decoded.present[i] || IsE2eField(*message, i)) continue;
-      const can::Signal& signal = message->signals[i];
-      line += " " + std::string(ShortName(signal.name)) + "=" + Number(decoded.values[i]);
-      if (!signal.unit.empty()) line += " " + signal.unit;
-      const double raw = std::nearbyint((decoded.values[i] - signal.offset) / signal.factor);
-      if (const can::ValueLabel* label = signal.FindLabel(static_cast<std::int64_t>(raw))) {
-        line += " (" + label->label + ")";
-      }
+      line += SignalText(*message, message->signals[i], decoded.values[i]);
     }
   }
-  if (message->e2e_data_id) line += "  " + E2eText(*message, frame, last);
+  if (message->e2e_data_id) line += "  " + E2eText(*message, frame, e2e_last);
   return line;
 }
+
+namespace {
 
 int Dump(const CanArgs& a, const can::Database& db, std::ostream& out, std::ostream& err) {
   auto socket = can::CanSocket::Open(a.interface);
@@ -169,7 +253,6 @@ int Dump(const CanArgs& a, const can::Database& db, std::ostream& out, std::ostr
       a.timeout_s ? std::optional(Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                      std::chrono::duration<double>(*a.timeout_s)))
                   : std::nullopt;
-  can::DecodedMessage decoded;
   std::map<std::uint64_t, std::uint8_t> last;
   long frames = 0;
   while (a.count == 0 || frames < a.count) {
@@ -181,7 +264,7 @@ int Dump(const CanArgs& a, const can::Database& db, std::ostream& out, std::ostr
         out << "error frame: " << can::Describe(*r.error) << std::endl;
         continue;
       }
-      out << FormatFrame(db, r.frame, decoded, last) << std::endl;
+      out << DumpLine(db, r.frame, last) << std::endl;
       ++frames;
       continue;
     }
@@ -203,6 +286,24 @@ int Dump(const CanArgs& a, const can::Database& db, std::ostream& out, std::ostr
   return 0;
 }
 
+// ---- check ---------------------------------------------------------------------------------
+
+int Check(const CanArgs& a, std::ostream& out, std::ostream& err) {
+  const std::string& path = a.words.front();
+  auto db = can::LoadDbc(path, {.strict = a.strict});
+  if (!db) return Fail(err, db.message(), 1);
+  std::size_t signals = 0, multiplexed = 0;
+  for (const can::Message& m : db->messages()) {
+    signals += m.signals.size();
+    for (const can::Signal& s : m.signals) multiplexed += s.mux_role == can::MuxRole::kMultiplexed;
+  }
+  for (const std::string& warning : db->warnings()) out << warning << "\n";
+  out << path << ": " << db->messages().size() << " messages, " << signals << " signals ("
+      << multiplexed << " multiplexed), " << db->nodes().size() << " nodes; "
+      << db->warnings().size() << (db->warnings().size() == 1 ? " warning" : " warnings") << "\n";
+  return 0;
+}
+
 // ---- send ----------------------------------------------------------------------------------
 
 std::string SignalList(const can::Message& message) {
@@ -210,7 +311,7 @@ std::string SignalList(const can::Message& message) {
   for (std::size_t i = 0; i < message.signals.size(); ++i) {
     if (IsE2eField(message, i)) continue;
     if (!list.empty()) list += ", ";
-    list += ShortName(message.signals[i].name);
+    list += ShortName(message, message.signals[i].name);
   }
   return list;
 }
@@ -219,7 +320,7 @@ std::string SignalList(const can::Message& message) {
 std::optional<std::size_t> FindSignal(const can::Message& message, std::string_view name) {
   if (auto index = message.SignalIndex(name)) return index;
   for (std::size_t i = 0; i < message.signals.size(); ++i) {
-    if (ShortName(message.signals[i].name) == name) return i;
+    if (ShortName(message, message.signals[i].name) == name) return i;
   }
   return std::nullopt;
 }
@@ -291,7 +392,7 @@ can::Expected<can::Frame> BuildFrame(const CanArgs& a, const can::Database& db) 
     chosen[*index] = *value;
     if (signal.mux_role == can::MuxRole::kMultiplexed) {
       if (mux_from && m->signals[*mux_from].mux_value != signal.mux_value) {
-        return can::Error{m->name + ": " + std::string(ShortName(m->signals[*mux_from].name)) +
+        return can::Error{m->name + ": " + std::string(ShortName(*m, m->signals[*mux_from].name)) +
                           " and " + signal_name + " are in different multiplexed pages"};
       }
       mux_from = *index;
@@ -305,9 +406,10 @@ can::Expected<can::Frame> BuildFrame(const CanArgs& a, const can::Database& db) 
     const double want = MuxPhysical(mux, by.mux_value);
     auto& set = chosen[*message->multiplexor];
     if (set && *set != want) {
-      return can::Error{message->name + ": " + std::string(ShortName(mux.name)) + "=" +
-                        Number(*set) + " does not select " + std::string(ShortName(by.name)) +
-                        " (needs " + Number(want) + ")"};
+      return can::Error{message->name + ": " + std::string(ShortName(*message, mux.name)) + "=" +
+                        Number(*set) + " does not select " +
+                        std::string(ShortName(*message, by.name)) + " (needs " + Number(want) +
+                        ")"};
     }
     set = want;
   }
@@ -351,16 +453,25 @@ int CanCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     out << kUsage << "\n";
     return 0;
   }
-  if (sub != "dump" && sub != "send") return Usage(err, "unknown subcommand '" + sub + "'");
+  if (sub != "dump" && sub != "send" && sub != "check") {
+    return Usage(err, "unknown subcommand '" + sub + "'");
+  }
 
   CanArgs a;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& word = args[i];
     if (word.rfind("--", 0) != 0) {
-      if (sub != "send") return Usage(err, "unexpected argument '" + word + "'");
+      if (sub == "dump" || (sub == "check" && !a.words.empty())) {
+        return Usage(err, "unexpected argument '" + word + "'");
+      }
       a.words.push_back(word);
       continue;
     }
+    if (word == "--strict" && sub == "check") {
+      a.strict = true;
+      continue;
+    }
+    if (sub == "check") return Usage(err, "unknown option '" + word + "' for check");
     if (i + 1 == args.size()) return Usage(err, word + " needs a value");
     const std::string& value = args[++i];
     if (word == "--interface") {
@@ -385,9 +496,18 @@ int CanCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
   }
   if (sub == "send" && a.words.empty()) return Usage(err, "send needs Message.Signal=value");
+  if (sub == "check") {
+    if (a.words.empty()) return Usage(err, "check needs a DBC file");
+    return Check(a, out, err);
+  }
 
+  // Any vehicle's database: a tolerant load, its warnings summed up once (can check lists them).
   auto db = can::LoadDbc(a.dbc);
   if (!db) return Fail(err, db.message(), 2);
+  if (!db->warnings().empty()) {
+    err << "activedoor can: " << a.dbc << ": " << db->warnings().size()
+        << " warnings (activedoor can check " << a.dbc << " lists them)\n";
+  }
   return sub == "dump" ? Dump(a, *db, out, err) : Send(a, *db, out, err);
 }
 

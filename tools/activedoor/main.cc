@@ -24,6 +24,8 @@ commands:
                         inspect a running system over DDS, or write to it
   can dump [--count N] [--timeout S] | send <Message.Signal=value ...> [--counter N]
                         read and write the door bus by name (DBC, E2E)  [--interface I] [--dbc F]
+  can check <FILE.dbc> [--strict]
+                        load any vehicle's DBC: its warnings (file:line) and counts
   component list | describe <type>
                         the component types of this build, their ports and parameters
 

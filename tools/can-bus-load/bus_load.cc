@@ -9,6 +9,7 @@ BusLoad ComputeBusLoad(const can::Database& db, const can::BitRates& rates,
   BusLoad load;
   load.rates = rates;
   for (const can::Message& m : db.messages()) {
+    if (m.independent_signals) continue;  // VECTOR__INDEPENDENT_SIG_MSG: never on the bus
     if (excluded_nodes.count(m.transmitter) != 0) continue;
     // A frame only excluded nodes receive is not sent either (Drive2_Command on a 1-DOF door).
     bool any_receiver = false, all_excluded = true;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "bit_layout.h"
+
 namespace activedoor::can {
 namespace {
 
@@ -47,6 +49,7 @@ Database::Database(std::string file, std::string version, std::vector<Node> node
       attributes_(std::move(attributes)),
       warnings_(std::move(warnings)) {
   for (std::size_t i = 0; i < messages_.size(); ++i) {
+    if (messages_[i].independent_signals) continue;
     by_id_.emplace(Key(messages_[i].id, messages_[i].extended), i);
   }
 }
@@ -76,6 +79,10 @@ std::string Where(const Message& message) {
 
 std::string Where(const Message& message, const Signal& signal) {
   return message.file + ":" + std::to_string(signal.line);
+}
+
+bool SignalFits(const Signal& signal, std::uint32_t size) {
+  return detail::SignalFits(signal, size);
 }
 
 std::optional<std::int64_t> AttributeInt(const Attribute* attribute) {

@@ -67,8 +67,12 @@ bool Parser::ParseAttributeDefinition() {
     Next();
   }
   if (!ExpectString("a quoted attribute name", definition.name)) return false;
+  subject_ = "BA_DEF_ \"" + definition.name + "\"";
   if (FindDefinition(definition.name) != nullptr) {
-    return Fail(definition.line, "attribute '" + definition.name + "' defined twice");
+    if (!Problem(definition.line, subject_, "attribute defined twice (the first one is kept)")) {
+      return false;
+    }
+    return SkipRestOfStatement();
   }
   const Token& type = Peek();
   if (type.kind != TokenKind::kIdentifier) {
@@ -85,17 +89,16 @@ bool Parser::ParseAttributeDefinition() {
     definition.type = AttributeType::kString;
   } else if (type.text == "ENUM") {
     definition.type = AttributeType::kEnum;
-    for (;;) {
-      std::string label;
-      if (!ExpectString("a quoted enumeration label", label)) return false;
-      definition.labels.push_back(std::move(label));
+    while (Peek().kind == TokenKind::kString) {
+      definition.labels.push_back(Next().value);
       if (!IsPunct(Peek(), ',')) break;
       Next();
     }
+    if (definition.labels.empty()) return FailExpected("a quoted enumeration label", Peek());
   } else {
     return FailExpected("an attribute type (INT, HEX, FLOAT, STRING, ENUM)", type);
   }
-  if (!ExpectStatementEnd("BA_DEF_")) return false;
+  if (!ExpectStatementEnd()) return false;
   definitions_.push_back(std::move(definition));
   return true;
 }
@@ -108,14 +111,18 @@ bool Parser::ParseAttributeValue(const AttributeDefinition& definition, Attribut
     case AttributeType::kHex: {
       double value = 0;
       if (!ExpectNumber(context + " (integer)", value)) return false;
-      if (value != std::floor(value)) return FailExpected(context + " (integer)", token);
+      if (value != std::floor(value) || std::abs(value) > 9.2e18) {
+        return FailExpected(context + " (integer)", token);
+      }
       const bool ranged = definition.minimum != 0 || definition.maximum != 0;
       if (ranged && (value < definition.minimum || value > definition.maximum)) {
-        return Fail(token.line,
-                    "attribute '" + definition.name + "' value " + std::string(token.text) +
-                        " is outside its BA_DEF_ range [" +
-                        std::to_string(static_cast<long long>(definition.minimum)) + ", " +
-                        std::to_string(static_cast<long long>(definition.maximum)) + "]");
+        // Kept as written: tools treat the BA_DEF_ range as a hint.
+        if (!Problem(token.line, subject_,
+                     "value " + std::string(token.text) + " is outside the BA_DEF_ range [" +
+                         std::to_string(static_cast<long long>(definition.minimum)) + ", " +
+                         std::to_string(static_cast<long long>(definition.maximum)) + "]")) {
+          return false;
+        }
       }
       out = static_cast<std::int64_t>(value);
       return true;
@@ -136,8 +143,10 @@ bool Parser::ParseAttributeValue(const AttributeDefinition& definition, Attribut
       if (token.kind == TokenKind::kString) {
         auto it = std::find(definition.labels.begin(), definition.labels.end(), token.value);
         if (it == definition.labels.end()) {
-          return Fail(token.line, "'" + token.value + "' is not a label of attribute '" +
-                                      definition.name + "'");
+          if (!Problem(token.line, subject_,
+                       "'" + token.value + "' is not a label of the enumeration (kept)")) {
+            return false;
+          }
         }
         out = token.value;
         Next();
@@ -160,18 +169,20 @@ bool Parser::ParseAttributeDefault() {
   const Token& name_token = Peek();
   std::string name;
   if (!ExpectString("a quoted attribute name after BA_DEF_DEF_", name)) return false;
+  subject_ = "BA_DEF_DEF_ \"" + name + "\"";
   const AttributeDefinition* found = FindDefinition(name);
   if (found == nullptr) {
-    return Fail(name_token.line,
-                "BA_DEF_DEF_ for attribute '" + name + "', which no BA_DEF_ defines");
+    if (!Problem(name_token.line, subject_, "no BA_DEF_ defines the attribute (ignored)")) {
+      return false;
+    }
+    return SkipRestOfStatement();
   }
   AttributeDefinition& definition =
       definitions_[static_cast<std::size_t>(found - definitions_.data())];
   AttributeValue value;
-  // Defaults of INT attributes are often written outside a [0, 0] "unbounded" range.
   if (!ParseAttributeValue(definition, value)) return false;
   definition.default_value = std::move(value);
-  return ExpectStatementEnd("BA_DEF_DEF_");
+  return ExpectStatementEnd();
 }
 
 bool Parser::ParseAttribute() {
@@ -179,9 +190,13 @@ bool Parser::ParseAttribute() {
   const Token& name_token = Peek();
   std::string name;
   if (!ExpectString("a quoted attribute name after BA_", name)) return false;
+  subject_ = "BA_ \"" + name + "\"";
   const AttributeDefinition* definition = FindDefinition(name);
   if (definition == nullptr) {
-    return Fail(name_token.line, "BA_ sets attribute '" + name + "', which no BA_DEF_ defines");
+    if (!Problem(name_token.line, subject_, "no BA_DEF_ defines the attribute (ignored)")) {
+      return false;
+    }
+    return SkipRestOfStatement();
   }
   ObjectType object = ObjectType::kNetwork;
   const Token& object_token = Peek();
@@ -190,9 +205,12 @@ bool Parser::ParseAttribute() {
     Next();
   }
   if (object != definition->object) {
-    return Fail(object_token.line, "attribute '" + name + "' is defined for " +
-                                       ObjectKeyword(definition->object) + " but set on " +
-                                       ObjectKeyword(object));
+    if (!Problem(object_token.line, subject_,
+                 std::string("defined for ") + ObjectKeyword(definition->object) + " but set on " +
+                     ObjectKeyword(object) + " (ignored)")) {
+      return false;
+    }
+    return SkipRestOfStatement();
   }
   std::vector<Attribute>* target = &network_attributes_;
   std::vector<Attribute> ignored;
@@ -200,18 +218,16 @@ bool Parser::ParseAttribute() {
     case ObjectType::kNetwork:
       break;
     case ObjectType::kNode: {
-      std::string node;
-      if (!ExpectIdentifier("a node name in BA_ BU_", node)) return false;
-      if (std::none_of(nodes_.begin(), nodes_.end(), [&](auto& n) { return n.name == node; })) {
-        return Fail(object_token.line,
-                    "BA_ BU_ refers to node '" + node + "', which BU_ does not list");
-      }
+      Node* node = nullptr;
+      if (!ParseNodeRef("BA_ BU_", node)) return false;
+      if (node == nullptr) return SkipRestOfStatement();
       target = &ignored;  // node attributes are not used
       break;
     }
     case ObjectType::kMessage: {
       Message* message = nullptr;
       if (!ParseMessageRef("BA_ BO_", message)) return false;
+      if (message == nullptr) return SkipRestOfStatement();
       target = &message->attributes;
       break;
     }
@@ -219,12 +235,13 @@ bool Parser::ParseAttribute() {
       Message* message = nullptr;
       Signal* signal = nullptr;
       if (!ParseSignalRef("BA_ SG_", message, signal)) return false;
+      if (signal == nullptr) return SkipRestOfStatement();
       target = &signal->attributes;
       break;
     }
     case ObjectType::kEnvironment: {
       std::string variable;
-      if (!ExpectIdentifier("an environment variable name in BA_ EV_", variable)) return false;
+      if (!ExpectName("an environment variable name in BA_ EV_", variable)) return false;
       target = &ignored;
       break;
     }
@@ -232,7 +249,7 @@ bool Parser::ParseAttribute() {
   AttributeValue value;
   if (!ParseAttributeValue(*definition, value)) return false;
   SetAttribute(*target, name, std::move(value));
-  return ExpectStatementEnd("BA_");
+  return ExpectStatementEnd();
 }
 
 }  // namespace activedoor::can::dbc

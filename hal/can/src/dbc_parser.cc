@@ -12,7 +12,7 @@ namespace activedoor::can {
 namespace dbc {
 namespace {
 
-// Legal DBC sections this parser does not use: skipped up to their ';' with a warning.
+// Legal DBC sections ActiveDoor does not use: read over up to their ';'.
 constexpr std::string_view kSkipped[] = {
     "VAL_TABLE_",  "BO_TX_BU_",   "EV_",           "ENVVAR_DATA_",     "SGTYPE_",
     "SGTYPE_VAL_", "SIG_GROUP_",  "SIG_TYPE_REF_", "SIGTYPE_VALTYPE_", "BA_DEF_SGTYPE_",
@@ -20,10 +20,27 @@ constexpr std::string_view kSkipped[] = {
     "BU_EV_REL_",  "BU_BO_REL_",  "SG_MUL_VAL_",   "CAT_DEF_",         "CAT_",
     "FILTER",      "EV_DATA_",    "NS_DESC_"};
 
+constexpr std::string_view kParsed[] = {"VERSION", "NS_",     "BS_",         "BU_",
+                                        "BO_",     "SG_",     "CM_",         "BA_",
+                                        "VAL_",    "BA_DEF_", "BA_DEF_DEF_", "SIG_VALTYPE_"};
+
+bool IsSkipped(std::string_view word) {
+  return std::find(std::begin(kSkipped), std::end(kSkipped), word) != std::end(kSkipped);
+}
+
+constexpr std::string_view kKeywordList =
+    "a DBC keyword (VERSION, BU_, BO_, SG_, CM_, BA_DEF_, BA_, VAL_, ...)";
+
 }  // namespace
 
-Parser::Parser(std::vector<Token> tokens, std::string_view file)
-    : tokens_(std::move(tokens)), file_(file) {}
+bool IsStatementKeyword(std::string_view word) {
+  return IsSkipped(word) ||
+         std::find(std::begin(kParsed), std::end(kParsed), word) != std::end(kParsed);
+}
+
+Parser::Parser(std::vector<Token> tokens, std::string_view file, const DbcOptions& options,
+               std::vector<std::string> warnings)
+    : tokens_(std::move(tokens)), file_(file), options_(options), warnings_(std::move(warnings)) {}
 
 const Token& Parser::Peek(std::size_t ahead) const {
   const std::size_t i = std::min(position_ + ahead, tokens_.size() - 1);
@@ -40,10 +57,26 @@ bool Parser::IsPunct(const Token& token, char c) const {
   return token.kind == TokenKind::kPunct && token.text[0] == c;
 }
 
+bool Parser::StartsStatement(std::size_t ahead) const {
+  const std::size_t i = std::min(position_ + ahead, tokens_.size() - 1);
+  const Token& token = tokens_[i];
+  if (token.kind != TokenKind::kIdentifier || !IsStatementKeyword(token.text)) return false;
+  return i == 0 || tokens_[i - 1].line != token.line;
+}
+
+bool Parser::IsName(const Token& token) const {
+  if (token.kind == TokenKind::kIdentifier) return true;
+  // The tokenizer keeps "2ndRowHeat" together as one (malformed) number.
+  return token.kind == TokenKind::kNumber &&
+         std::all_of(token.text.begin(), token.text.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+         });
+}
+
 std::string Parser::Where(int line) const { return file_ + ":" + std::to_string(line) + ": "; }
 
-bool Parser::Fail(int line, std::string message) {
-  if (!error_) error_ = Error{Where(line) + message};
+bool Parser::Fail(int line, std::string why) {
+  if (!error_) error_ = Error{Where(line) + (subject_.empty() ? "" : subject_ + ": ") + why};
   return false;
 }
 
@@ -53,7 +86,15 @@ bool Parser::FailExpected(std::string_view what, const Token& got) {
   return Fail(line, "expected " + std::string(what) + ", got " + Describe(got));
 }
 
-void Parser::Warn(int line, std::string message) { warnings_.push_back(Where(line) + message); }
+bool Parser::Problem(int line, const std::string& what, const std::string& why) {
+  std::string message = Where(line) + what + ": " + why;
+  if (options_.strict) {
+    if (!error_) error_ = Error{std::move(message)};
+    return false;
+  }
+  warnings_.push_back(std::move(message));
+  return true;
+}
 
 bool Parser::ExpectPunct(char c, std::string_view context) {
   if (!IsPunct(Peek(), c)) {
@@ -63,9 +104,15 @@ bool Parser::ExpectPunct(char c, std::string_view context) {
   return true;
 }
 
-bool Parser::ExpectIdentifier(std::string_view context, std::string& out) {
-  if (Peek().kind != TokenKind::kIdentifier) return FailExpected(context, Peek());
-  out = std::string(Next().text);
+bool Parser::ExpectName(std::string_view context, std::string& out) {
+  const Token& token = Peek();
+  if (!IsName(token)) return FailExpected(context, token);
+  out = std::string(token.text);
+  Next();
+  if (token.kind != TokenKind::kIdentifier) {
+    return Problem(token.line, (subject_.empty() ? std::string(context) : subject_) + " " + out,
+                   "the name starts with a digit (not a C identifier)");
+  }
   return true;
 }
 
@@ -112,31 +159,60 @@ bool Parser::ExpectInteger(std::string_view context, std::int64_t min, std::int6
   return FailExpected(context, token);
 }
 
-bool Parser::ExpectStatementEnd(std::string_view statement) {
-  return ExpectPunct(';', "at the end of " + std::string(statement));
+bool Parser::ExpectStatementEnd() {
+  if (IsPunct(Peek(), ';')) {
+    Next();
+    return true;
+  }
+  // A forgotten ';' before the next statement's line: the statement itself is complete.
+  if (AtEnd() || StartsStatement()) {
+    return Problem(Previous().line, subject_, "missing ';' at the end of the statement");
+  }
+  return FailExpected("';' at the end of the statement", Peek());
 }
 
-bool Parser::SkipStatement(const Token& keyword) {
+bool Parser::SkipRestOfStatement() {
+  while (!AtEnd() && !IsPunct(Peek(), ';') && !StartsStatement()) Next();
+  if (IsPunct(Peek(), ';')) Next();
+  return true;
+}
+
+void Parser::Resynchronise() {
+  while (!AtEnd() && !StartsStatement()) {
+    if (IsPunct(Next(), ';')) return;
+  }
+}
+
+bool Parser::SkipStatement() {
+  const Token& keyword = Next();
   const int line = keyword.line;
-  const std::string name(keyword.text);
-  while (!AtEnd() && !IsPunct(Peek(), ';')) Next();
-  if (AtEnd()) return Fail(line, "unterminated " + name + " (expected ';' before end of file)");
+  while (!AtEnd() && !IsPunct(Peek(), ';')) {
+    if (StartsStatement()) return Problem(line, subject_, "missing ';' at the end");
+    Next();
+  }
+  if (AtEnd()) return Problem(line, subject_, "missing ';' before the end of the file");
   Next();
-  Warn(line, "skipped " + name + " (not used by ActiveDoor)");
   return true;
 }
 
 bool Parser::Run() {
   while (!AtEnd()) {
     const Token& token = Peek();
-    if (token.kind != TokenKind::kIdentifier) {
-      return FailExpected("a DBC keyword (VERSION, BU_, BO_, SG_, CM_, BA_DEF_, BA_, VAL_, ...)",
-                          token);
+    subject_.clear();
+    if (token.kind != TokenKind::kIdentifier || !IsStatementKeyword(token.text)) {
+      FailExpected(kKeywordList, token);
+      if (options_.strict) return false;
+      warnings_.push_back(error_->message + "; skipped up to the next statement");
+      error_.reset();
+      Next();
+      Resynchronise();
+      in_message_ = false;
+      continue;
     }
-    const std::string_view keyword = token.text;
-    const bool signal = keyword == "SG_";
+    const std::string keyword(token.text);
+    subject_ = keyword;
     bool ok = false;
-    if (signal) {
+    if (keyword == "SG_") {
       ok = ParseSignal();
     } else if (keyword == "VERSION") {
       ok = ParseVersion();
@@ -160,40 +236,68 @@ bool Parser::Run() {
       ok = ParseValueDescriptions();
     } else if (keyword == "SIG_VALTYPE_") {
       ok = ParseSignalValueType();
-    } else if (std::find(std::begin(kSkipped), std::end(kSkipped), keyword) != std::end(kSkipped)) {
-      ok = SkipStatement(Next());
     } else {
-      return FailExpected("a DBC keyword (VERSION, BU_, BO_, SG_, CM_, BA_DEF_, BA_, VAL_, ...)",
-                          token);
+      ok = SkipStatement();
     }
-    if (!ok) return false;
-    if (!signal && keyword != "BO_") in_message_ = false;
+    if (!ok) {
+      if (options_.strict || !error_) return false;
+      // Malformed: drop the statement, keep the file. SG_ lines after a bad SG_ still belong to
+      // their message; after a bad BO_ they have none.
+      warnings_.push_back(error_->message + "; statement skipped");
+      error_.reset();
+      if (keyword == "BO_") in_message_ = false;
+      Resynchronise();
+      continue;
+    }
+    if (keyword != "SG_" && keyword != "BO_") in_message_ = false;
   }
+  subject_.clear();
   return ApplyDefaultsAndDerive() && Validate();
 }
 
+namespace {
+
+int LineOf(const std::string& warning, std::size_t prefix) {
+  int line = 0;
+  for (std::size_t i = prefix;
+       i < warning.size() && warning[i] >= '0' && warning[i] <= '9' && line < 100'000'000; ++i) {
+    line = line * 10 + (warning[i] - '0');
+  }
+  return line;
+}
+
+}  // namespace
+
 Database Parser::TakeDatabase() {
+  // Parse and validation warnings in file order, as an editor would walk them.
+  const std::size_t prefix = file_.size() + 1;
+  std::stable_sort(warnings_.begin(), warnings_.end(), [&](const auto& a, const auto& b) {
+    return LineOf(a, prefix) < LineOf(b, prefix);
+  });
   return Database(file_, std::move(version_), std::move(nodes_), std::move(messages_),
                   std::move(network_attributes_), std::move(warnings_));
 }
 
 }  // namespace dbc
 
-Expected<Database> ParseDbc(std::string_view text, std::string_view file_name) {
-  Expected<std::vector<dbc::Token>> tokens = dbc::Tokenize(text, file_name);
+Expected<Database> ParseDbc(std::string_view text, std::string_view file_name,
+                            const DbcOptions& options) {
+  std::vector<std::string> warnings;
+  Expected<std::vector<dbc::Token>> tokens =
+      dbc::Tokenize(text, file_name, options.strict, warnings);
   if (!tokens) return Error{tokens.message()};
-  dbc::Parser parser(std::move(tokens.value()), file_name);
+  dbc::Parser parser(std::move(tokens.value()), file_name, options, std::move(warnings));
   if (!parser.Run()) return *parser.error();
   return parser.TakeDatabase();
 }
 
-Expected<Database> LoadDbc(const std::string& path) {
+Expected<Database> LoadDbc(const std::string& path, const DbcOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot open the signal database"};
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) return Error{path + ": read error"};
-  return ParseDbc(text.str(), path);
+  return ParseDbc(text.str(), path, options);
 }
 
 }  // namespace activedoor::can

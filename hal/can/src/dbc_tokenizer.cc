@@ -15,7 +15,8 @@ constexpr std::string_view kPunct = ":;|@()[],+-";
 
 }  // namespace
 
-Expected<std::vector<Token>> Tokenize(std::string_view text, std::string_view file) {
+Expected<std::vector<Token>> Tokenize(std::string_view text, std::string_view file, bool strict,
+                                      std::vector<std::string>& warnings) {
   std::vector<Token> tokens;
   tokens.reserve(text.size() / 6 + 16);
   int line = 1;
@@ -72,7 +73,7 @@ Expected<std::vector<Token>> Tokenize(std::string_view text, std::string_view fi
         ++i;
       }
       if (!closed) {
-        return Error{where(token.line) + "unterminated string (expected a closing '\"')"};
+        return Error{where(token.line) + "string: unterminated (expected a closing '\"')"};
       }
       token.text = text.substr(begin, i - begin);
     } else if (IsIdentStart(c)) {
@@ -106,7 +107,14 @@ Expected<std::vector<Token>> Tokenize(std::string_view text, std::string_view fi
       } else {
         std::snprintf(shown, sizeof shown, "0x%02X", static_cast<unsigned char>(c));
       }
-      return Error{where(line) + "unexpected character " + shown + " outside a string"};
+      std::string message = where(line) + "character " + shown + ": not DBC outside a string";
+      if (strict) return Error{std::move(message)};
+      // Bytes of another encoding or a stray character: one warning per line is enough.
+      if (warnings.empty() || warnings.back().rfind(where(line), 0) != 0) {
+        warnings.push_back(std::move(message) + "; skipped");
+      }
+      ++i;
+      continue;
     }
     tokens.push_back(std::move(token));
   }

@@ -19,8 +19,10 @@ struct Token {
   int column = 0;  // 1-based
 };
 
-// Splits `text` into tokens; the last is kEnd. Errors: unterminated string, stray character.
-Expected<std::vector<Token>> Tokenize(std::string_view text, std::string_view file);
+// Splits `text` into tokens; the last is kEnd. An unterminated string is an error; a stray
+// character outside a string is skipped with a warning (an error if `strict`).
+Expected<std::vector<Token>> Tokenize(std::string_view text, std::string_view file, bool strict,
+                                      std::vector<std::string>& warnings);
 
 // How a token reads in "got '...'" messages.
 std::string Describe(const Token& token);

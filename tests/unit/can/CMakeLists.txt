@@ -4,7 +4,9 @@ add_executable(can_unit_tests
   can_socket_test.cc
   codec_test.cc
   crc8_test.cc
+  dbc_corpus_test.cc
   dbc_parser_test.cc
+  dbc_tolerant_test.cc
   door_dbc_test.cc
   e2e_checker_test.cc
   e2e_fault_injection_test.cc
@@ -14,7 +16,9 @@ add_executable(can_unit_tests
   in_process_bus_test.cc
 )
 target_include_directories(can_unit_tests PRIVATE .)
-target_compile_definitions(can_unit_tests PRIVATE ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")
+target_compile_definitions(can_unit_tests PRIVATE
+  ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
+  ACTIVEDOOR_DBC_CORPUS="${PROJECT_SOURCE_DIR}/tests/data/dbc_corpus")
 target_link_libraries(can_unit_tests PRIVATE activedoor_can GTest::gtest_main)
 activedoor_warnings(can_unit_tests)
 gtest_discover_tests(can_unit_tests PROPERTIES LABELS unit)
@@ -25,3 +29,12 @@ add_executable(can_hil_tests socket_can_hil_test.cc)
 target_link_libraries(can_hil_tests PRIVATE activedoor_can GTest::gtest_main)
 activedoor_warnings(can_hil_tests)
 gtest_discover_tests(can_hil_tests PROPERTIES LABELS hil)
+
+# `activedoor can check` and the dump formatting, without a CAN interface.
+add_executable(can_command_tests can_command_test.cc)
+target_compile_definitions(can_command_tests PRIVATE
+  ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
+  ACTIVEDOOR_DBC_CORPUS="${PROJECT_SOURCE_DIR}/tests/data/dbc_corpus")
+target_link_libraries(can_command_tests PRIVATE activedoor_can_command GTest::gtest_main)
+activedoor_warnings(can_command_tests)
+gtest_discover_tests(can_command_tests PROPERTIES LABELS unit)

@@ -54,9 +54,9 @@ Database ParseOk(const std::string& text) {
   return db ? std::move(db.value()) : Database();
 }
 
-// Parses `text` expecting an error; returns its message.
+// Parses `text` strictly expecting an error; returns its message.
 std::string ParseError(const std::string& text) {
-  Expected<Database> db = ParseDbc(text, "test.dbc");
+  Expected<Database> db = ParseDbc(text, "test.dbc", {.strict = true});
   EXPECT_FALSE(db) << "parsed although malformed:\n" << text;
   return db ? std::string() : db.message();
 }
@@ -120,10 +120,10 @@ TEST(DbcParserTest, NetworkAttributesAndDefaultsAreApplied) {
   EXPECT_FALSE(extended->cycle_time_ms.has_value());
 }
 
-TEST(DbcParserTest, SkippedSectionIsRecordedAsWarningWithItsLine) {
-  const Database db = ParseOk(kSmall);
-  ASSERT_EQ(db.warnings().size(), 1u);
-  EXPECT_EQ(db.warnings()[0], "test.dbc:21: skipped VAL_TABLE_ (not used by ActiveDoor)");
+TEST(DbcParserTest, LegalSectionsItDoesNotUseLoadStrictlyWithoutWarnings) {
+  Expected<Database> db = ParseDbc(kSmall, "test.dbc", {.strict = true});
+  ASSERT_TRUE(db) << db.message();
+  EXPECT_TRUE(db->warnings().empty()) << db->warnings().front();
 }
 
 TEST(DbcParserTest, LineCommentsAreIgnored) {
@@ -133,13 +133,13 @@ TEST(DbcParserTest, LineCommentsAreIgnored) {
 
 TEST(DbcParserTest, BadByteOrderNamesFileLineAndWhatWasExpected) {
   EXPECT_EQ(ParseError(WithSignal(" SG_ S : 0|8@2+ (1,0) [0|255] \"\" Ecu")),
-            "test.dbc:3: expected '@1+', '@1-', '@0+' or '@0-' (byte order, sign) after signal "
-            "length, got '@2+'");
+            "test.dbc:3: SG_ M.S: expected '@1+', '@1-', '@0+' or '@0-' (byte order, sign) after "
+            "signal length, got '@2+'");
 }
 
 TEST(DbcParserTest, MissingSignIsAByteOrderError) {
   const std::string error = ParseError(WithSignal(" SG_ S : 0|8@1 (1,0) [0|255] \"\" Ecu"));
-  EXPECT_EQ(error.rfind("test.dbc:3: expected '@1+'", 0), 0u) << error;
+  EXPECT_EQ(error.rfind("test.dbc:3: SG_ M.S: expected '@1+'", 0), 0u) << error;
   EXPECT_NE(error.find("got '@1('"), std::string::npos) << error;
 }
 
@@ -150,27 +150,35 @@ TEST(DbcParserTest, EachMalformedSignalFieldIsNamed) {
   };
   const Case cases[] = {
       {" SG_ S 0|8@1+ (1,0) [0|255] \"\" Ecu",
-       "test.dbc:3: expected ':' after the signal name, got '0'"},
-      {" SG_ S : 0,8@1+ (1,0) [0|255] \"\" Ecu", "test.dbc:3: expected '|' between start bit"},
+       "test.dbc:3: SG_ M.S: expected ':' or a multiplexer indicator ('M' or 'm<value>') after "
+       "the signal name, got '0'"},
+      {" SG_ S : 0,8@1+ (1,0) [0|255] \"\" Ecu",
+       "test.dbc:3: SG_ M.S: expected '|' between start bit"},
       {" SG_ S : 0|0@1+ (1,0) [0|255] \"\" Ecu",
-       "test.dbc:3: signal length in bits must be in 1..64, got '0'"},
-      {" SG_ S : 0|8@1+ 1,0) [0|255] \"\" Ecu", "test.dbc:3: expected '(' before factor,offset"},
-      {" SG_ S : 0|8@1+ (x,0) [0|255] \"\" Ecu", "test.dbc:3: expected a factor, got 'x'"},
-      {" SG_ S : 0|8@1+ (1,0) [0 255] \"\" Ecu", "test.dbc:3: expected '|' between minimum"},
-      {" SG_ S : 0|8@1+ (1,0) [0|255 \"\" Ecu", "test.dbc:3: expected ']' after minimum"},
+       "test.dbc:3: SG_ M.S: signal length in bits must be in 1..64, got '0'"},
+      {" SG_ S : 0|8@1+ 1,0) [0|255] \"\" Ecu",
+       "test.dbc:3: SG_ M.S: expected '(' before factor,offset"},
+      {" SG_ S : 0|8@1+ (x,0) [0|255] \"\" Ecu", "test.dbc:3: SG_ M.S: expected a factor, got 'x'"},
+      {" SG_ S : 0|8@1+ (1,0) [0 255] \"\" Ecu",
+       "test.dbc:3: SG_ M.S: expected '|' between minimum"},
+      {" SG_ S : 0|8@1+ (1,0) [0|255 \"\" Ecu", "test.dbc:3: SG_ M.S: expected ']' after minimum"},
       {" SG_ S X : 0|8@1+ (1,0) [0|255] \"\" Ecu",
-       "test.dbc:3: expected ':' or a multiplexer indicator"},
-      {" SG_ S : 0|8@1+ (1,0) [0|255] Ecu", "test.dbc:3: expected a quoted unit, got 'Ecu'"},
+       "test.dbc:3: SG_ M.S: expected ':' or a multiplexer indicator"},
+      {" SG_ S : 0|8@1+ (1,0) [0|255] Ecu",
+       "test.dbc:3: SG_ M.S: expected a quoted unit, got 'Ecu'"},
+      {" SG_ S : 0|8@1+ (1,0) [0|255] \"\" Ecu ;",
+       "test.dbc:3: SG_ M.S: expected a receiving node (or Vector__XXX) after the unit, got ';'"},
       {" SG_ S : 0|8@1+ (1,0) [0|255] \"\"",
-       "test.dbc:3: expected a receiving node (or Vector__XXX) after the unit, got end of line"},
-      {" SG_ S m1M : 0|8@1+ (1,0) [0|255] \"\" Ecu", "test.dbc:3: extended multiplexing"},
+       "test.dbc:3: SG_ M.S: no receiving node after the unit (Vector__XXX assumed)"},
+      {" SG_ S m1M : 0|8@1+ (1,0) [0|255] \"\" Ecu",
+       "test.dbc:3: SG_ M.S: extended multiplexing ('m1M') is not decoded"},
       {" SG_ S : 0|8@1+ (1,0) [0|256] \"\" Ecu", "test.dbc:3: signal M.S: range [0|256] cannot"},
       {" SG_ S : 60|8@1+ (1,0) [0|255] \"\" Ecu",
-       "test.dbc:3: signal M.S (start bit 60, 8 bits, Intel) does not fit"},
+       "test.dbc:3: signal M.S: start bit 60, 8 bits, Intel, does not fit"},
       {" SG_ S : 0|8@1+ (0,0) [0|0] \"\" Ecu", "test.dbc:3: signal M.S: factor must not be 0"},
       {" SG_ S : 0|8@1+ (1,0) [0|255] \"\" Nobody", "test.dbc:3: signal M.S: receiver 'Nobody'"},
       {" SG_ S m3 : 0|8@1+ (1,0) [0|255] \"\" Ecu",
-       "test.dbc:3: signal M.S is multiplexed (m3) but"},
+       "test.dbc:3: signal M.S: multiplexed (m3) but the message has no multiplexor (M)"},
   };
   for (const Case& c : cases) {
     const std::string error = ParseError(WithSignal(c.line));
@@ -181,14 +189,14 @@ TEST(DbcParserTest, EachMalformedSignalFieldIsNamed) {
 TEST(DbcParserTest, MotorolaSignalPastTheEndDoesNotFit) {
   // MSB at bit 7 of byte 7 is linear position 56; 16 bits need 72 > 64.
   const std::string error = ParseError(WithSignal(" SG_ S : 63|16@0+ (1,0) [0|0] \"\" Ecu"));
-  EXPECT_NE(error.find("Motorola) does not fit the 8-byte message"), std::string::npos) << error;
+  EXPECT_NE(error.find("Motorola, does not fit the 8-byte message"), std::string::npos) << error;
 }
 
 TEST(DbcParserTest, OverlappingSignalsAreRefused) {
   const std::string error = ParseError(
       "BU_: Ecu\nBO_ 256 M: 8 Ecu\n SG_ A : 0|8@1+ (1,0) [0|0] \"\" Ecu\n"
       " SG_ B : 7|8@1+ (1,0) [0|0] \"\" Ecu\n");
-  EXPECT_EQ(error, "test.dbc:4: signal M.B overlaps another signal of the message");
+  EXPECT_EQ(error, "test.dbc:4: signal M.B: overlaps another signal of the message");
 }
 
 TEST(DbcParserTest, MultiplexedSignalsMayShareBitsOnlyAcrossMuxValues) {
@@ -197,15 +205,16 @@ TEST(DbcParserTest, MultiplexedSignalsMayShareBitsOnlyAcrossMuxValues) {
       " SG_ A m0 : 8|8@1+ (1,0) [0|0] \"\" Ecu\n";
   ParseOk(base + " SG_ B m1 : 8|8@1+ (1,0) [0|0] \"\" Ecu\n");
   EXPECT_EQ(ParseError(base + " SG_ B m0 : 12|8@1+ (1,0) [0|0] \"\" Ecu\n"),
-            "test.dbc:5: signal M.B (m0) overlaps another signal present with it");
+            "test.dbc:5: signal M.B (m0): overlaps another signal present with it");
   EXPECT_EQ(ParseError(base + " SG_ B m1 : 2|8@1+ (1,0) [0|0] \"\" Ecu\n"),
-            "test.dbc:5: signal M.B (m1) overlaps another signal present with it");
+            "test.dbc:5: signal M.B (m1): overlaps another signal present with it");
 }
 
 TEST(DbcParserTest, SecondMultiplexorIsRefused) {
   EXPECT_EQ(ParseError("BU_: Ecu\nBO_ 256 M: 8 Ecu\n SG_ A M : 0|4@1+ (1,0) [0|0] \"\" Ecu\n"
                        " SG_ B M : 8|4@1+ (1,0) [0|0] \"\" Ecu\n"),
-            "test.dbc:4: message M has a second multiplexor 'B'");
+            "test.dbc:4: signal M.B: a second multiplexor in the message (the first one, 'A', "
+            "selects)");
 }
 
 TEST(DbcParserTest, MessageErrorsPointAtTheBoLine) {
@@ -216,37 +225,40 @@ TEST(DbcParserTest, MessageErrorsPointAtTheBoLine) {
   EXPECT_EQ(ParseError("BU_: Ecu\nBO_ 256 M: 8 Ghost\n"),
             "test.dbc:2: message M: transmitter 'Ghost' is not listed in BU_");
   EXPECT_EQ(ParseError("BU_: Ecu\nBO_ 256 A: 8 Ecu\nBO_ 256 B: 8 Ecu\n"),
-            "test.dbc:3: message B reuses id 0x100 of A (line 2)");
+            "test.dbc:3: message B: reuses id 0x100 of A (line 2; frames decode as the first)");
   EXPECT_EQ(ParseError("BU_: Ecu\nBO_ 256 A: 8 Ecu\nBO_ 257 A: 8 Ecu\n"),
-            "test.dbc:3: message name A used twice (first at line 2)");
+            "test.dbc:3: message A: name used twice (first at line 2)");
   EXPECT_EQ(ParseError("BU_: Ecu\nBO_ 256 A 8 Ecu\n"),
-            "test.dbc:2: expected ':' after the message name, got '8'");
+            "test.dbc:2: BO_ A: expected ':' after the message name, got '8'");
   EXPECT_EQ(ParseError("BU_: Ecu\nBO_ 256 A: 65 Ecu\n"),
-            "test.dbc:2: message size in bytes must be in 0..64, got '65'");
+            "test.dbc:2: BO_ A: message size in bytes must be in 0..64, got '65'");
 }
 
 TEST(DbcParserTest, StatementErrorsNameTheirLine) {
   const std::string head = "BU_: Ecu\nBO_ 256 M: 8 Ecu\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" Ecu\n";
   EXPECT_EQ(ParseError(head + "CM_ SG_ 256 T \"x\";\n"),
-            "test.dbc:4: CM_ SG_ refers to signal 'T', which message M does not have");
+            "test.dbc:4: CM_ SG_ M.T: message M has no signal 'T' (statement ignored)");
   EXPECT_EQ(ParseError(head + "CM_ BO_ 999 \"x\";\n"),
-            "test.dbc:4: CM_ BO_ refers to message id 999, which no BO_ defines");
+            "test.dbc:4: CM_ BO_ 999: no BO_ defines message id 999 (statement ignored)");
   EXPECT_EQ(ParseError(head + "CM_ BO_ 256 \"x\"\n"),
-            "test.dbc:4: expected ';' at the end of CM_, got end of file");
+            "test.dbc:4: CM_ BO_: missing ';' at the end of the statement");
+  EXPECT_EQ(ParseError(head + "CM_ BO_ 256 \"x\" 7;\n"),
+            "test.dbc:4: CM_ BO_: expected ';' at the end of the statement, got '7'");
   EXPECT_EQ(ParseError(head + "BA_ \"Nope\" BO_ 256 1;\n"),
-            "test.dbc:4: BA_ sets attribute 'Nope', which no BA_DEF_ defines");
+            "test.dbc:4: BA_ \"Nope\": no BA_DEF_ defines the attribute (ignored)");
   EXPECT_EQ(ParseError(head + "BA_DEF_ BO_ \"C\" INT 0 100;\nBA_ \"C\" BO_ 256 101;\n"),
-            "test.dbc:5: attribute 'C' value 101 is outside its BA_DEF_ range [0, 100]");
+            "test.dbc:5: BA_ \"C\": value 101 is outside the BA_DEF_ range [0, 100]");
   EXPECT_EQ(ParseError(head + "BA_DEF_ BO_ \"C\" INT 0 100;\nBA_ \"C\" SG_ 256 S 1;\n"),
-            "test.dbc:5: attribute 'C' is defined for BO_ but set on SG_");
+            "test.dbc:5: BA_ \"C\": defined for BO_ but set on SG_ (ignored)");
   EXPECT_EQ(ParseError(head + "BA_DEF_ BO_ \"E\" ENUM \"a\",\"b\";\nBA_ \"E\" BO_ 256 2;\n"),
-            "test.dbc:5: a value for attribute 'E' (enumeration index) must be in 0..1, got '2'");
+            "test.dbc:5: BA_ \"E\": a value for attribute 'E' (enumeration index) must be in 0..1, "
+            "got '2'");
   EXPECT_EQ(ParseError(head + "VAL_ 256 S 0 \"a\" 1 ;\n"),
-            "test.dbc:4: expected a quoted label after the raw value, got ';'");
+            "test.dbc:4: VAL_ M.S: expected a quoted label after the raw value, got ';'");
   EXPECT_EQ(ParseError(head + "SIG_VALTYPE_ 256 S : 1;\n"),
-            "test.dbc:4: signal S is 8 bits; a float needs 32");
+            "test.dbc:4: signal M.S: 8 bits cannot hold a float (needs 32); read as an integer");
   EXPECT_EQ(ParseError(head + "VAL_TABLE_ T 0 \"x\"\n"),
-            "test.dbc:4: unterminated VAL_TABLE_ (expected ';' before end of file)");
+            "test.dbc:4: VAL_TABLE_: missing ';' before the end of the file");
 }
 
 TEST(DbcParserTest, UnknownKeywordIsAnErrorNotASkip) {
@@ -257,14 +269,13 @@ TEST(DbcParserTest, UnknownKeywordIsAnErrorNotASkip) {
 
 TEST(DbcParserTest, SignalOutsideAMessageIsRefused) {
   EXPECT_EQ(ParseError("BU_: Ecu\nCM_ \"x\";\n SG_ S : 0|8@1+ (1,0) [0|0] \"\" Ecu\n"),
-            "test.dbc:3: SG_ must follow its BO_ (signal outside a message)");
+            "test.dbc:3: SG_: must follow its BO_ (signal outside a message)");
 }
 
 TEST(DbcParserTest, TokenizerErrorsNameTheLine) {
   EXPECT_EQ(ParseError("BU_: Ecu\nCM_ \"never closed;\n\n"),
-            "test.dbc:2: unterminated string (expected a closing '\"')");
-  EXPECT_EQ(ParseError("BU_: Ecu\n\n $\n"),
-            "test.dbc:3: unexpected character '$' outside a string");
+            "test.dbc:2: string: unterminated (expected a closing '\"')");
+  EXPECT_EQ(ParseError("BU_: Ecu\n\n $\n"), "test.dbc:3: character '$': not DBC outside a string");
 }
 
 TEST(DbcParserTest, EmptyTextIsAnEmptyDatabase) {

@@ -19,6 +19,15 @@ TEST(DoorDbcTest, LoadsWithoutWarnings) {
   EXPECT_TRUE(db.warnings().empty()) << db.warnings().front();
 }
 
+// The project's own database must stay clean: strict validation turns any warning (an unknown
+// node, a range the bits cannot hold, a dangling comment, ...) into a load error.
+TEST(DoorDbcTest, LoadsStrictlyWithZeroWarnings) {
+  Expected<Database> db = LoadDbc(ACTIVEDOOR_DOOR_DBC, {.strict = true});
+  ASSERT_TRUE(db) << db.message();
+  EXPECT_EQ(db->messages().size(), 12u);
+  EXPECT_TRUE(db->warnings().empty()) << db->warnings().front();
+}
+
 TEST(DoorDbcTest, DescribesEveryDeviceOfTheDoor) {
   std::set<std::string> nodes;
   for (const Node& node : DoorDatabase().nodes()) {

@@ -10,10 +10,10 @@
 
 namespace activedoor::can::testing {
 
-// The door's database (hal/door.dbc), parsed once.
+// The door's database (hal/door.dbc), parsed once, strictly (it must stay clean).
 inline const Database& DoorDatabase() {
   static const Database database = [] {
-    Expected<Database> loaded = LoadDbc(ACTIVEDOOR_DOOR_DBC);
+    Expected<Database> loaded = LoadDbc(ACTIVEDOOR_DOOR_DBC, {.strict = true});
     if (!loaded) ADD_FAILURE() << loaded.message();
     return loaded ? std::move(loaded.value()) : Database();
   }();

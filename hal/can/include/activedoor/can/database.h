@@ -72,7 +72,10 @@ struct Message {
   std::string comment;
   std::vector<Attribute> attributes;
   std::string file;  // the DBC it came from, for messages ("hal/door.dbc")
-  int line = 0;      // line of the BO_ in the file
+  // VECTOR__INDEPENDENT_SIG_MSG: Vector's holder of signals placed in no frame. Listed in
+  // messages() but never found by id and never on a bus.
+  bool independent_signals = false;
+  int line = 0;  // line of the BO_ in the file
 
   // Derived from attributes after parsing.
   bool fd = false;                            // VFrameFormat StandardCAN_FD / ExtendedCAN_FD
@@ -104,7 +107,8 @@ class Database {
   const std::vector<Message>& messages() const { return messages_; }
   // Network attributes (BA_ without object), e.g. Baudrate, BaudrateCANFD.
   const std::vector<Attribute>& attributes() const { return attributes_; }
-  // What the parser skipped (legal DBC sections it does not use), "file:line: ...".
+  // What the tolerant parser skipped or found inconsistent, "file:line: what: why" (empty
+  // after a strict load).
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   const Message* FindMessage(std::uint32_t id, bool extended) const;
@@ -124,6 +128,10 @@ class Database {
 // "hal/door.dbc:57": where a message or signal is defined, for error messages.
 std::string Where(const Message& message);
 std::string Where(const Message& message, const Signal& signal);
+
+// True if the signal's bits lie inside a payload of `size` bytes (a tolerant load keeps
+// signals that do not fit their message; the codec refuses them).
+bool SignalFits(const Signal& signal, std::uint32_t size);
 
 // Integer view of an attribute value (INT/HEX, or a FLOAT with an integral value).
 std::optional<std::int64_t> AttributeInt(const Attribute* attribute);

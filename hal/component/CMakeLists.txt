@@ -7,6 +7,7 @@ add_library(activedoor_hal STATIC
   src/command_selector.cc
   src/door_hal.cc
   src/latency_histogram.cc
+  src/reject_log.cc
   src/in_process_buses.cc
   src/register.cc
 )

@@ -220,6 +220,12 @@ Status Decode(const Message& message, const Frame& frame, DecodedMessage& out) {
                  FormatId(frame.id, frame.extended) + " is not " +
                  FormatId(message.id, message.extended)};
   }
+  if (frame.fd != message.fd) {
+    return Error{message.name + " (" + Where(message) + "): frame " +
+                 FormatId(frame.id, frame.extended) + " is " +
+                 (frame.fd ? "CAN FD" : "classic CAN") + ", the database says " +
+                 (message.fd ? "CAN FD" : "classic CAN")};
+  }
   if (frame.size != message.size) {
     return Error{message.name + " (" + Where(message) + "): frame " +
                  FormatId(frame.id, frame.extended) + " has " + std::to_string(frame.size) +

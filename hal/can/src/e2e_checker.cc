@@ -79,6 +79,31 @@ Expected<E2eCheckerConfig> E2eConfigFor(const Message& message, int timeout_cycl
   E2eCheckerConfig config;
   config.data_id = *message.e2e_data_id;
   config.timeout_ns = *message.cycle_time_ms * timeout_cycles * 1'000'000;
+  struct Field {
+    const char* attribute;
+    std::uint8_t E2eCheckerConfig::*member;
+  };
+  static constexpr Field kFields[] = {
+      {"E2EMaxDeltaCounter", &E2eCheckerConfig::max_delta_counter},
+      {"E2EWindowSize", &E2eCheckerConfig::window_size},
+      {"E2EMinOkStateInit", &E2eCheckerConfig::min_ok_init},
+      {"E2EMaxErrorStateInit", &E2eCheckerConfig::max_error_init},
+      {"E2EMinOkStateValid", &E2eCheckerConfig::min_ok_valid},
+      {"E2EMaxErrorStateValid", &E2eCheckerConfig::max_error_valid},
+      {"E2EMinOkStateInvalid", &E2eCheckerConfig::min_ok_invalid},
+      {"E2EMaxErrorStateInvalid", &E2eCheckerConfig::max_error_invalid},
+  };
+  const std::string what = message.name + " (" + Where(message) + ")";
+  for (const Field& field : kFields) {
+    const Attribute* attribute = message.FindAttribute(field.attribute);
+    if (attribute == nullptr) continue;
+    const std::optional<std::int64_t> value = AttributeInt(attribute);
+    if (!value || *value < 0 || *value > 255) {
+      return Error{what + ": attribute " + field.attribute + " must be an integer 0..255"};
+    }
+    config.*field.member = static_cast<std::uint8_t>(*value);
+  }
+  if (Status valid = config.Validate(); !valid) return Error{what + ": " + valid.message()};
   return config;
 }
 
@@ -191,6 +216,15 @@ E2eResult E2eChecker::Check(std::span<const std::uint8_t> payload, std::int64_t 
   result.state = state_;
   result.released = state_ == E2eState::kValid && IsOk(result.status);
   if (result.released) ++counters_.released;
+  return result;
+}
+
+E2eResult E2eChecker::RejectMalformed() {
+  E2eResult result;
+  result.status = E2eStatus::kError;
+  Record(result.status);
+  Advance(result.status);
+  result.state = state_;
   return result;
 }
 

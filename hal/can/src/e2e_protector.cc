@@ -29,6 +29,14 @@ Status ValidateE2eLayout(const Message& message) {
   return Status::Ok();
 }
 
+Status E2eRefreshCrc(const Message& message, Frame& frame) {
+  if (!message.e2e_data_id) return Error{message.name + ": not E2E-protected"};
+  if (frame.size < kE2eMinSize) return Error{message.name + ": frame too short for E2E"};
+  frame.data[0] =
+      E2eCrc(*message.e2e_data_id, std::span<const std::uint8_t>(frame.data.data(), frame.size));
+  return Status::Ok();
+}
+
 E2eProtector::E2eProtector(std::uint16_t data_id, std::uint8_t first_counter)
     : data_id_(data_id), counter_(static_cast<std::uint8_t>(first_counter % kE2eCounterModulo)) {}
 

@@ -331,6 +331,7 @@ void DoorHal::Cycle() {
   for (auto& d : drives_) WatchReceiver(d.receiver, d.watch, now);
 
   PublishSensorFrame(now);
+  for (const std::string& line : reject_log_.Flush(now)) logger().Warn(line);
 
   bool sensors_valid = fast_rx_->valid(now) && fast_.angle_valid;
   bool drive_fault = false;
@@ -339,9 +340,14 @@ void DoorHal::Cycle() {
     const auto& d = drives_[i];
     const bool valid = d.receiver.valid(now);
     sensors_valid = sensors_valid && valid;
+    const bool undecodable = valid && !d.watch.decoded;
     const bool faulted = valid && (d.feedback.fault || d.feedback.fault_code != 0);
     const std::uint32_t code = i == 0 ? kFaultDrive1 : kFaultDrive2;
-    if (faulted) {
+    if (undecodable) {
+      drive_fault = true;  // nothing the drive says can be read: treat it as faulted
+      ReportFault(code, Describe(d.decoder.message()) + ": feedback " + d.watch.reject_cause +
+                            " (" + d.watch.reject_detail + "): drive treated as faulted");
+    } else if (faulted) {
       drive_fault = true;
       if (fault_code == 0) fault_code = d.feedback.fault_code;
       const auto* label =
@@ -466,6 +472,34 @@ void DoorHal::CheckFrame(devices::ProtectedReceiver& rx, Watch& watch, const can
     watch.last_bad = result.status;
   }
   released = result.released;
+  if (const devices::FrameShape shape = rx.last_shape(); shape != devices::FrameShape::kOk) {
+    const can::Message& m = rx.message();
+    const std::string detail =
+        shape == devices::FrameShape::kWrongFormat
+            ? std::string(frame.fd ? "CAN FD" : "classic CAN") + " frame, the database says " +
+                  (m.fd ? "CAN FD" : "classic CAN")
+            : std::to_string(frame.size) + " bytes, the database says " + std::to_string(m.size);
+    Rejected(m, watch, devices::ToString(shape), detail, now_ns);
+  }
+}
+
+void DoorHal::Rejected(const can::Message& message, Watch& watch, const std::string& cause,
+                       const std::string& detail, std::int64_t now_ns) {
+  watch.decoded = false;
+  const std::string key = Describe(message) + ": " + cause;
+  if (auto line = reject_log_.Note(key, detail, now_ns)) logger().Warn(*line);
+  if (watch.reject_cause == cause) return;  // one health report per run of a cause
+  watch.reject_cause = cause;
+  watch.reject_detail = detail;
+  ReportFault(watch.code, key + ": " + detail);
+}
+
+void DoorHal::Decoded(Watch& watch) {
+  watch.decoded = true;
+  if (watch.reject_cause.empty()) return;
+  watch.reject_cause.clear();
+  watch.reject_detail.clear();
+  ClearFault(watch.code);
 }
 
 void DoorHal::OnFrame(const can::Frame& frame, std::int64_t now_ns) {
@@ -474,18 +508,22 @@ void DoorHal::OnFrame(const can::Frame& frame, std::int64_t now_ns) {
     CheckFrame(*fast_rx_, fast_watch_, frame, now_ns, released);
     if (!released) return;
     if (auto s = fast_codec_->Decode(frame, fast_); !s) {
-      fast_.angle_valid = false;
-      ReportFault(kFaultSensorFast, s.message());
+      fast_ = {};  // angle, accelerometer and touch: none of them may be used
+      Rejected(fast_rx_->message(), fast_watch_, "undecodable", s.message(), now_ns);
+      return;
     }
+    Decoded(fast_watch_);
     return;
   }
   if (frame.id == slow_rx_->message().id && frame.extended == slow_rx_->message().extended) {
     CheckFrame(*slow_rx_, slow_watch_, frame, now_ns, released);
     if (!released) return;
     if (auto s = slow_codec_->Decode(frame, slow_); !s) {
-      slow_.inclination_valid = false;
-      ReportFault(kFaultSensorSlow, s.message());
+      slow_ = {};
+      Rejected(slow_rx_->message(), slow_watch_, "undecodable", s.message(), now_ns);
+      return;
     }
+    Decoded(slow_watch_);
     return;
   }
   for (auto& d : drives_) {
@@ -495,18 +533,22 @@ void DoorHal::OnFrame(const can::Frame& frame, std::int64_t now_ns) {
     CheckFrame(d.receiver, d.watch, frame, now_ns, released);
     if (!released) return;
     if (auto s = d.decoder.Decode(frame, d.feedback); !s) {
-      d.feedback.fault = true;  // undecodable feedback: treat the drive as faulted
-      ReportFault(d.watch.code, s.message());
+      d.feedback = {};  // undecodable feedback: no value may be used; Cycle faults the drive
+      Rejected(d.receiver.message(), d.watch, "undecodable", s.message(), now_ns);
+      return;
     }
+    Decoded(d.watch);
     return;
   }
   if (frame.id == lock_rx_->message().id && frame.extended == lock_rx_->message().extended) {
     CheckFrame(*lock_rx_, lock_watch_, frame, now_ns, released);
     if (!released) return;
     if (auto s = lock_status_codec_->Decode(frame, lock_status_); !s) {
-      lock_status_.latch = devices::LatchPosition::kFault;
-      ReportFault(kFaultDoorLock, s.message());
+      lock_status_ = {.latch = devices::LatchPosition::kFault};
+      Rejected(lock_rx_->message(), lock_watch_, "undecodable", s.message(), now_ns);
+      return;
     }
+    Decoded(lock_watch_);
     return;
   }
   if (frame.id == buttons_rx_->message().id && frame.extended == buttons_rx_->message().extended) {
@@ -514,9 +556,11 @@ void DoorHal::OnFrame(const can::Frame& frame, std::int64_t now_ns) {
     if (!released) return;
     devices::RemoteButtons buttons;
     if (auto s = buttons_codec_->Decode(frame, buttons); !s) {
-      ReportFault(kFaultButtons, s.message());
+      Rejected(buttons_rx_->message(), buttons_watch_, "undecodable", s.message(), now_ns);
+      ReleaseHeldButtons();
       return;
     }
+    Decoded(buttons_watch_);
     OnButtons(buttons);
     return;
   }
@@ -532,10 +576,12 @@ void DoorHal::OnUltrasonic(const can::Frame& frame, std::int64_t now_ns) {
   if (!released) return;
   devices::UltrasonicDistances distances;
   if (auto s = ultrasonic_codec_->Decode(frame, distances); !s) {
-    ReportFault(kFaultUltrasonicStatus, s.message() + "; obstacle set empty");
+    Rejected(ultrasonic_rx_->message(), ultrasonic_watch_, "undecodable",
+             s.message() + "; obstacle set empty", now_ns);
     PublishObstacles(nullptr, now_ns);
     return;
   }
+  Decoded(ultrasonic_watch_);
   if (devices::Usable(distances.status)) {
     ClearFault(kFaultUltrasonicStatus);
   } else {
@@ -641,6 +687,7 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
     if (watch.faulted) {
       watch.faulted = false;
       ClearFault(watch.code);
+      watch.reject_cause.clear();  // a later rejection reports again
     }
     return;
   }
@@ -652,20 +699,22 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
   if (!watch.ever_valid && (!watch.required || now_ns - activated_ns_ <= grace)) return;
   watch.faulted = true;
   watch.reported_bad = watch.last_bad;
+  // A malformed or undecodable frame says more than the E2E status it led to.
+  // (Health messages are bounded: the cause replaces the status name rather than adding to it.)
+  const std::string rejected =
+      watch.reject_cause.empty() ? can::ToString(watch.last_bad) : watch.reject_cause;
   std::string why;
   if (!watch.ever_valid) {
     why = "no valid frame within " + std::to_string(grace / 1'000'000) +
           " ms of activation (E2E state " + can::ToString(rx.state()) +
-          (watch.last_bad != can::E2eStatus::kOk
-               ? std::string(", frames rejected: ") + can::ToString(watch.last_bad)
-               : std::string()) +
+          (watch.last_bad != can::E2eStatus::kOk ? std::string(", frames rejected: ") + rejected
+                                                 : std::string()) +
           ")";
   } else if (rx.state() == can::E2eState::kValid) {
     why = "no fresh frame for " +
           FormatMs(static_cast<double>(rx.checker().config().timeout_ns) * 1e-6) + " ms";
   } else {
-    why = std::string("E2E state ") + can::ToString(rx.state()) + " after " +
-          can::ToString(watch.last_bad);
+    why = std::string("E2E state ") + can::ToString(rx.state()) + " after " + rejected;
   }
   const char* effect = watch.code == kFaultSensorSlow   ? "; inclination marked invalid"
                        : watch.code == kFaultDoorLock   ? "; latch state unknown"
@@ -678,15 +727,20 @@ void DoorHal::WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch,
 void DoorHal::PublishSensorFrame(std::int64_t now_ns) {
   std::uint32_t mask = 0;
   const auto bit = [](msg::SensorSignal s) { return 1u << static_cast<unsigned>(s); };
-  const bool fast_valid = fast_rx_->valid(now_ns);
+  // A frame's signals count only while it is E2E VALID, fresh and its last frame decoded.
+  const bool fast_valid = fast_rx_->valid(now_ns) && fast_watch_.decoded;
   if (fast_valid && fast_.angle_valid) mask |= bit(msg::SENSOR_POTENTIOMETER);
   if (fast_valid && fast_.accel_valid) mask |= bit(msg::SENSOR_ACCELEROMETER);
   if (fast_valid) mask |= bit(msg::SENSOR_TOUCH);
-  if (slow_rx_->valid(now_ns) && slow_.inclination_valid) mask |= bit(msg::SENSOR_INCLINATION);
-  const bool lock_valid = lock_rx_->valid(now_ns);
+  if (slow_rx_->valid(now_ns) && slow_watch_.decoded && slow_.inclination_valid) {
+    mask |= bit(msg::SENSOR_INCLINATION);
+  }
+  const bool lock_valid = lock_rx_->valid(now_ns) && lock_watch_.decoded;
   if (lock_valid) mask |= bit(msg::SENSOR_LATCH) | bit(msg::SENSOR_HANDLE);
   bool drives_valid = !drives_.empty();
-  for (const auto& d : drives_) drives_valid = drives_valid && d.receiver.valid(now_ns);
+  for (const auto& d : drives_) {
+    drives_valid = drives_valid && d.receiver.valid(now_ns) && d.watch.decoded;
+  }
   if (drives_valid) {
     mask |= bit(msg::SENSOR_ENCODER) | bit(msg::SENSOR_MOTOR_CURRENT) |
             bit(msg::SENSOR_MOTOR_SPEED) | bit(msg::SENSOR_ACTUATOR_FORCE);

@@ -4,6 +4,24 @@
 
 namespace activedoor::devices {
 
+const char* ToString(FrameShape shape) {
+  switch (shape) {
+    case FrameShape::kOk:
+      return "ok";
+    case FrameShape::kWrongFormat:
+      return "wrong frame format";
+    case FrameShape::kWrongLength:
+      return "wrong length";
+  }
+  return "?";
+}
+
+FrameShape CheckShape(const can::Message& message, const can::Frame& frame) {
+  if (frame.fd != message.fd || frame.extended != message.extended) return FrameShape::kWrongFormat;
+  if (frame.size != message.size) return FrameShape::kWrongLength;
+  return FrameShape::kOk;
+}
+
 can::Expected<ProtectedReceiver> ProtectedReceiver::Create(const can::Message& message,
                                                            int timeout_cycles) {
   auto config = can::E2eConfigFor(message, timeout_cycles);
@@ -24,6 +42,8 @@ can::Expected<ProtectedReceiver> ProtectedReceiver::CreateWithTimeout(const can:
 }
 
 can::E2eResult ProtectedReceiver::Check(const can::Frame& frame, std::int64_t now_ns) {
+  last_shape_ = CheckShape(*message_, frame);
+  if (last_shape_ != FrameShape::kOk) return checker_.RejectMalformed();
   can::E2eResult result =
       checker_.Check(std::span<const std::uint8_t>(frame.data.data(), frame.size), now_ns);
   if (result.released) last_released_ns_ = now_ns;

@@ -221,6 +221,21 @@ TEST_F(CodecTest, DecodeRefusesAFrameOfTheWrongSizeOrId) {
   EXPECT_EQ(s.message(), "Scaled (codec.dbc:7): frame 0x100 is not 0x101");
 }
 
+TEST(CodecDoorTest, DecodeRefusesAClassicFrameOfAnFdMessage) {
+  const Message& m = testing::DoorMessage("DoorSensor_Fast");
+  ASSERT_TRUE(m.fd);
+  std::vector<double> values(m.signals.size(), 0.0);
+  Expected<Frame> frame = Encode(m, values);
+  ASSERT_TRUE(frame) << frame.message();
+  frame->fd = false;
+  frame->bitrate_switch = false;
+  DecodedMessage decoded;
+  Status s = Decode(m, *frame, decoded);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("is classic CAN, the database says CAN FD"), std::string::npos)
+      << s.message();
+}
+
 TEST_F(CodecTest, DecodeReusesItsStorage) {
   const Message& m = M("Scaled");
   Frame frame = Empty("Scaled");

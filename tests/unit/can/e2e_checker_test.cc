@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
+#include "activedoor/can/dbc_parser.h"
 #include "activedoor/can/e2e_protector.h"
 #include "test_support.h"
 
@@ -206,6 +208,153 @@ TEST(E2eConfigForTest, DoorMessageGivesItsDataIdAndThreeCycleTimeout) {
   EXPECT_EQ(config->data_id, *fast.e2e_data_id);
   EXPECT_EQ(config->timeout_ns, 3 * kMs);
   EXPECT_TRUE(config->Validate());
+}
+
+// A one-message database whose state machine numbers come from its own attributes.
+Database StateMachineDb(const std::string& attributes) {
+  const std::string text = R"(VERSION ""
+BU_: A B
+BO_ 288 Fast: 8 A
+ SG_ Fast_Crc : 0|8@1+ (1,0) [0|255] "" B
+ SG_ Fast_Counter : 8|4@1+ (1,0) [0|14] "" B
+ SG_ Fast_Value : 16|8@1+ (1,0) [0|255] "" B
+BA_DEF_ BO_ "GenMsgCycleTime" INT 0 65535;
+BA_DEF_ BO_ "VFrameFormat" ENUM "StandardCAN","ExtendedCAN","reserved","J1939PG","reserved","reserved","reserved","reserved","reserved","reserved","reserved","reserved","reserved","reserved","StandardCAN_FD","ExtendedCAN_FD";
+BA_DEF_ BO_ "E2EDataId" INT 0 65535;
+BA_DEF_ BO_ "E2EWindowSize" INT 1 32;
+BA_DEF_ BO_ "E2EMinOkStateValid" INT 1 32;
+BA_DEF_ BO_ "E2EMinOkStateInvalid" INT 1 32;
+BA_DEF_ BO_ "E2EMaxErrorStateInvalid" INT 0 31;
+BA_ "GenMsgCycleTime" BO_ 288 1;
+BA_ "VFrameFormat" BO_ 288 14;
+BA_ "E2EDataId" BO_ 288 3361;
+)" + attributes;
+  Expected<Database> db = ParseDbc(text, "sm.dbc");
+  EXPECT_TRUE(db) << db.message();
+  return db ? std::move(*db) : Database();
+}
+
+TEST(E2eConfigForTest, StateMachineNumbersComeFromTheDbcAttributes) {
+  // The door database declares them for every message (BA_DEF_DEF_).
+  const Message& fast = testing::DoorMessage("DoorSensor_Fast");
+  Expected<E2eCheckerConfig> door = E2eConfigFor(fast);
+  ASSERT_TRUE(door) << door.message();
+  EXPECT_EQ(door->window_size, *AttributeInt(fast.FindAttribute("E2EWindowSize")));
+  EXPECT_EQ(door->min_ok_invalid, *AttributeInt(fast.FindAttribute("E2EMinOkStateInvalid")));
+  EXPECT_EQ(door->max_error_valid, *AttributeInt(fast.FindAttribute("E2EMaxErrorStateValid")));
+  // A message of its own: window 5, 4 OKs to stay VALID, 5 to recover, 1 error tolerated.
+  const Database db = StateMachineDb(R"(BA_ "E2EWindowSize" BO_ 288 5;
+BA_ "E2EMinOkStateValid" BO_ 288 4;
+BA_ "E2EMinOkStateInvalid" BO_ 288 5;
+BA_ "E2EMaxErrorStateInvalid" BO_ 288 1;
+)");
+  ASSERT_NE(db.FindMessage("Fast"), nullptr);
+  Expected<E2eCheckerConfig> config = E2eConfigFor(*db.FindMessage("Fast"));
+  ASSERT_TRUE(config) << config.message();
+  EXPECT_EQ(config->window_size, 5);
+  EXPECT_EQ(config->min_ok_valid, 4);
+  EXPECT_EQ(config->min_ok_invalid, 5);
+  EXPECT_EQ(config->max_error_invalid, 1);
+  EXPECT_EQ(config->min_ok_init, 4) << "no attribute: the default";
+}
+
+TEST(E2eConfigForTest, StateMachineNumbersThatDoNotFitAreAnErrorNamingTheMessage) {
+  const Database db = StateMachineDb(R"(BA_ "E2EWindowSize" BO_ 288 4;
+BA_ "E2EMinOkStateInvalid" BO_ 288 6;
+)");
+  ASSERT_NE(db.FindMessage("Fast"), nullptr);
+  Expected<E2eCheckerConfig> config = E2eConfigFor(*db.FindMessage("Fast"));
+  ASSERT_FALSE(config);
+  EXPECT_NE(config.message().find("Fast (sm.dbc:3)"), std::string::npos) << config.message();
+  EXPECT_NE(config.message().find("min_ok_invalid must be 1..window_size"), std::string::npos)
+      << config.message();
+}
+
+// Drives `checker` to INVALID with a full window of errors, then counts the good frames of
+// `protector` until it is VALID again.
+int FramesToRecover(E2eChecker& checker, E2eProtector& protector, std::int64_t& now) {
+  auto good = [&] {
+    Frame frame = Payload();
+    EXPECT_TRUE(protector.Protect(frame));
+    now += kMs;
+    return checker.Check(Bytes(frame), now);
+  };
+  for (int i = 0; i < 10; ++i) good();
+  EXPECT_EQ(checker.state(), E2eState::kValid);
+  const Frame bad = Payload();  // CRC 0: wrong
+  for (int i = 0; i < checker.config().window_size; ++i) checker.Check(Bytes(bad), now += kMs);
+  EXPECT_EQ(checker.state(), E2eState::kInvalid);
+  int frames = 0;
+  while (checker.state() != E2eState::kValid && frames < 40) {
+    const E2eResult r = good();
+    EXPECT_EQ(r.released, r.state == E2eState::kValid);
+    ++frames;
+  }
+  return frames;
+}
+
+TEST(E2eStateMachineTest, InvalidRecoversAfterTheConfiguredNumberOfValidFrames) {
+  // After a window full of errors, k good frames leave k OKs and W - k errors in the window.
+  // INVALID -> VALID needs errors <= MaxErrorStateInvalid and OKs >= MinOkStateInvalid, so
+  // k = max(W - MaxErrorStateInvalid, MinOkStateInvalid), and not one frame earlier.
+  for (const char* attributes : {"", R"(BA_ "E2EWindowSize" BO_ 288 5;
+BA_ "E2EMinOkStateValid" BO_ 288 3;
+BA_ "E2EMinOkStateInvalid" BO_ 288 3;
+BA_ "E2EMaxErrorStateInvalid" BO_ 288 1;
+)",
+                                 R"(BA_ "E2EWindowSize" BO_ 288 12;
+BA_ "E2EMinOkStateInvalid" BO_ 288 10;
+BA_ "E2EMaxErrorStateInvalid" BO_ 288 0;
+)"}) {
+    const Database db = StateMachineDb(attributes);
+    ASSERT_NE(db.FindMessage("Fast"), nullptr);
+    Expected<E2eCheckerConfig> config = E2eConfigFor(*db.FindMessage("Fast"));
+    ASSERT_TRUE(config) << config.message();
+    config->data_id = kDataId;
+    E2eChecker checker(*config);
+    E2eProtector protector(kDataId);
+    std::int64_t now = 0;
+    const int expected = std::max(config->window_size - config->max_error_invalid,
+                                  static_cast<int>(config->min_ok_invalid));
+    EXPECT_EQ(FramesToRecover(checker, protector, now), expected) << attributes;
+  }
+}
+
+TEST(E2eStateMachineTest, DuplicatedStreamReleasesEachFrameOnceAndStaysValid) {
+  // Every frame arrives twice (a gateway that forwards twice, a stuck retransmission). The
+  // profile calls the copy REPEATED: not OK, not an error, and its data is not used. With the
+  // door's window of 8 the window holds 4 OKs and 4 REPEATED, which is MinOkStateValid = 4:
+  // VALID holds. From NODATA the 4th OK comes with the 7th frame (OK R OK R OK R OK).
+  E2eCheckerConfig config = *E2eConfigFor(testing::DoorMessage("DoorSensor_Fast"));
+  config.data_id = kDataId;
+  ASSERT_EQ(config.window_size, 8);
+  ASSERT_EQ(config.min_ok_valid, 4);
+  ASSERT_EQ(config.min_ok_init, 4);
+  E2eChecker checker(config);
+  E2eProtector protector(kDataId);
+  std::int64_t now = 0;
+  int frames = 0, released = 0;
+  for (int i = 0; i < 100; ++i) {
+    Frame frame = Payload();
+    ASSERT_TRUE(protector.Protect(frame));
+    for (int copy = 0; copy < 2; ++copy) {
+      now += kMs / 2;
+      const E2eResult r = checker.Check(Bytes(frame), now);
+      ++frames;
+      EXPECT_EQ(r.status, copy == 0 ? E2eStatus::kOk : E2eStatus::kRepeated) << frames;
+      if (copy == 1) {
+        EXPECT_FALSE(r.released) << "a repeated frame's data is never used";
+      }
+      if (frames >= 7) {
+        EXPECT_EQ(r.state, E2eState::kValid) << frames;
+      } else {
+        EXPECT_EQ(r.state, E2eState::kInit) << frames;
+      }
+      released += r.released ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(released, 100 - 3) << "every original from the 4th on, no copy";
+  EXPECT_EQ(checker.counters().repeated, 100u);
 }
 
 TEST(E2eConfigForTest, UnprotectedMessageIsRefused) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "activedoor/can/e2e_protector.h"
 #include "activedoor/devices/sensor_node.h"
 #include "door_db.h"
 
@@ -53,6 +54,41 @@ TEST(ProtectedReceiver, ExplicitTimeoutToleratesOneLostFrameAndNotTwo) {
   EXPECT_FALSE(rx->valid(7 * kMs)) << "the second lost frame: stale";
   EXPECT_EQ(rx->checker().config().timeout_ns, 1'500'000);
   EXPECT_FALSE(ProtectedReceiver::CreateWithTimeout(codec.message(), 0));
+}
+
+TEST(ProtectedReceiver, FramesOfTheWrongLengthAreErrorsAndNeverReachValid) {
+  Fixture f;
+  // The next FD length up, with a CRC that covers all of it: only the length is wrong.
+  const auto longer = *can::PaddedFdSize(static_cast<std::uint8_t>(f.codec.message().size + 1));
+  for (int i = 0; i < 20; ++i) {
+    auto frame = f.codec.Encode({.angle_valid = true, .hinge_angle = 0.3});
+    frame->size = longer;
+    ASSERT_TRUE(can::E2eRefreshCrc(f.codec.message(), *frame));
+    const can::E2eResult r = f.rx.Check(*frame, i * kMs);
+    EXPECT_EQ(r.status, can::E2eStatus::kError) << i;
+    EXPECT_FALSE(r.released) << i;
+    EXPECT_EQ(f.rx.last_shape(), FrameShape::kWrongLength);
+  }
+  EXPECT_EQ(f.rx.state(), can::E2eState::kNoData);
+  EXPECT_EQ(f.rx.checker().counters().error, 20u);
+}
+
+TEST(ProtectedReceiver, MalformedFrameCountsAsAnErrorForAValidStream) {
+  Fixture f;
+  for (int i = 0; i < 6; ++i) f.Send(i * kMs);
+  ASSERT_EQ(f.rx.state(), can::E2eState::kValid);
+  // Two classic frames with the right id, bytes and CRC: max_error_valid = 1, so the second
+  // error leaves VALID.
+  for (int i = 6; i < 8; ++i) {
+    auto frame = f.codec.Encode({.angle_valid = true});
+    frame->fd = false;
+    frame->bitrate_switch = false;
+    EXPECT_FALSE(f.rx.Check(*frame, i * kMs).released);
+    EXPECT_EQ(f.rx.last_shape(), FrameShape::kWrongFormat);
+  }
+  EXPECT_EQ(f.rx.state(), can::E2eState::kInvalid);
+  f.Send(8 * kMs);
+  EXPECT_EQ(f.rx.last_shape(), FrameShape::kOk);
 }
 
 TEST(ProtectedReceiver, UnprotectedMessageIsAnError) {

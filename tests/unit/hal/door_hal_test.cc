@@ -5,9 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <optional>
 
+#include "activedoor/can/codec.h"
 #include "activedoor/can/dbc_parser.h"
+#include "activedoor/can/e2e_protector.h"
 #include "activedoor/can/in_process_bus.h"
 #include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/drive.h"
@@ -45,12 +48,20 @@ class FakeEcu {
     bus_.set_now(now.count());
     auto fast = fast_.Encode(sensor);
     ASSERT_TRUE(fast) << fast.message();
+    if (alter_sensor) {
+      alter_sensor(fast_.message(), *fast);
+      ASSERT_TRUE(can::E2eRefreshCrc(fast_.message(), *fast));
+    }
     if (corrupt_sensor_crc) fast->data[0] ^= 0x5A;
     if (send_sensor) {
       ASSERT_TRUE(endpoint_->Send(*fast));
     }
     auto fb = feedback_.Encode(drive);
     ASSERT_TRUE(fb) << fb.message();
+    if (alter_feedback) {
+      alter_feedback(feedback_.message(), *fb);
+      ASSERT_TRUE(can::E2eRefreshCrc(feedback_.message(), *fb));
+    }
     if (send_feedback) {
       ASSERT_TRUE(endpoint_->Send(*fb));
     }
@@ -96,6 +107,10 @@ class FakeEcu {
                                .temperature = 30.0};
   devices::DoorLockStatus lock{.latch = devices::LatchPosition::kMainLatch};
   devices::RemoteButtons buttons;
+  // Alter a protected frame before it is sent; its CRC is recomputed afterwards (a sender
+  // that encodes wrongly, not a corrupted wire).
+  std::function<void(const can::Message&, can::Frame&)> alter_sensor;
+  std::function<void(const can::Message&, can::Frame&)> alter_feedback;
   bool corrupt_sensor_crc = false;
   bool corrupt_buttons_crc = false;
   bool send_sensor = true;
@@ -414,6 +429,128 @@ TEST(DoorHal, SensorNodeSendingOnlyBadCrcsIsReportedWithTheRejectionClass) {
   h.Run(10ms);
   EXPECT_FALSE(HasFault(h.probe.health.back(), "DoorSensor_Fast"));
   EXPECT_TRUE(h.probe.frame->valid_mask() & (1u << msg::SENSOR_POTENTIOMETER));
+}
+
+// Writes raw `value` into signal `name` of a frame of `m` (layout from the database).
+void SetRaw(const can::Message& m, const char* name, std::uint64_t value, can::Frame& f) {
+  const can::Signal* signal = m.FindSignal(name);
+  ASSERT_NE(signal, nullptr) << name;
+  can::InsertRaw(*signal, value, {f.data.data(), f.size});
+}
+
+std::string Faults(const msg::ComponentHealth& h) {
+  std::string all;
+  for (const auto& f : h.faults()) all += f.message().to_string() + "\n";
+  return all;
+}
+
+constexpr std::uint32_t Bit(msg::SensorSignal s) { return 1u << static_cast<unsigned>(s); }
+constexpr std::uint32_t kFastSignals =
+    Bit(msg::SENSOR_POTENTIOMETER) | Bit(msg::SENSOR_ACCELEROMETER) | Bit(msg::SENSOR_TOUCH);
+
+TEST(DoorHal, ClassicFrameWithTheSensorIdIsRejected) {
+  HalWorld h;
+  // Right id, right length, right CRC and counter, but classic CAN: the database declares
+  // DoorSensor_Fast as CAN FD, so this is not that message.
+  h.ecu.alter_sensor = [](const can::Message&, can::Frame& f) {
+    f.fd = false;
+    f.bitrate_switch = false;
+  };
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(120ms);
+  ASSERT_TRUE(h.probe.frame);
+  EXPECT_EQ(h.probe.frame->valid_mask() & kFastSignals, 0u);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorSensor_Fast (0x120)"));
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "wrong frame format"))
+      << Faults(h.probe.health.back());
+}
+
+TEST(DoorHal, FrameOfTheWrongLengthNeverMakesTheSensorValid) {
+  HalWorld h;
+  // One FD length step longer, CRC computed over all of it: the E2E check alone would pass it.
+  h.ecu.alter_sensor = [](const can::Message& m, can::Frame& f) {
+    f.size = *can::PaddedFdSize(static_cast<std::uint8_t>(m.size + 1));
+  };
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(120ms);
+  ASSERT_TRUE(h.probe.frame);
+  EXPECT_EQ(h.probe.frame->valid_mask() & kFastSignals, 0u);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorSensor_Fast (0x120)"));
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "wrong length")) << Faults(h.probe.health.back());
+  // The right frames again: VALID after the E2E window holds no error (window_size frames).
+  h.ecu.alter_sensor = nullptr;
+  h.Run(10ms);
+  EXPECT_EQ(h.probe.frame->valid_mask() & kFastSignals, kFastSignals);
+}
+
+TEST(DoorHal, UndecodableSensorFrameInvalidatesEverySignalItCarries) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_EQ(h.probe.frame->valid_mask() & kFastSignals, kFastSignals);
+  // Raw 65535 is outside HingeAngle's [-0.5|2.5] rad (raw 0..30000): the frame cannot decode.
+  h.ecu.alter_sensor = [](const can::Message& m, can::Frame& f) {
+    SetRaw(m, "DoorSensorFast_HingeAngle", 0xFFFF, f);
+  };
+  h.Run(3ms);
+  EXPECT_EQ(h.probe.frame->valid_mask() & kFastSignals, 0u)
+      << "accelerometer and touch of a failed frame must not stay valid";
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "DoorSensor_Fast (0x120): undecodable"))
+      << Faults(h.probe.health.back());
+  h.ecu.alter_sensor = nullptr;
+  h.Run(2ms);
+  EXPECT_EQ(h.probe.frame->valid_mask() & kFastSignals, kFastSignals);
+  EXPECT_FALSE(HasFault(h.probe.health.back(), "DoorSensor_Fast")) << Faults(h.probe.health.back());
+}
+
+TEST(DoorHal, UndecodableDriveFeedbackIsReportedWithItsCauseNotAsFaultCodeZero) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  // FaultCode 200 is none of the values VAL_ defines (0..10).
+  h.ecu.alter_feedback = [](const can::Message& m, can::Frame& f) {
+    SetRaw(m, "Drive1Fb_FaultCode", 200, f);
+  };
+  h.Run(3ms);
+  EXPECT_EQ(h.ecu.last_command->torque, 0.0);
+  EXPECT_EQ(h.probe.status->gate_decision(), msg::GATE_BLOCKED_FAULT);
+  EXPECT_EQ(h.probe.frame->valid_mask() & Bit(msg::SENSOR_ENCODER), 0u);
+  const std::string faults = Faults(h.probe.health.back());
+  EXPECT_EQ(faults.find("fault code 0"), std::string::npos) << faults;
+  EXPECT_NE(faults.find("Drive1_Feedback (0x110): feedback undecodable"), std::string::npos)
+      << faults;
+  EXPECT_NE(faults.find("raw 200"), std::string::npos) << faults;
+}
+
+TEST(DoorHal, RejectedFramesAreLoggedOncePerCauseAndThenOncePerSecondWithACount) {
+  HalWorld h;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  // Every frame undecodable, each with another raw value (so another error text).
+  std::uint64_t raw = 30001;
+  h.ecu.alter_sensor = [&raw](const can::Message& m, can::Frame& f) {
+    SetRaw(m, "DoorSensorFast_HingeAngle", raw, f);
+    raw = raw < 0xFFFF ? raw + 1 : 30001;
+  };
+  ::testing::internal::CaptureStderr();
+  h.Run(3000ms);
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  int lines = 0, counted = 0;
+  for (std::size_t at = 0; (at = log.find("DoorSensor_Fast", at)) != std::string::npos; ++at) {
+    ++lines;
+    at = log.find('\n', at);
+    if (at == std::string::npos) break;
+  }
+  for (std::size_t at = 0; (at = log.find("frames rejected", at)) != std::string::npos; ++at) {
+    ++counted;
+  }
+  // 3000 bad frames: the fault once, the first rejection once, then one line per second
+  // (3 in 3 s), not one per frame.
+  EXPECT_LE(lines, 6) << log.substr(0, 2000);
+  EXPECT_GE(counted, 2) << log.substr(0, 2000);
 }
 
 TEST(DoorHal, DeactivateSendsZeroTorqueWithBrake) {
@@ -826,8 +963,6 @@ TEST(DoorHal, KilledAndRestartedControlEcuBringsTheDoorBackToReady) {
 }
 
 // --- the door lock: DoorLock_Status -> latch_state, lock_request -> DoorLock_Command.
-
-constexpr std::uint32_t Bit(msg::SensorSignal s) { return 1u << static_cast<unsigned>(s); }
 
 TEST(DoorHal, LockStatusAppearsAsLatchStateWithItsValidBit) {
   HalWorld h;

@@ -58,9 +58,16 @@ struct E2eCheckerConfig {
   Status Validate() const;
 };
 
-// A checker configuration for a protected message of the database: its data ID and a
-// timeout of `timeout_cycles` cycle times. Errors if the message is not protected or has no
-// cycle time.
+// A checker configuration for a protected message of the database: its data ID, a timeout of
+// `timeout_cycles` cycle times, and the state machine's numbers from the message attributes
+// (BA_DEF_ BO_ with BA_DEF_DEF_ defaults in the DBC; a field without attribute keeps the
+// default above):
+//   E2EMaxDeltaCounter    max_delta_counter    E2EWindowSize          window_size
+//   E2EMinOkStateInit     min_ok_init          E2EMaxErrorStateInit   max_error_init
+//   E2EMinOkStateValid    min_ok_valid         E2EMaxErrorStateValid  max_error_valid
+//   E2EMinOkStateInvalid  min_ok_invalid       E2EMaxErrorStateInvalid max_error_invalid
+// Errors name the message, file:line and the attribute: not protected, no cycle time, a value
+// outside 0..255, or numbers that do not fit together (E2eCheckerConfig::Validate).
 Expected<E2eCheckerConfig> E2eConfigFor(const Message& message, int timeout_cycles = 3);
 
 struct E2eResult {
@@ -83,6 +90,11 @@ class E2eChecker {
 
   // One received frame payload at `now_ns`.
   E2eResult Check(std::span<const std::uint8_t> payload, std::int64_t now_ns);
+
+  // A frame that cannot carry this message at all (wrong CAN/CAN FD format, wrong length),
+  // found before its E2E fields are read: counts as kError, like a wrong CRC, so a stream of
+  // malformed frames never reaches VALID and drives VALID to INVALID.
+  E2eResult RejectMalformed();
 
   // Call every receive cycle: reports kNoNewData (and feeds the state machine) when the last
   // fresh frame is older than the timeout; nullopt otherwise.

@@ -35,6 +35,10 @@ inline std::uint8_t E2eCounter(std::span<const std::uint8_t> payload) {
 // CRC and counter; otherwise an error naming the message and file:line.
 Status ValidateE2eLayout(const Message& message);
 
+// Recomputes the CRC of a protected frame of `message` in place, keeping its counter: for fault
+// injection that alters a frame after it was protected (a sender bug, not a bus error).
+Status E2eRefreshCrc(const Message& message, Frame& frame);
+
 class E2eProtector {
  public:
   explicit E2eProtector(std::uint16_t data_id, std::uint8_t first_counter = 0);

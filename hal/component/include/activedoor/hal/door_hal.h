@@ -11,6 +11,13 @@
 // (E2E state left VALID, decode error, drive fault, send error). On deactivate it sends zero
 // torque with the brake engaged.
 //
+// Receive path, per frame of a known id: shape first (the CAN / CAN FD format and the length
+// the database declares; a wrong one is an E2E error and the bytes are not read), then the E2E
+// check, then decoding of a released frame. A frame that fails any step invalidates every
+// signal it carries (its valid_mask bits drop; a drive's undecodable feedback counts as a
+// drive fault and is reported as such, not as a fault code). Rejections are logged once per
+// cause and then at most once per second with a count (reject_log.h).
+//
 // Stale or INVALID sensor data (DoorSensor_Fast, DriveN_Feedback) blocks the gate and faults
 // in the same cycle it is detected: silence or corruption of the 1 ms frames gives zero torque,
 // brake and the fault in the 2nd control cycle after the last good frame (sensor_timeout 1.5
@@ -73,6 +80,7 @@
 #include "activedoor/hal/command_path_latch.h"
 #include "activedoor/hal/command_selector.h"
 #include "activedoor/hal/latency_histogram.h"
+#include "activedoor/hal/reject_log.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/obstacle_set.h"
@@ -118,6 +126,11 @@ class DoorHal final : public runtime::Component {
     bool ever_valid = false;
     can::E2eStatus last_bad = can::E2eStatus::kOk;
     can::E2eStatus reported_bad = can::E2eStatus::kOk;  // last_bad when the fault was reported
+    // The last released frame decoded: its signals may be used. A frame that fails to decode
+    // (or is malformed) invalidates every signal it carries until the next one decodes.
+    bool decoded = false;
+    std::string reject_cause{};   // cause of the current run of rejected frames, "" if none
+    std::string reject_detail{};  // the first rejection of that run, for health
   };
 
   runtime::Status OnConfigure() override;
@@ -130,6 +143,12 @@ class DoorHal final : public runtime::Component {
   void WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch, std::int64_t now_ns);
   void CheckFrame(devices::ProtectedReceiver& rx, Watch& watch, const can::Frame& frame,
                   std::int64_t now_ns, bool& released);
+  // A frame of `message` rejected for `cause` (malformed, undecodable): its signals are
+  // invalid; the log line is rate-limited per cause, the fault reported once per run of a cause.
+  void Rejected(const can::Message& message, Watch& watch, const std::string& cause,
+                const std::string& detail, std::int64_t now_ns);
+  // The released frame decoded: its signals are valid again, a decode fault clears.
+  void Decoded(Watch& watch);
   void PublishSensorFrame(std::int64_t now_ns);
   void SendCommands(const devices::GateOutput& out);
   void SendLockCommand(std::int64_t now_ns);
@@ -315,6 +334,7 @@ class DoorHal final : public runtime::Component {
   CommandPathLatch command_path_;
   bool door_mode_writer_lost_ = false;  // since the last door_mode sample
   LatencyHistogram command_age_;
+  RejectLog reject_log_;
   std::optional<devices::DoorLockStatusCodec> lock_status_codec_;
   std::optional<devices::DoorLockCommandCodec> lock_command_codec_;
   std::optional<devices::ProtectedReceiver> lock_rx_;

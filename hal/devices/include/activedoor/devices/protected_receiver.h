@@ -12,6 +12,14 @@
 
 namespace activedoor::devices {
 
+// Why a frame of the message's id cannot be this message, checked before any E2E field is read.
+enum class FrameShape { kOk, kWrongFormat, kWrongLength };
+
+const char* ToString(FrameShape shape);
+
+// The frame's CAN / CAN FD format and its length against what the database declares.
+FrameShape CheckShape(const can::Message& message, const can::Frame& frame);
+
 class ProtectedReceiver {
  public:
   // Errors: the message is not E2E-protected or has no cycle time. The timeout is
@@ -23,8 +31,12 @@ class ProtectedReceiver {
   static can::Expected<ProtectedReceiver> CreateWithTimeout(const can::Message& message,
                                                             std::int64_t timeout_ns);
 
-  // Checks one received frame of this message; its data may be used iff `released`.
+  // Checks one received frame of this message; its data may be used iff `released`. Format
+  // and length come first: a frame of the wrong shape is a kError for the state machine and
+  // its bytes are never handed to the E2E check (see last_shape()).
   can::E2eResult Check(const can::Frame& frame, std::int64_t now_ns);
+  // The shape verdict of the last Check.
+  FrameShape last_shape() const { return last_shape_; }
   // Call every receive cycle: a timeout result when the sender went silent.
   std::optional<can::E2eResult> Poll(std::int64_t now_ns);
   // True while the E2E state is VALID and the last released frame is at most one timeout old.
@@ -40,6 +52,7 @@ class ProtectedReceiver {
   const can::Message* message_;
   can::E2eChecker checker_;
   std::optional<std::int64_t> last_released_ns_;
+  FrameShape last_shape_ = FrameShape::kOk;
 };
 
 }  // namespace activedoor::devices

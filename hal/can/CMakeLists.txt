@@ -6,6 +6,7 @@ add_library(activedoor_can STATIC
   src/codec.cc
   src/controller_restart.cc
   src/crc8.cc
+  src/crc16.cc
   src/database.cc
   src/dbc_attributes.cc
   src/dbc_parser.cc

@@ -1,5 +1,5 @@
 // Per-frame cost of the CAN receive path: Decode (signal database) + E2E check, for the
-// 1 kHz frames DoorSensor_Fast (8 bytes, 8 signals) and Drive1_Feedback (16 bytes, 12
+// 1 kHz frames DoorSensor_Fast (12 bytes, 8 signals) and Drive1_Feedback (16 bytes, 12
 // signals); the sender side (Encode + Protect) of Drive1_Command; and, as the baseline, a
 // hand-written decoder of Drive1_Feedback with the same E2E check. Each frame is timed on
 // its own with the steady clock; the cost of an empty timed region is printed too.
@@ -44,12 +44,12 @@ void Print(const char* label, const Stats& s, const Stats* baseline = nullptr) {
   std::printf("\n");
 }
 
-// Frames of `message` with in-sequence E2E counters (a multiple of 15 of them, so the
-// sequence stays unbroken when the benchmark wraps around).
+// Frames of `message` with in-sequence E2E counters (a multiple of both counter ranges, 15
+// and 256, so the sequence stays unbroken when the benchmark wraps around).
 std::vector<Frame> MakeFrames(const Message& message) {
-  E2eProtector protector(*message.e2e_data_id);
+  E2eProtector protector = E2eProtectorFor(message, *message.e2e_data_id);
   std::vector<Frame> frames;
-  for (int i = 0; i < 1020; ++i) {
+  for (int i = 0; i < 3840; ++i) {
     std::vector<double> values(message.signals.size());
     for (std::size_t k = 0; k < values.size(); ++k) {
       const Signal& s = message.signals[k];
@@ -84,18 +84,19 @@ inline std::int16_t I16(const std::uint8_t* p) {
 
 inline Feedback DecodeFeedbackByHand(const Frame& f) {
   Feedback out;
-  out.enabled = f.data[1] & 0x10;
-  out.brake_released = f.data[1] & 0x20;
-  out.fault = f.data[1] & 0x40;
-  out.ready = f.data[1] & 0x80;
+  // Bytes 0..2 are the E2E Profile 5 header; the flags are the high nibble of byte 3.
+  out.enabled = f.data[3] & 0x10;
+  out.brake_released = f.data[3] & 0x20;
+  out.fault = f.data[3] & 0x40;
+  out.ready = f.data[3] & 0x80;
   std::int32_t encoder;
-  std::memcpy(&encoder, &f.data[2], 4);
+  std::memcpy(&encoder, &f.data[4], 4);
   out.encoder = encoder;
-  out.current = I16(&f.data[6]) * 0.001;
-  out.force = I16(&f.data[8]) * 0.1;
-  out.speed = I16(&f.data[10]);
-  out.temperature = f.data[12] - 40.0;
-  out.fault_code = f.data[13];
+  out.current = I16(&f.data[8]) * 0.001;
+  out.force = I16(&f.data[10]) * 0.1;
+  out.speed = I16(&f.data[12]);
+  out.temperature = f.data[14] - 40.0;
+  out.fault_code = f.data[15];
   return out;
 }
 
@@ -171,7 +172,7 @@ int main(int argc, char** argv) {
     }
   });
 
-  E2eProtector protector(*command.e2e_data_id);
+  E2eProtector protector = E2eProtectorFor(command, *command.e2e_data_id);
   std::vector<double> values(command.signals.size(), 0.0);
   values[*command.SignalIndex("Drive1Cmd_Mode")] = 2;
   values[*command.SignalIndex("Drive1Cmd_Enable")] = 1;

@@ -5,7 +5,7 @@
 #   can_utils_hil_test.sh <activedoor> send   can send -> candump sees id 0x100 with the very
 #                                             bytes send reported, and can dump decodes them as
 #                                             E2E ok; bad names and values exit 2 naming which
-#   can_utils_hil_test.sh <activedoor> crc    cansend 120#... with a bad CRC -> can dump reports
+#   can_utils_hil_test.sh <activedoor> crc    cansend 120##... with a bad CRC -> can dump reports
 #                                             a CRC error
 #   can_utils_hil_test.sh <activedoor> hal    activedoor launch hal_vcan0.yaml: Drive1_Command
 #                                             sent cyclically (its rate is printed, not judged),
@@ -82,13 +82,14 @@ crc)
   dump_pid=$!; pids+=("$dump_pid")
   listeners=$dump_pid
   sleep 1
-  # CRC byte 0x00; the right one for these bytes and data ID 3361 is 0x7F.
-  repeat_until_done cansend vcan0 120#0011223344556677
+  # A 12-byte FD frame with CRC 0x0000; the right Profile 5 CRC-16 for these bytes and data
+  # ID 3361 is 0xF27D.
+  repeat_until_done cansend vcan0 120##10000112233445566778899AA
   check "cansend until can dump has a frame" [ $? = 0 ]
   wait "$dump_pid"; dump_rc=$?
   check "can dump --count 1 exits 0 (rc $dump_rc)" [ "$dump_rc" = 0 ]
   check "can dump names the frame DoorSensor_Fast" grep -q '^0x120 DoorSensor_Fast' "$dir/dump"
-  check "can dump reports a CRC error" grep -q 'E2E CRC error (0x00, want 0x7F)' "$dir/dump"
+  check "can dump reports a CRC error" grep -q 'E2E CRC error (0x0000, want 0xF27D)' "$dir/dump"
   [ "$fail" = 0 ] || show sent dump
   ;;
 
@@ -110,8 +111,8 @@ hal)
   check "the hal keeps sending Drive1_Command (2000 frames within 60 s)" test "$frames" -ge 2000
 
   # A DoorSensor_Fast with a bad CRC; the hal must keep commanding zero torque, brake engaged.
-  cansend vcan0 120##10011223344556677
-  cansend vcan0 120##10011223344556677
+  cansend vcan0 120##10000112233445566778899AA
+  cansend vcan0 120##10000112233445566778899AA
   "$activedoor" can dump --count 300 --timeout 60 >"$dir/dump" 2>&1
   check "can dump of the bus exits 0" [ $? = 0 ]
   commands=$(grep -c '^0x100 Drive1_Command' "$dir/dump")

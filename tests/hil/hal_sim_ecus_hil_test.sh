@@ -27,27 +27,26 @@ done
 # shellcheck source-path=SCRIPTDIR source=hil_lib.sh
 . "$here/hil_lib.sh"
 
-# sensor_fast_frames good|bad: DoorSensor_Fast frames for cansend (FD, BRS), one line per
-# counter 0..14: angle and accelerometer valid, hinge angle 0.5 rad (raw 10000), accel 0; the
-# E2E CRC-8 (SAE J1850, data ID 3361 = 0x0D21 first, then bytes 1..7) right, or inverted for
-# "bad". Computed once: under UML a python start takes a good part of a second.
+# sensor_fast_frames good|bad: DoorSensor_Fast frames for cansend (FD, BRS, 12 bytes), one line
+# per counter 0..14: angle and accelerometer valid, hinge angle 0.5 rad (raw 10000), accel 0;
+# the E2E Profile 5 CRC-16/CCITT-FALSE (over bytes 2..11, then data ID 3361 = 0x0D21 low byte
+# first; stored low byte first) right, or inverted for "bad". Computed once: under UML a python
+# start takes a good part of a second.
 sensor_fast_frames() {
   python3 - "$1" <<'PY'
 import sys
 kind = sys.argv[1]
-table = []
-for i in range(256):
-    c = i
-    for _ in range(8):
-        c = ((c << 1) ^ 0x1D) & 0xFF if c & 0x80 else (c << 1) & 0xFF
-    table.append(c)
-def crc(data, c):
+def crc16(data, c=0xFFFF):
     for b in data:
-        c = table[c ^ b]
+        c ^= b << 8
+        for _ in range(8):
+            c = ((c << 1) ^ 0x1021) & 0xFFFF if c & 0x8000 else (c << 1) & 0xFFFF
     return c
 for k in range(15):
-    payload = [0, 0x60 | k, 0x10, 0x27, 0, 0, 0, 0]
-    payload[0] = crc(payload[1:], crc([0x21, 0x0D], 0))
+    # bytes 0-1 CRC, 2 counter, 3 flags (AngleValid 0x20, AccelValid 0x40), 4-5 angle raw
+    payload = [0, 0, k, 0x60, 0x10, 0x27, 0, 0, 0, 0, 0, 0]
+    c = crc16(payload[2:] + [0x21, 0x0D])
+    payload[0], payload[1] = c & 0xFF, c >> 8
     if kind == "bad":
         payload[0] ^= 0xFF
     print("120##1" + "".join("%02X" % b for b in payload))

@@ -105,15 +105,22 @@ std::uint64_t Key(const can::Frame& frame) {
 // Per-frame E2E status; `last` holds the counter of the previous CRC-valid frame per id.
 std::string E2eText(const can::Message& message, const can::Frame& frame,
                     std::map<std::uint64_t, std::uint8_t>& last) {
-  if (frame.size < can::kE2eMinSize) return "E2E error (frame too short)";
-  const std::uint8_t want = can::E2eCrc(*message.e2e_data_id, Payload(frame));
-  if (frame.data[0] != want) {
+  auto profile = can::E2eProfileOf(message);
+  if (!profile) return "E2E error (" + profile.message() + ")";
+  if (frame.fd != message.fd) return "E2E error (wrong frame format)";
+  if (frame.size != message.size) return "E2E error (wrong length)";
+  const std::uint16_t want = can::E2eComputeCrc(*profile, *message.e2e_data_id, Payload(frame));
+  const std::uint16_t got = can::E2eReadCrc(*profile, Payload(frame));
+  if (got != want) {
     char text[64];
-    std::snprintf(text, sizeof text, "E2E CRC error (0x%02X, want 0x%02X)", frame.data[0], want);
+    const int digits = *profile == can::E2eProfile::kP05 ? 4 : 2;
+    std::snprintf(text, sizeof text, "E2E CRC error (0x%0*X, want 0x%0*X)", digits, got, digits,
+                  want);
     return text;
   }
-  const std::uint8_t counter = can::E2eCounter(Payload(frame));
-  if (counter >= can::kE2eCounterModulo) {
+  const int modulo = can::E2eCounterModulo(*profile);
+  const std::uint8_t counter = can::E2eReadCounter(*profile, Payload(frame));
+  if (counter >= modulo) {
     return "E2E wrong counter (" + std::to_string(counter) + " is invalid)";
   }
   const auto previous = last.find(Key(frame));
@@ -121,7 +128,7 @@ std::string E2eText(const can::Message& message, const can::Frame& frame,
       previous == last.end() ? std::nullopt : std::optional(previous->second);
   last[Key(frame)] = counter;
   if (before) {
-    const int expected = (*before + 1) % can::kE2eCounterModulo;
+    const int expected = (*before + 1) % modulo;
     if (counter != expected) {
       return "E2E wrong counter (" + std::to_string(counter) + ", want " +
              std::to_string(expected) + ")";
@@ -319,7 +326,16 @@ can::Expected<can::Frame> BuildFrame(const CanArgs& a, const can::Database& db) 
   auto frame = can::Encode(*message, values);
   if (!frame) return frame;
   if (message->e2e_data_id) {
-    can::E2eProtector protector(*message->e2e_data_id, static_cast<std::uint8_t>(a.counter));
+    if (auto layout = can::ValidateE2eLayout(*message); !layout) {
+      return can::Error{layout.message()};
+    }
+    auto profile = can::E2eProfileOf(*message);
+    if (a.counter >= can::E2eCounterModulo(*profile)) {
+      return can::Error{"--counter " + std::to_string(a.counter) + " is beyond the " +
+                        can::ToString(*profile) + " counter of " + message->name};
+    }
+    can::E2eProtector protector(*profile, *message->e2e_data_id,
+                                static_cast<std::uint8_t>(a.counter));
     if (auto s = protector.Protect(*frame); !s) return can::Error{s.message()};
   }
   return frame;
@@ -377,8 +393,8 @@ int CanCommand(const std::vector<std::string>& args, std::ostream& out, std::ost
         return Usage(err, "--timeout '" + value + "' is not seconds 0..86400");
       }
     } else if (word == "--counter" && sub == "send") {
-      if (!ParseLong(value, 0, can::kE2eCounterModulo - 1, a.counter)) {
-        return Usage(err, "--counter '" + value + "' is not an E2E alive counter 0..14");
+      if (!ParseLong(value, 0, 255, a.counter)) {
+        return Usage(err, "--counter '" + value + "' is not an E2E counter 0..255");
       }
     } else {
       return Usage(err, "unknown option '" + word + "' for " + sub);

@@ -46,8 +46,10 @@ const char* ToString(E2eState state) {
 
 Status E2eCheckerConfig::Validate() const {
   auto fail = [](const std::string& what) { return Error{"E2E checker config: " + what}; };
-  if (max_delta_counter < 1 || max_delta_counter >= kE2eCounterModulo) {
-    return fail("max_delta_counter must be 1..14, is " + std::to_string(max_delta_counter));
+  const int modulo = E2eCounterModulo(profile);
+  if (max_delta_counter < 1 || max_delta_counter >= modulo) {
+    return fail("max_delta_counter must be 1.." + std::to_string(modulo - 1) + " for " +
+                ToString(profile) + ", is " + std::to_string(max_delta_counter));
   }
   if (timeout_ns <= 0) return fail("timeout_ns must be > 0");
   if (window_size < 1 || window_size > kMaxWindow) {
@@ -76,7 +78,10 @@ Expected<E2eCheckerConfig> E2eConfigFor(const Message& message, int timeout_cycl
   if (!message.cycle_time_ms) {
     return Error{message.name + " (" + Where(message) + "): no GenMsgCycleTime for the timeout"};
   }
+  Expected<E2eProfile> profile = E2eProfileOf(message);
+  if (!profile) return Error{profile.message()};
   E2eCheckerConfig config;
+  config.profile = *profile;
   config.data_id = *message.e2e_data_id;
   config.timeout_ns = *message.cycle_time_ms * timeout_cycles * 1'000'000;
   struct Field {
@@ -125,16 +130,19 @@ void E2eChecker::Reset() {
 
 E2eStatus E2eChecker::Classify(std::span<const std::uint8_t> payload, std::uint8_t& lost) {
   lost = 0;
-  if (payload.size() < kE2eMinSize) return E2eStatus::kError;
-  const std::uint8_t counter = E2eCounter(payload);
-  if (counter >= kE2eCounterModulo) return E2eStatus::kError;
-  if (payload[0] != E2eCrc(config_.data_id, payload)) return E2eStatus::kError;
+  const E2eProfile profile = config_.profile;
+  if (payload.size() < E2eHeaderSize(profile)) return E2eStatus::kError;
+  const std::uint8_t counter = E2eReadCounter(profile, payload);
+  const int modulo = E2eCounterModulo(profile);
+  if (counter >= modulo) return E2eStatus::kError;  // P01's counter 15
+  if (E2eReadCrc(profile, payload) != E2eComputeCrc(profile, config_.data_id, payload)) {
+    return E2eStatus::kError;
+  }
   if (!last_counter_) {
     last_counter_ = counter;
     return E2eStatus::kOk;  // first frame: nothing to compare with
   }
-  const auto delta =
-      static_cast<std::uint8_t>((counter + kE2eCounterModulo - *last_counter_) % kE2eCounterModulo);
+  const auto delta = static_cast<std::uint8_t>((counter + modulo - *last_counter_) % modulo);
   if (delta == 0) return E2eStatus::kRepeated;
   last_counter_ = counter;
   lost = static_cast<std::uint8_t>(delta - 1);

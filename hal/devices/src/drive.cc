@@ -36,6 +36,7 @@ can::Expected<std::uint16_t> DataId(const can::Message& message) {
     return can::Error{can::Where(message) + ": message " + message.name +
                       " is not E2E-protected (no E2EDataId)"};
   }
+  if (auto layout = can::ValidateE2eLayout(message); !layout) return can::Error{layout.message()};
   return *message.e2e_data_id;
 }
 

@@ -29,6 +29,9 @@ can::Expected<const can::Message*> FindProtectedMessage(const can::Database& db,
     return can::Error{can::Where(**message) + ": message " + name +
                       " is not E2E-protected (no E2EDataId)"};
   }
+  if (auto layout = can::ValidateE2eLayout(**message); !layout) {
+    return can::Error{layout.message()};
+  }
   return message;
 }
 

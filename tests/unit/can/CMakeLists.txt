@@ -4,6 +4,7 @@ add_executable(can_unit_tests
   can_socket_test.cc
   codec_test.cc
   crc8_test.cc
+  crc16_test.cc
   dbc_parser_test.cc
   door_dbc_test.cc
   e2e_checker_test.cc

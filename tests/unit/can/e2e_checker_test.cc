@@ -331,7 +331,7 @@ TEST(E2eStateMachineTest, DuplicatedStreamReleasesEachFrameOnceAndStaysValid) {
   ASSERT_EQ(config.min_ok_valid, 4);
   ASSERT_EQ(config.min_ok_init, 4);
   E2eChecker checker(config);
-  E2eProtector protector(kDataId);
+  E2eProtector protector(config.profile, kDataId);
   std::int64_t now = 0;
   int frames = 0, released = 0;
   for (int i = 0; i < 100; ++i) {

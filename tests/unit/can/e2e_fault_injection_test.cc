@@ -28,7 +28,7 @@ class Link {
       : message_(testing::DoorMessage("DoorSensor_Fast")),
         sender_(bus_.Connect()),
         receiver_(bus_.Connect()),
-        protector_(*message_.e2e_data_id),
+        protector_(E2eProtectorFor(message_, *message_.e2e_data_id)),
         checker_(*E2eConfigFor(message_)) {}
 
   // The frame the sensor node sends in cycle `cycle` (angle rises with the cycle).
@@ -41,7 +41,7 @@ class Link {
     if (data_id == *message_.e2e_data_id) {
       EXPECT_TRUE(protector_.Protect(frame));
     } else {
-      E2eProtector other(data_id, protector_.next_counter());
+      E2eProtector other(protector_.profile(), data_id, protector_.next_counter());
       EXPECT_TRUE(other.Protect(frame));
     }
     return frame;
@@ -149,15 +149,15 @@ TEST(E2eFaultInjectionTest, SustainedCorruptionTurnsTheStateInvalid) {
   EXPECT_EQ(link.checker_.state(), E2eState::kValid);
 }
 
-// CRC-8 with a primitive polynomial (0x1D): every 1- and 2-bit error in the 16-byte
-// Drive1_Feedback is detected (codeword of 144 bits < 255), and every 8-bit burst of the
-// codeword.
+// Profile 5's CRC-16/CCITT (0x1021, Hamming distance 4 up to 32751 bits): every 1- and 2-bit
+// error in the 16-byte Drive1_Feedback is detected, and every 8-bit burst of the codeword.
 TEST(E2eFaultInjectionTest, EverySingleDoubleAndShortBurstCorruptionIsDetected) {
   const Message& feedback = testing::DoorMessage("Drive1_Feedback");
-  E2eProtector protector(*feedback.e2e_data_id);
+  ASSERT_EQ(*E2eProfileOf(feedback), E2eProfile::kP05);
+  E2eProtector protector(E2eProfile::kP05, *feedback.e2e_data_id);
   Frame clean;
   clean.size = feedback.size;
-  for (std::uint8_t i = 2; i < clean.size; ++i) clean.data[i] = static_cast<std::uint8_t>(i * 37);
+  for (std::uint8_t i = 3; i < clean.size; ++i) clean.data[i] = static_cast<std::uint8_t>(i * 37);
   ASSERT_TRUE(protector.Protect(clean));
   const int bits = 8 * clean.size;
   // Bits in transmission order: byte by byte, most significant bit first.
@@ -165,8 +165,9 @@ TEST(E2eFaultInjectionTest, EverySingleDoubleAndShortBurstCorruptionIsDetected) 
     frame.data[p / 8] ^= static_cast<std::uint8_t>(0x80 >> (p % 8));
   };
   auto detected = [&](const Frame& frame) {
-    return frame.data[0] != E2eCrc(*feedback.e2e_data_id, {frame.data.data(), frame.size}) ||
-           E2eCounter({frame.data.data(), frame.size}) == 15;
+    const std::span<const std::uint8_t> bytes(frame.data.data(), frame.size);
+    return E2eReadCrc(E2eProfile::kP05, bytes) !=
+           E2eComputeCrc(E2eProfile::kP05, *feedback.e2e_data_id, bytes);
   };
   int cases = 0;
   for (int a = 0; a < bits; ++a) {
@@ -181,14 +182,15 @@ TEST(E2eFaultInjectionTest, EverySingleDoubleAndShortBurstCorruptionIsDetected) 
       ++cases;
     }
   }
-  // Bursts of exactly 8 bits. The CRC sits in byte 0 but is computed last (over data ID,
-  // bytes 1..n-1): a burst inside the CRC byte or inside bytes 1..n-1 is a burst of the
-  // codeword and always detected; one straddling bytes 0 and 1 is two short error runs at
-  // opposite ends of the codeword, detected only with CRC-8's 255/256 probability (the CAN
-  // frame's own CRC-17 catches such wire bursts first).
+  // Bursts of exactly 8 bits. The CRC sits in bytes 0..1 but is computed last (over bytes
+  // 2..n-1, then the data ID): a burst inside the CRC field alone leaves the data intact and
+  // is always detected, one inside bytes 2..n-1 is a burst of the codeword and always
+  // detected; one straddling bytes 1 and 2 is two short error runs at opposite ends of the
+  // codeword, detected with CRC-16's 65535/65536 probability (the CAN frame's own CRC-17
+  // catches such wire bursts first).
   int straddling = 0, straddling_missed = 0;
   for (int start = 0; start + 8 <= bits; ++start) {
-    const bool across_crc = start > 0 && start < 8;
+    const bool across_crc = start > 8 && start < 16;
     for (int pattern = 0x81; pattern < 0x100; pattern += 2) {
       Frame burst = clean;
       for (int k = 0; k < 8; ++k) {
@@ -205,6 +207,42 @@ TEST(E2eFaultInjectionTest, EverySingleDoubleAndShortBurstCorruptionIsDetected) 
   }
   EXPECT_LT(straddling_missed * 100, straddling) << straddling_missed << " of " << straddling;
   EXPECT_GT(cases, 8000);
+}
+
+// Every CAN FD frame of the door's database is protected strongly enough that no 3-bit error
+// passes its CRC (Profile 1's CRC-8 let about 0.4 % of them through over 8..16 bytes; see
+// e2e_residual_bench). Exhaustive over all bit triples of the largest frames of each size.
+TEST(E2eFaultInjectionTest, NoThreeBitErrorPassesTheCrcOfAnFdFrame) {
+  for (const char* name : {"DoorSensor_Fast", "Drive1_Feedback"}) {
+    const Message& m = testing::DoorMessage(name);
+    ASSERT_TRUE(m.fd) << name;
+    Expected<E2eProfile> profile = E2eProfileOf(m);
+    ASSERT_TRUE(profile) << profile.message();
+    E2eProtector protector = E2eProtectorFor(m, *m.e2e_data_id);
+    Frame clean;
+    clean.fd = true;
+    clean.size = m.size;
+    for (std::uint8_t i = 3; i < clean.size; ++i) clean.data[i] = static_cast<std::uint8_t>(i * 53);
+    ASSERT_TRUE(protector.Protect(clean));
+    const int bits = 8 * clean.size;
+    auto flip = [](Frame& f, int p) {
+      f.data[p / 8] ^= static_cast<std::uint8_t>(0x80 >> (p % 8));
+    };
+    int missed = 0;
+    for (int a = 0; a < bits; ++a) {
+      for (int b = a + 1; b < bits; ++b) {
+        for (int c = b + 1; c < bits; ++c) {
+          Frame f = clean;
+          flip(f, a);
+          flip(f, b);
+          flip(f, c);
+          const std::span<const std::uint8_t> bytes(f.data.data(), f.size);
+          missed += E2eReadCrc(*profile, bytes) == E2eComputeCrc(*profile, *m.e2e_data_id, bytes);
+        }
+      }
+    }
+    EXPECT_EQ(missed, 0) << name << " (" << ToString(*profile) << ")";
+  }
 }
 
 TEST(E2eFaultInjectionTest, RepeatedFrameIsReportedAndNotReleased) {
@@ -327,9 +365,11 @@ TEST(E2eFaultInjectionTest, InsertedFrameThatLooksGenuineMakesTheGenuineOneRepea
   Link link;
   link.Settle();
   // A faulty node with the right data ID sends the next counter before the real sender.
-  E2eProtector impostor(*link.message_.e2e_data_id, link.protector_.next_counter());
+  E2eProtector impostor(link.protector_.profile(), *link.message_.e2e_data_id,
+                        link.protector_.next_counter());
   Frame inserted = link.MakeFrame();  // advances the real counter too: rebuild from impostor
-  link.protector_ = E2eProtector(*link.message_.e2e_data_id, impostor.next_counter());
+  link.protector_ =
+      E2eProtector(link.protector_.profile(), *link.message_.e2e_data_id, impostor.next_counter());
   ASSERT_TRUE(impostor.Protect(inserted));
   link.Send(inserted);
   link.Cycle();  // genuine frame with the same counter

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-
+#include "activedoor/can/codec.h"
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/devices/protected_receiver.h"
 #include "activedoor/devices/remote_control.h"
@@ -46,7 +46,8 @@ TEST(DoorLockStatus, LatchStateOutsideTheValueTableIsADecodeError) {
   ASSERT_TRUE(codec);
   auto frame = codec->Encode({.latch = LatchPosition::kOpen});
   ASSERT_TRUE(frame);
-  frame->data[1] = static_cast<std::uint8_t>((frame->data[1] & 0x8F) | (6u << 4));  // raw 6
+  can::InsertRaw(*codec->message().FindSignal("DoorLockSt_LatchState"), 6,
+                 {frame->data.data(), frame->size});  // raw 6: no label
   DoorLockStatus out;
   auto s = codec->Decode(*frame, out);
   EXPECT_FALSE(s);
@@ -103,7 +104,8 @@ TEST(RemoteButtons, SourceOutsideTheValueTableIsADecodeError) {
   ASSERT_TRUE(codec);
   auto frame = codec->Encode({});
   ASSERT_TRUE(frame);
-  frame->data[2] = static_cast<std::uint8_t>(frame->data[2] | (5u << 1));  // Buttons_Source = 5
+  can::InsertRaw(*codec->message().FindSignal("Buttons_Source"), 5,
+                 {frame->data.data(), frame->size});
   RemoteButtons out;
   EXPECT_FALSE(codec->Decode(*frame, out));
 }

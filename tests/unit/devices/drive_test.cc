@@ -35,9 +35,12 @@ TEST(DriveCommand, FramesCarryValidCrcAndAnAdvancingCounter) {
   auto b = enc->Encode({});
   ASSERT_TRUE(a && b);
   const std::uint16_t id = *enc->message().e2e_data_id;
-  EXPECT_EQ(a->data[0], can::E2eCrc(id, std::span(a->data.data(), a->size)));
-  EXPECT_EQ(can::E2eCounter(std::span(b->data.data(), b->size)),
-            (can::E2eCounter(std::span(a->data.data(), a->size)) + 1) % can::kE2eCounterModulo);
+  const can::E2eProfile p05 = can::E2eProfile::kP05;
+  ASSERT_EQ(*can::E2eProfileOf(enc->message()), p05);
+  EXPECT_EQ(can::E2eReadCrc(p05, std::span(a->data.data(), a->size)),
+            can::E2eComputeCrc(p05, id, std::span(a->data.data(), a->size)));
+  EXPECT_EQ(can::E2eReadCounter(p05, std::span(b->data.data(), b->size)),
+            (can::E2eReadCounter(p05, std::span(a->data.data(), a->size)) + 1) % 256);
 }
 
 TEST(DriveCommand, TorqueOutsideTheDatabaseRangeIsAnErrorNamingTheSignal) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "activedoor/can/e2e_protector.h"
 #include "activedoor/devices/sensor_node.h"
 #include "door_db.h"
@@ -83,6 +85,8 @@ TEST(ProtectedReceiver, MalformedFrameCountsAsAnErrorForAValidStream) {
     auto frame = f.codec.Encode({.angle_valid = true});
     frame->fd = false;
     frame->bitrate_switch = false;
+    frame->size = std::min<std::uint8_t>(frame->size, can::kMaxClassicSize);
+    ASSERT_TRUE(can::E2eRefreshCrc(f.codec.message(), *frame));
     EXPECT_FALSE(f.rx.Check(*frame, i * kMs).released);
     EXPECT_EQ(f.rx.last_shape(), FrameShape::kWrongFormat);
   }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "activedoor/can/codec.h"
 #include "activedoor/can/dbc_parser.h"
 #include "activedoor/devices/protected_receiver.h"
 #include "activedoor/devices/ultrasonic_array.h"
@@ -72,7 +73,8 @@ TEST(UltrasonicCodec, StatusOutsideTheValueTableIsADecodeError) {
   ASSERT_TRUE(codec);
   auto frame = codec->Encode({});
   ASSERT_TRUE(frame);
-  frame->data[1] = static_cast<std::uint8_t>((frame->data[1] & 0x0F) | 0x70);  // status 7
+  can::InsertRaw(*codec->message().FindSignal("Ultrasonic_Status"), 7,
+                 {frame->data.data(), frame->size});  // status 7
   UltrasonicDistances out;
   EXPECT_FALSE(codec->Decode(*frame, out));
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 
@@ -450,11 +451,12 @@ constexpr std::uint32_t kFastSignals =
 
 TEST(DoorHal, ClassicFrameWithTheSensorIdIsRejected) {
   HalWorld h;
-  // Right id, right length, right CRC and counter, but classic CAN: the database declares
-  // DoorSensor_Fast as CAN FD, so this is not that message.
+  // Right id, right CRC and counter, but classic CAN (so at most 8 bytes): the database
+  // declares DoorSensor_Fast as CAN FD, so this is not that message.
   h.ecu.alter_sensor = [](const can::Message&, can::Frame& f) {
     f.fd = false;
     f.bitrate_switch = false;
+    f.size = std::min<std::uint8_t>(f.size, can::kMaxClassicSize);
   };
   ASSERT_TRUE(h.w.executor.ActivateAll());
   h.Run(120ms);

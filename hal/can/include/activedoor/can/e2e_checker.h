@@ -2,8 +2,9 @@
 // AUTOSAR-style state machine over a window of recent results, which releases data only
 // while VALID. Time is passed in; nothing reads a clock.
 //
-// Per-frame status (Check):
-//   kError          CRC wrong (corruption, masquerade / wrong data ID), counter 15, short frame
+// Per-frame status (Check), for the message's profile (e2e_protector.h):
+//   kError          CRC wrong (corruption, masquerade / wrong data ID), P01 counter 15, short
+//                   frame, or a malformed frame (RejectMalformed)
 //   kRepeated       same counter as the last accepted frame (repetition, stuck sender)
 //   kOk             counter advanced by 1
 //   kOkSomeLost     counter advanced by 2..max_delta_counter: that many-1 frames were lost
@@ -30,6 +31,7 @@
 #include <span>
 
 #include "activedoor/can/database.h"
+#include "activedoor/can/e2e_protector.h"
 #include "activedoor/can/status.h"
 
 namespace activedoor::can {
@@ -41,8 +43,9 @@ const char* ToString(E2eStatus status);
 const char* ToString(E2eState state);
 
 struct E2eCheckerConfig {
+  E2eProfile profile = E2eProfile::kP01;
   std::uint16_t data_id = 0;
-  std::uint8_t max_delta_counter = 2;   // counter step accepted as kOk/kOkSomeLost (1..14)
+  std::uint8_t max_delta_counter = 2;   // counter step accepted as kOk/kOkSomeLost (1..modulo-1)
   std::int64_t timeout_ns = 3'000'000;  // max age of the last fresh frame
   std::uint8_t window_size = 8;         // 1..kMaxWindow
   std::uint8_t min_ok_init = 4;         // >= min_ok_valid, so VALID holds once reached
@@ -58,7 +61,8 @@ struct E2eCheckerConfig {
   Status Validate() const;
 };
 
-// A checker configuration for a protected message of the database: its data ID, a timeout of
+// A checker configuration for a protected message of the database: its profile and data ID, a
+// timeout of
 // `timeout_cycles` cycle times, and the state machine's numbers from the message attributes
 // (BA_DEF_ BO_ with BA_DEF_DEF_ defaults in the DBC; a field without attribute keeps the
 // default above):

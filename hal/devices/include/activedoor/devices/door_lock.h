@@ -50,7 +50,7 @@ class DoorLockStatusCodec {
 
  private:
   DoorLockStatusCodec(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t latch_ = 0, locked_ = 0, outer_ = 0, inner_ = 0, ajar_ = 0;
@@ -68,7 +68,7 @@ class DoorLockCommandCodec {
 
  private:
   DoorLockCommandCodec(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t request_ = 0;

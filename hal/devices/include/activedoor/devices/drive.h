@@ -48,7 +48,7 @@ class DriveCommandEncoder {
 
  private:
   DriveCommandEncoder(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t enable_ = 0, brake_release_ = 0, fault_reset_ = 0, mode_ = 0, torque_ = 0;
@@ -95,7 +95,7 @@ class DriveFeedbackEncoder {
 
  private:
   DriveFeedbackEncoder(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t enabled_ = 0, brake_released_ = 0, fault_ = 0, ready_ = 0, encoder_ = 0, current_ = 0,

@@ -39,7 +39,7 @@ class RemoteButtonsCodec {
 
  private:
   RemoteButtonsCodec(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t auto_open_ = 0, auto_close_ = 0, push_open_ = 0, push_close_ = 0, emergency_ = 0,

@@ -42,7 +42,7 @@ class SensorNodeFastCodec {
 
  private:
   SensorNodeFastCodec(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t touch_ = 0, angle_valid_ = 0, accel_valid_ = 0, angle_ = 0, accel_ = 0, age_ = 0;
@@ -60,7 +60,7 @@ class SensorNodeSlowCodec {
 
  private:
   SensorNodeSlowCodec(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t valid_ = 0, pitch_ = 0, roll_ = 0, temperature_ = 0;

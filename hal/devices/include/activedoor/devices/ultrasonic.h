@@ -53,7 +53,7 @@ class UltrasonicCodec {
 
  private:
   UltrasonicCodec(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(data_id) {}
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
   std::size_t status_ = 0;

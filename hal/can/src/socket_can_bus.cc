@@ -1,5 +1,7 @@
 #include "activedoor/can/socket_can_bus.h"
 
+#include "activedoor/can/controller_restart.h"
+
 namespace activedoor::can {
 
 Expected<SocketCanBus> SocketCanBus::Open(std::string_view interface,
@@ -8,5 +10,7 @@ Expected<SocketCanBus> SocketCanBus::Open(std::string_view interface,
   if (!socket) return Error{socket.message()};
   return SocketCanBus(std::move(socket.value()));
 }
+
+Status SocketCanBus::RestartController() { return can::RestartController(socket_.interface()); }
 
 }  // namespace activedoor::can

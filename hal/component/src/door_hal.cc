@@ -156,6 +156,8 @@ runtime::Status DoorHal::OnConfigure() {
   slow_rx_.reset();
   gate_.reset();
   bus_.reset();
+  bus_off_ = can::BusOffPolicy();
+  error_passive_ = false;
   lock_status_codec_.reset();
   lock_command_codec_.reset();
   lock_rx_.reset();
@@ -315,6 +317,7 @@ runtime::Status DoorHal::OnDeactivate() {
 void DoorHal::Cycle() {
   const std::int64_t now = Now().count();
   Drain(now);
+  WatchBusOff(now);
 
   // Timeouts of silent senders, then the fault bookkeeping of every message.
   (void)fast_rx_->Poll(now);
@@ -460,8 +463,60 @@ void DoorHal::Drain(std::int64_t now_ns) {
       return;
     }
     if (!*received) return;
-    if ((*received)->is_error()) continue;  // controller error events: the bus-off policy's
+    if ((*received)->is_error()) {
+      OnControllerEvent(*(*received)->error, now_ns);
+      continue;
+    }
     OnFrame((*received)->frame, now_ns);
+  }
+}
+
+void DoorHal::OnControllerEvent(const can::ErrorEvent& event, std::int64_t now_ns) {
+  const std::string on = "CAN controller on " + can_bus_.interface();
+  if (event.bus_off()) {
+    bus_off_.OnBusOff(now_ns);
+    return;  // WatchBusOff reports it, once per attempt
+  }
+  if (event.restarted()) {
+    bus_off_.OnRestarted(now_ns);
+    error_passive_ = false;
+    logger().Info(on + " restarted after bus-off (attempt " + std::to_string(bus_off_.attempts()) +
+                  ")");
+    ClearFault(kFaultBus);
+    return;
+  }
+  if (event.error_passive()) {
+    if (error_passive_) return;
+    error_passive_ = true;
+    logger().Warn(on + " is error-passive (" + can::Describe(event) +
+                  "): still on the bus, the E2E checks watch the frames");
+    return;
+  }
+  if (event.Has(can::ErrorClass::kController) &&
+      (event.controller & can::kBackToErrorActive) != 0 && error_passive_) {
+    error_passive_ = false;
+    logger().Info(on + " is error-active again");
+  }
+}
+
+void DoorHal::WatchBusOff(std::int64_t now_ns) {
+  using State = can::BusOffPolicy::State;
+  if (bus_off_.ShouldRetry(now_ns)) {
+    if (auto s = bus_->RestartController(); !s) {
+      logger().Warn(s.message());  // counts as an unconfirmed attempt
+    }
+  }
+  const State state = bus_off_.state();
+  if (state == State::kBusOn) return;
+  // The same text while nothing changes: ReportFault logs and publishes only a new one.
+  const std::string on = "CAN controller on " + can_bus_.interface();
+  if (state == State::kGaveUp) {
+    ReportFault(kFaultBus, on + ": bus lost, " + std::to_string(bus_off_.attempts()) +
+                               " restarts after bus-off failed; drives in safe state");
+  } else {
+    ReportFault(kFaultBus, on + " bus-off: nothing sent, restart " +
+                               std::to_string(bus_off_.attempts() + (state == State::kWaiting)) +
+                               " pending; drives in safe state");
   }
 }
 
@@ -653,6 +708,7 @@ void DoorHal::ReleaseHeldButtons() {
 }
 
 void DoorHal::SendLockCommand(std::int64_t now_ns) {
+  if (!bus_off_.may_transmit()) return;
   const msg::DoorMode* mode = door_mode_.latest();
   // A latched command path is the safe state: the lock is neither released nor cinched.
   const msg::LockRequest request =
@@ -770,6 +826,7 @@ void DoorHal::PublishSensorFrame(std::int64_t now_ns) {
 }
 
 void DoorHal::SendCommands(const devices::GateOutput& out) {
+  if (!bus_off_.may_transmit()) return;  // bus-off: the drives time out into safe torque off
   for (std::size_t i = 0; i < drives_.size(); ++i) {
     devices::DriveCommand command;
     command.enable = out.enable;

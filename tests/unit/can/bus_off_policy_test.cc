@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "activedoor/can/controller_restart.h"
+
 namespace activedoor::can {
 namespace {
 
@@ -98,6 +100,16 @@ TEST(BusOffPolicyTest, RepeatedReportOfOneBusOffDoesNotRestartTheBackoff) {
   policy.OnBusOff(0);
   policy.OnBusOff(5 * kMs);
   EXPECT_EQ(policy.retry_due_ns(), 10 * kMs);
+}
+
+TEST(ControllerRestartTest, UnknownInterfaceIsAnErrorNamingIt) {
+  // The netlink path itself needs CAP_NET_ADMIN and a real controller (hil); the error path
+  // runs anywhere.
+  Status s = RestartController("nosuchcan7");
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("restart of CAN controller 'nosuchcan7': no such interface"),
+            std::string::npos)
+      << s.message();
 }
 
 }  // namespace

@@ -162,5 +162,46 @@ TEST(InProcessBusTest, DisconnectedEndpointNoLongerReceives) {
   EXPECT_EQ(c->pending(), 1u);
 }
 
+TEST(InProcessBusTest, SimulatedControllerGoesErrorPassiveBusOffAndRestarts) {
+  InProcessBus bus;
+  auto a = bus.Connect();
+  auto b = bus.Connect();
+  Frame frame;
+  frame.id = 0x120;
+  frame.size = 1;
+  auto next_error = [](InProcessEndpoint& e) {
+    auto r = e.Receive();
+    EXPECT_TRUE(r);
+    return r && *r && (*r)->is_error() ? std::optional<ErrorEvent>((*r)->error) : std::nullopt;
+  };
+  // Error-passive: an event with the counters, and frames still flow both ways.
+  ASSERT_TRUE(bus.SetControllerState(1, ControllerState::kErrorPassive));
+  auto passive = next_error(*b);
+  ASSERT_TRUE(passive);
+  EXPECT_TRUE(passive->error_passive());
+  EXPECT_EQ(passive->tx_error_count, 128);
+  ASSERT_TRUE(a->Send(frame));
+  EXPECT_EQ(b->pending(), 1u);
+  ASSERT_TRUE(b->Receive());
+  // Bus-off: the event, sends fail, nothing is heard.
+  ASSERT_TRUE(bus.SetControllerState(1, ControllerState::kBusOff));
+  auto off = next_error(*b);
+  ASSERT_TRUE(off);
+  EXPECT_TRUE(off->bus_off());
+  EXPECT_FALSE(b->Send(frame));
+  ASSERT_TRUE(a->Send(frame));
+  EXPECT_EQ(b->pending(), 0u);
+  EXPECT_EQ(bus.controller_state(1), ControllerState::kBusOff);
+  // Restart: back to error-active with a restarted event; the other endpoint was never touched.
+  ASSERT_TRUE(b->RestartController());
+  auto restarted = next_error(*b);
+  ASSERT_TRUE(restarted);
+  EXPECT_TRUE(restarted->restarted());
+  EXPECT_EQ(bus.restarts(1), 1);
+  EXPECT_EQ(bus.restarts(0), 0);
+  EXPECT_TRUE(b->Send(frame));
+  EXPECT_FALSE(bus.SetControllerState(2, ControllerState::kBusOff)) << "no third endpoint";
+}
+
 }  // namespace
 }  // namespace activedoor::can

@@ -555,6 +555,81 @@ TEST(DoorHal, RejectedFramesAreLoggedOncePerCauseAndThenOncePerSecondWithACount)
   EXPECT_GE(counted, 2) << log.substr(0, 2000);
 }
 
+// --- the CAN controller: error-passive, bus-off, restart (simulated on the in-process bus).
+
+// HalWorld's FakeEcu connects to the bus first, the hal (on configure) second.
+constexpr std::size_t kHalEndpoint = 1;
+
+TEST(DoorHal, ErrorPassiveControllerKeepsTheDoorWorkingAndIsLoggedOnce) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ::testing::internal::CaptureStderr();
+  ASSERT_TRUE(h.bus.SetControllerState(kHalEndpoint, can::ControllerState::kErrorPassive));
+  const int before = h.ecu.commands_received;
+  h.Run(20ms);
+  ASSERT_TRUE(h.bus.SetControllerState(kHalEndpoint, can::ControllerState::kErrorActive));
+  h.Run(5ms);
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  EXPECT_GE(h.ecu.commands_received - before, 24) << "one command per 1 ms cycle goes on";
+  EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  EXPECT_FALSE(HasFault(h.probe.health.back(), "CAN controller")) << Faults(h.probe.health.back());
+  EXPECT_EQ(log.find("error-passive"), log.rfind("error-passive")) << log;
+  EXPECT_NE(log.find("error-passive"), std::string::npos) << log;
+  EXPECT_NE(log.find("error-active again"), std::string::npos) << log;
+}
+
+TEST(DoorHal, BusOffStopsSendingAndTheControllerIsRestartedAfterTheBackoff) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+  ASSERT_TRUE(h.bus.SetControllerState(kHalEndpoint, can::ControllerState::kBusOff));
+  h.Run(3ms);
+  const int at_bus_off = h.ecu.commands_received;
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "bus-off")) << Faults(h.probe.health.back());
+  // BusOffPolicyConfig: the first restart 50 ms after the bus-off, not earlier.
+  h.Run(45ms);
+  EXPECT_EQ(h.ecu.commands_received, at_bus_off) << "nothing is sent while bus-off";
+  EXPECT_EQ(h.bus.restarts(kHalEndpoint), 0);
+  h.Run(5ms);
+  EXPECT_EQ(h.bus.restarts(kHalEndpoint), 1);
+  EXPECT_EQ(h.bus.controller_state(kHalEndpoint), can::ControllerState::kErrorActive);
+  EXPECT_FALSE(HasFault(h.probe.health.back(), "bus-off")) << Faults(h.probe.health.back());
+  EXPECT_GT(h.ecu.commands_received, at_bus_off) << "sending resumes";
+  // The receivers re-validate (a full E2E window of good frames, 8 ms) before torque passes.
+  h.Run(20ms);
+  EXPECT_NEAR(h.ecu.last_command->torque, 10.0, 1e-9);
+}
+
+TEST(DoorHal, RepeatedBusOffGivesUpAfterFiveRestartsAndReportsTheBusLost) {
+  HalWorld h;
+  h.controller.torque = 10.0;
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  ASSERT_TRUE(h.bus.SetControllerState(kHalEndpoint, can::ControllerState::kBusOff));
+  const int at_bus_off = h.ecu.commands_received;
+  // Backoffs 50, 100, 200, 400, 800 ms: the fifth restart comes 1550 ms after the first
+  // bus-off; each restart meets another bus-off at once, and the sixth bus-off gives up.
+  for (int ms = 0; ms < 2500; ++ms) {
+    h.Run(1ms);
+    if (h.bus.controller_state(kHalEndpoint) == can::ControllerState::kErrorActive) {
+      ASSERT_TRUE(h.bus.SetControllerState(kHalEndpoint, can::ControllerState::kBusOff));
+    }
+  }
+  EXPECT_EQ(h.bus.restarts(kHalEndpoint), 5);
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "bus lost, 5 restarts after bus-off failed"))
+      << Faults(h.probe.health.back());
+  // Each restart met another bus-off before the hal's next cycle: the drive heard nothing
+  // more, so its own 5 ms command timeout holds it in safe torque off.
+  EXPECT_EQ(h.ecu.commands_received, at_bus_off);
+  h.Run(500ms);
+  EXPECT_EQ(h.bus.restarts(kHalEndpoint), 5) << "no restart after giving up";
+  EXPECT_TRUE(HasFault(h.probe.health.back(), "bus lost"));
+}
+
 TEST(DoorHal, DeactivateSendsZeroTorqueWithBrake) {
   HalWorld h;
   h.controller.torque = 10.0;

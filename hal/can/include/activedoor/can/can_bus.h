@@ -23,6 +23,11 @@ class CanBus {
 
   // Never blocks: the next received frame or error event, nullopt if none is waiting.
   virtual Expected<std::optional<ReceivedFrame>> Receive() = 0;
+
+  // Restarts the CAN controller after bus-off (the caller's BusOffPolicy decides when). Ok
+  // means the restart was requested; the controller confirms with an ErrorClass::kRestarted
+  // event. Errors name the interface and why (no permission, no such interface).
+  virtual Status RestartController() = 0;
 };
 
 }  // namespace activedoor::can

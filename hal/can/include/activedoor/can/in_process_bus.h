@@ -18,6 +18,15 @@
 
 namespace activedoor::can {
 
+// The error state of a simulated CAN controller (ISO 11898-1 fault confinement).
+enum class ControllerState {
+  kErrorActive,   // normal
+  kErrorPassive,  // error counters >= 128: still sends and receives, flags errors passively
+  kBusOff,        // TEC > 255: off the bus, sends fail and nothing is received until restarted
+};
+
+const char* ToString(ControllerState state);
+
 struct EndpointOptions {
   bool fd_frames = true;                         // may send and receive CAN FD frames
   std::vector<IdFilter> filters;                 // empty: every data frame
@@ -50,6 +59,15 @@ class InProcessBus {
   // Frames that crossed the wire (after the tap), for bus-load accounting in simulations.
   std::uint64_t frames_on_wire() const;
 
+  // The simulated controller of endpoint `index` (live endpoints in the order they connected)
+  // enters `state`; the endpoint gets the error event SocketCAN would deliver (error-passive:
+  // kController with tx/rx-passive and the counters at 128; bus-off: kBusOff; error-active
+  // again: kController with kBackToErrorActive). False if there is no such endpoint.
+  bool SetControllerState(std::size_t index, ControllerState state);
+  ControllerState controller_state(std::size_t index) const;
+  // RestartController calls of endpoint `index` that restarted it.
+  int restarts(std::size_t index) const;
+
   struct State;
 
  private:
@@ -62,8 +80,11 @@ class InProcessEndpoint final : public CanBus {
   InProcessEndpoint(const InProcessEndpoint&) = delete;
   InProcessEndpoint& operator=(const InProcessEndpoint&) = delete;
 
+  // Errors too while the simulated controller is bus-off.
   Expected<SendOutcome> Send(const Frame& frame) override;
   Expected<std::optional<ReceivedFrame>> Receive() override;
+  // From bus-off: back to error-active, with a kRestarted event; otherwise nothing to do.
+  Status RestartController() override;
 
   std::size_t pending() const;
   // Frames this endpoint lost because its queue was full.

@@ -17,6 +17,8 @@ class SocketCanBus final : public CanBus {
 
   Expected<SendOutcome> Send(const Frame& frame) override { return socket_.Send(frame); }
   Expected<std::optional<ReceivedFrame>> Receive() override { return socket_.Receive(); }
+  // rtnetlink restart of the socket's interface (controller_restart.h).
+  Status RestartController() override;
 
   CanSocket& socket() { return socket_; }
 

@@ -38,6 +38,19 @@
 // invalid after it was valid once, 12 the ultrasonic array reports Blind or Fault, 13 command
 // source lost (door_mode stale or its writer gone: the control ECU died or stalls).
 //
+// The CAN controller (error events from the bus; SocketCAN delivers them as error frames):
+//   error-passive   still on the bus: logged once when entered and once when back to
+//                   error-active, no fault (frames still flow; if they stop or go bad, the E2E
+//                   checks and timeouts above act as for any sender)
+//   bus-off         fault 7 "bus-off"; nothing is sent (the drives' 5 ms command timeout puts
+//                   them in safe torque off, the hal's gate blocks on the stale sensors), and
+//                   can::BusOffPolicy restarts the controller (CanBus::RestartController:
+//                   rtnetlink on SocketCAN) after a backoff of 50 ms doubling to 1 s
+//   restarted       the controller confirms: fault 7 clears, sending resumes; the receivers
+//                   re-validate through their E2E windows before the gate passes torque again
+//   gave up         after 5 restarts each followed by another bus-off (or not confirmed):
+//                   fault 7 "bus lost", stays until the hal is configured again
+//
 // Recovery. Faults 1..7 and 9..12 last as long as their cause: they clear with the first valid
 // frame (the state machine's latched SAFE_STATE keeps the door safe meanwhile). Faults 8 and
 // 13 latch the command path (command_path_latch.h): the loss of the control ECU must not end
@@ -66,8 +79,10 @@
 #include <string>
 #include <vector>
 
+#include "activedoor/can/bus_off_policy.h"
 #include "activedoor/can/can_bus.h"
 #include "activedoor/can/database.h"
+#include "activedoor/can/error_event.h"
 #include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/drive.h"
 #include "activedoor/devices/protected_receiver.h"
@@ -139,6 +154,8 @@ class DoorHal final : public runtime::Component {
   void Cycle();
   void OnCommand(const msg::ActuatorCommand& command);
   void Drain(std::int64_t now_ns);
+  void OnControllerEvent(const can::ErrorEvent& event, std::int64_t now_ns);
+  void WatchBusOff(std::int64_t now_ns);
   void OnFrame(const can::Frame& frame, std::int64_t now_ns);
   void WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch, std::int64_t now_ns);
   void CheckFrame(devices::ProtectedReceiver& rx, Watch& watch, const can::Frame& frame,
@@ -332,6 +349,8 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::SafetyGate> gate_;
   CommandSelector commands_;
   CommandPathLatch command_path_;
+  can::BusOffPolicy bus_off_;
+  bool error_passive_ = false;  // the controller reported error-passive, not yet active again
   bool door_mode_writer_lost_ = false;  // since the last door_mode sample
   LatencyHistogram command_age_;
   RejectLog reject_log_;

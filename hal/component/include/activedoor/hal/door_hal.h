@@ -11,6 +11,13 @@
 // (E2E state left VALID, decode error, drive fault, send error). On deactivate it sends zero
 // torque with the brake engaged.
 //
+// Receive path, per frame of a known id: shape first (the CAN / CAN FD format and the length
+// the database declares; a wrong one is an E2E error and the bytes are not read), then the E2E
+// check, then decoding of a released frame. A frame that fails any step invalidates every
+// signal it carries (its valid_mask bits drop; a drive's undecodable feedback counts as a
+// drive fault and is reported as such, not as a fault code). Rejections are logged once per
+// cause and then at most once per second with a count (reject_log.h).
+//
 // Stale or INVALID sensor data (DoorSensor_Fast, DriveN_Feedback) blocks the gate and faults
 // in the same cycle it is detected: silence or corruption of the 1 ms frames gives zero torque,
 // brake and the fault in the 2nd control cycle after the last good frame (sensor_timeout 1.5
@@ -30,6 +37,19 @@
 // invalid after it was valid once (the remote control is optional), 11 Ultrasonic_Distance
 // invalid after it was valid once, 12 the ultrasonic array reports Blind or Fault, 13 command
 // source lost (door_mode stale or its writer gone: the control ECU died or stalls).
+//
+// The CAN controller (error events from the bus; SocketCAN delivers them as error frames):
+//   error-passive   still on the bus: logged once when entered and once when back to
+//                   error-active, no fault (frames still flow; if they stop or go bad, the E2E
+//                   checks and timeouts above act as for any sender)
+//   bus-off         fault 7 "bus-off"; nothing is sent (the drives' 5 ms command timeout puts
+//                   them in safe torque off, the hal's gate blocks on the stale sensors), and
+//                   can::BusOffPolicy restarts the controller (CanBus::RestartController:
+//                   rtnetlink on SocketCAN) after a backoff of 50 ms doubling to 1 s
+//   restarted       the controller confirms: fault 7 clears, sending resumes; the receivers
+//                   re-validate through their E2E windows before the gate passes torque again
+//   gave up         after 5 restarts each followed by another bus-off (or not confirmed):
+//                   fault 7 "bus lost", stays until the hal is configured again
 //
 // Recovery. Faults 1..7 and 9..12 last as long as their cause: they clear with the first valid
 // frame (the state machine's latched SAFE_STATE keeps the door safe meanwhile). Faults 8 and
@@ -59,8 +79,10 @@
 #include <string>
 #include <vector>
 
+#include "activedoor/can/bus_off_policy.h"
 #include "activedoor/can/can_bus.h"
 #include "activedoor/can/database.h"
+#include "activedoor/can/error_event.h"
 #include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/drive.h"
 #include "activedoor/devices/protected_receiver.h"
@@ -73,6 +95,7 @@
 #include "activedoor/hal/command_path_latch.h"
 #include "activedoor/hal/command_selector.h"
 #include "activedoor/hal/latency_histogram.h"
+#include "activedoor/hal/reject_log.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/obstacle_set.h"
@@ -118,6 +141,11 @@ class DoorHal final : public runtime::Component {
     bool ever_valid = false;
     can::E2eStatus last_bad = can::E2eStatus::kOk;
     can::E2eStatus reported_bad = can::E2eStatus::kOk;  // last_bad when the fault was reported
+    // The last released frame decoded: its signals may be used. A frame that fails to decode
+    // (or is malformed) invalidates every signal it carries until the next one decodes.
+    bool decoded = false;
+    std::string reject_cause{};   // cause of the current run of rejected frames, "" if none
+    std::string reject_detail{};  // the first rejection of that run, for health
   };
 
   runtime::Status OnConfigure() override;
@@ -126,10 +154,18 @@ class DoorHal final : public runtime::Component {
   void Cycle();
   void OnCommand(const msg::ActuatorCommand& command);
   void Drain(std::int64_t now_ns);
+  void OnControllerEvent(const can::ErrorEvent& event, std::int64_t now_ns);
+  void WatchBusOff(std::int64_t now_ns);
   void OnFrame(const can::Frame& frame, std::int64_t now_ns);
   void WatchReceiver(const devices::ProtectedReceiver& rx, Watch& watch, std::int64_t now_ns);
   void CheckFrame(devices::ProtectedReceiver& rx, Watch& watch, const can::Frame& frame,
                   std::int64_t now_ns, bool& released);
+  // A frame of `message` rejected for `cause` (malformed, undecodable): its signals are
+  // invalid; the log line is rate-limited per cause, the fault reported once per run of a cause.
+  void Rejected(const can::Message& message, Watch& watch, const std::string& cause,
+                const std::string& detail, std::int64_t now_ns);
+  // The released frame decoded: its signals are valid again, a decode fault clears.
+  void Decoded(Watch& watch);
   void PublishSensorFrame(std::int64_t now_ns);
   void SendCommands(const devices::GateOutput& out);
   void SendLockCommand(std::int64_t now_ns);
@@ -313,8 +349,11 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::SafetyGate> gate_;
   CommandSelector commands_;
   CommandPathLatch command_path_;
+  can::BusOffPolicy bus_off_;
+  bool error_passive_ = false;  // the controller reported error-passive, not yet active again
   bool door_mode_writer_lost_ = false;  // since the last door_mode sample
   LatencyHistogram command_age_;
+  RejectLog reject_log_;
   std::optional<devices::DoorLockStatusCodec> lock_status_codec_;
   std::optional<devices::DoorLockCommandCodec> lock_command_codec_;
   std::optional<devices::ProtectedReceiver> lock_rx_;

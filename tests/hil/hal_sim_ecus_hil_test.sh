@@ -29,7 +29,8 @@ done
 . "$here/hil_lib.sh"
 
 # sensor_fast_frames good|bad: DoorSensor_Fast frames for cansend (FD, BRS, 12 bytes), one line
-# per counter 0..14: angle and accelerometer valid, hinge angle 0.5 rad (raw 10000), accel 0;
+# per counter 0..255 (Profile 5's whole counter range, so a stream that cycles through them
+# stays in sequence across the wrap): angle and accelerometer valid, hinge angle 0.5 rad (raw 10000), accel 0;
 # the E2E Profile 5 CRC-16/CCITT-FALSE (over bytes 2..11, then data ID 3361 = 0x0D21 low byte
 # first; stored low byte first) right, or inverted for "bad". Computed once: under UML a python
 # start takes a good part of a second.
@@ -43,7 +44,7 @@ def crc16(data, c=0xFFFF):
         for _ in range(8):
             c = ((c << 1) ^ 0x1021) & 0xFFFF if c & 0x8000 else (c << 1) & 0xFFFF
     return c
-for k in range(15):
+for k in range(256):
     # bytes 0-1 CRC, 2 counter, 3 flags (AngleValid 0x20, AccelValid 0x40), 4-5 angle raw
     payload = [0, 0, k, 0x60, 0x10, 0x27, 0, 0, 0, 0, 0, 0]
     c = crc16(payload[2:] + [0x21, 0x0D])
@@ -132,12 +133,30 @@ crc)
   check "bad-CRC frames: potentiometer not valid (valid_mask ${mask:-none})" \
     [ $(( ${mask:-1} & 1 )) = 0 ]
 
-  # The same frames, CRC right, counters in sequence, ~10 per second until we are done.
+  # The same frames, CRC right, counters in sequence, 20 per second until we are done, from one
+  # process on a raw CAN FD socket: a cansend per frame is a process start each, which a loaded
+  # guest can stretch past the 1 s sensor timeout.
   start=$(date +%s.%N)
-  ( k=0; while :; do cansend vcan0 "${good_frames[$k]}"; k=$(( (k + 1) % 15 )); sleep 0.05; done ) &
+  python3 - "$dir/good_frames" <<'PY' &
+import socket, struct, sys, time
+frames = []
+for line in open(sys.argv[1]).read().split():
+    can_id, rest = line.split("##")
+    frames.append((int(can_id, 16), int(rest[0], 16), bytes.fromhex(rest[1:])))
+s = socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW)
+s.setsockopt(socket.SOL_CAN_RAW, socket.CAN_RAW_FD_FRAMES, 1)
+s.bind(("vcan0",))
+k = 0
+while True:
+    can_id, flags, data = frames[k]
+    s.send(struct.pack("=IBBBB64s", can_id, len(data), flags, 0, 0, data))
+    k = (k + 1) % len(frames)
+    time.sleep(0.05)
+PY
   pids+=("$!")
   accepted=0
-  for try in $(seq 12); do
+  until_s=$((SECONDS + 300))  # each echo starts a process and discovers: slow on a loaded guest
+  while ((SECONDS < until_s)); do
     "$activedoor" topic echo sensor_frame --count 1 --wait 30 --domain 83 >"$dir/frame_good" 2>&1
     mask=$(awk '/^valid_mask:/ {print $2}' "$dir/frame_good")
     if [ $(( ${mask:-0} & 1 )) = 1 ]; then accepted=1; break; fi

@@ -17,7 +17,8 @@ CanBusParameters::CanBusParameters(runtime::Component& owner)
 runtime::Expected<can::Database> CanBusParameters::LoadDatabase() const {
   const std::string path =
       dbc_path_.value().empty() ? std::string(ACTIVEDOOR_DEFAULT_DBC) : dbc_path_.value();
-  auto db = can::LoadDbc(path);
+  // Strict: the codecs and the gate trust the database, so what `can check` warns of is an error.
+  auto db = can::LoadDbc(path, {.strict = true});
   if (!db) return runtime::Error{"parameter dbc_path: " + db.message()};
   return std::move(*db);
 }

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <functional>
 #include <optional>
+#include <sstream>
 
 #include "activedoor/can/codec.h"
 #include "activedoor/can/dbc_parser.h"
@@ -266,6 +268,27 @@ TEST(DoorHal, UnknownInProcessBusIsAConfigureErrorNamingIt) {
   runtime::Status s = w.executor.Add(std::move(hal), {{"can_interface", "inproc:nowhere"}});
   ASSERT_FALSE(s);
   EXPECT_NE(s.message().find("nowhere"), std::string::npos) << s.message();
+}
+
+// The hal drives the door from its database, so it takes only a consistent one: a warning that
+// `can check` would print (here a comment on a signal that does not exist) is a configure error.
+TEST(DoorHal, ADatabaseWithAWarningIsAConfigureErrorNamingFileAndLine) {
+  std::ifstream door(ACTIVEDOOR_DEFAULT_DBC);
+  std::stringstream text;
+  text << door.rdbuf();
+  text << "CM_ SG_ 256 NoSuchSignal \"a comment\";\n";
+  const std::string path = ::testing::TempDir() + "door_with_dangling_comment.dbc";
+  std::ofstream(path) << text.str();
+  LockstepWorld w;
+  can::InProcessBus bus;
+  ScopedInProcessBus registration{"hal_strict_dbc", bus};
+  auto hal = std::make_unique<DoorHal>(w.executor.MakeContext("hal", "front_left", {}, 1));
+  runtime::Status s = w.executor.Add(
+      std::move(hal), {{"can_interface", "inproc:hal_strict_dbc"}, {"dbc_path", path}});
+  ASSERT_FALSE(s) << "the dangling CM_ was accepted";
+  EXPECT_NE(s.message().find("dbc_path"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("door_with_dangling_comment.dbc:"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("NoSuchSignal"), std::string::npos) << s.message();
 }
 
 TEST(DoorHal, SensorFramesOnCanAppearOnSensorFrame) {

@@ -142,7 +142,7 @@ TEST(CanCommandTest, DumpLineKeepsTheDoorDatabasesShortNames) {
   ASSERT_TRUE(db) << db.message();
   const can::Message* m = db->FindMessage("RemoteControl_Buttons");
   ASSERT_NE(m, nullptr);
-  can::Frame frame = MakeFrame(m->id, {0, 0x10, 0, 0, 0, 0, 0, 0});  // AutoOpen: bit 12
+  can::Frame frame = MakeFrame(m->id, {0, 0, 0, 0x10, 0, 0, 0, 0});  // AutoOpen: bit 28
   frame.fd = m->fd;
   std::map<std::uint64_t, std::uint8_t> last;
   const std::string line = DumpLine(*db, frame, last);

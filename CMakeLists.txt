@@ -23,6 +23,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# FCL 0.7 (Debian 12: libfcl-dev) ships a CMake config with the imported target `fcl`; its
+# pkg-config file forces -std=c++11, so the config is the way in.
+find_package(fcl 0.7 REQUIRED CONFIG)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

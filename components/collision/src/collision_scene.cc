@@ -1,0 +1,285 @@
+#include "activedoor/collision/collision_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+namespace activedoor::collision {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// [m] FCL's GJK answers within its distance tolerance (1e-6 m); separating planes are moved
+// this much towards the door so an inexact nearest point cannot certify a step too far.
+constexpr double kPlaneSlack = 1e-5;
+
+std::shared_ptr<fcl::CollisionGeometryd> ObstacleGeometry(const Obstacle& o, double inflation) {
+  switch (o.shape) {
+    case ObstacleShape::kBox:
+      return std::make_shared<fcl::Boxd>(o.size + Eigen::Vector3d::Constant(2 * inflation));
+    case ObstacleShape::kSphere:
+      return std::make_shared<fcl::Sphered>(o.size.x() + inflation);
+    case ObstacleShape::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(o.size.x() + inflation, o.size.z() + 2 * inflation);
+  }
+  return nullptr;
+}
+
+fcl::Transform3d ToFcl(const Eigen::Isometry3d& pose) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = pose.linear();
+  t.translation() = pose.translation();
+  return t;
+}
+
+bool SameShape(const Obstacle& a, const Obstacle& b) {
+  return a.id == b.id && a.shape == b.shape && a.size == b.size;
+}
+
+}  // namespace
+
+struct CollisionScene::Impl {
+  std::vector<ConvexHull> links;
+  std::vector<std::shared_ptr<fcl::Convexd>> link_geometry;
+  double inflation = 0.0;
+  std::vector<Obstacle> obstacles;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+
+  fcl::CollisionObjectd LinkObject(int link, const Eigen::Isometry3d& pose) const {
+    fcl::CollisionObjectd object(link_geometry[static_cast<std::size_t>(link)], ToFcl(pose));
+    object.computeAABB();
+    return object;
+  }
+
+  Proximity Pair(const fcl::CollisionObjectd& door, int index) const {
+    const fcl::CollisionObjectd& obstacle = *objects[static_cast<std::size_t>(index)];
+    Proximity out;
+    out.obstacle = index;
+    out.id = obstacles[static_cast<std::size_t>(index)].id;
+    fcl::DistanceRequestd request(true);  // nearest points
+    fcl::DistanceResultd result;
+    fcl::distance(&door, &obstacle, request, result);
+    if (result.min_distance > 0.0) {
+      out.distance = result.min_distance;
+      out.point_door = result.nearest_points[0];
+      out.point_obstacle = result.nearest_points[1];
+      return out;
+    }
+    // Touching or penetrating: the depth and the contact from the collision query (EPA).
+    fcl::CollisionRequestd crequest(1, true);
+    fcl::CollisionResultd cresult;
+    fcl::collide(&door, &obstacle, crequest, cresult);
+    if (cresult.numContacts() == 0) {
+      out.distance = 0.0;
+      out.point_door = out.point_obstacle = result.nearest_points[0];
+      return out;
+    }
+    const fcl::Contactd& c = cresult.getContact(0);
+    out.distance = -c.penetration_depth;
+    // c.normal points from the door into the obstacle; the deepest points lie half a depth
+    // either side of the contact position.
+    out.point_door = c.pos + 0.5 * c.penetration_depth * c.normal;
+    out.point_obstacle = c.pos - 0.5 * c.penetration_depth * c.normal;
+    return out;
+  }
+
+  int IndexOf(const fcl::CollisionObjectd* o) const {
+    return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
+  }
+
+  // The first delta > 0 at which a hull vertex, turned by -s delta about the sweep axis, reaches
+  // the plane n.x = k; +inf if none does. Per vertex n.x(delta) = c + a cos(delta) + b sin(delta)
+  // (Rodrigues' formula), which meets k at delta = theta0 - acos((k - c) / rho) modulo 2 pi.
+  static double FirstCrossing(const std::vector<Eigen::Vector3d>& vertices,
+                              const RevoluteSweep& sweep, const Eigen::Vector3d& n, double k) {
+    const Eigen::Vector3d& u = sweep.axis;
+    double first = kInf;
+    for (const Eigen::Vector3d& x : vertices) {
+      const Eigen::Vector3d r = x - sweep.point;
+      const Eigen::Vector3d r_par = u.dot(r) * u;
+      const double a = n.dot(r - r_par);
+      const double b = -sweep.direction * n.dot(u.cross(r));
+      const double c = n.dot(sweep.point + r_par);
+      const double rho = std::hypot(a, b);
+      const double need = k - c;
+      if (need > rho) continue;  // this vertex never reaches the plane
+      if (c + a >= k) return 0.0;  // already on it
+      const double theta0 = std::atan2(b, a);
+      double delta = std::fmod(theta0 - std::acos(std::max(-1.0, need / rho)), 2 * M_PI);
+      if (delta < 0) delta += 2 * M_PI;
+      first = std::min(first, delta);
+    }
+    return first;
+  }
+
+  double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
+                 double clearance, double limit) const {
+    const ConvexHull& hull = links[static_cast<std::size_t>(link)];
+    std::vector<Eigen::Vector3d> moved(hull.vertices.size());
+    double delta = 0.0;
+    for (int step = 0; step < kMaxAdvancementSteps; ++step) {
+      const Eigen::Isometry3d at =
+          Eigen::Translation3d(sweep.point) *
+          Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
+          Eigen::Translation3d(-sweep.point) * pose;
+      const Proximity p = Pair(LinkObject(link, at), index);
+      if (p.distance <= clearance) return delta;
+      const Eigen::Vector3d n = (p.point_obstacle - p.point_door) / p.distance;
+      for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = at * hull.vertices[i];
+      const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
+      const double turn = FirstCrossing(moved, sweep, n, k);
+      if (delta + turn >= limit) return kInf;
+      delta += turn;
+      if (turn < kMinAdvancement) return delta;
+    }
+    return delta;  // every step so far was certified free
+  }
+};
+
+CollisionScene::CollisionScene(std::vector<ConvexHull> links, double extra_inflation)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->inflation = extra_inflation;
+  for (const ConvexHull& h : links) {
+    auto vertices = std::make_shared<const std::vector<Eigen::Vector3d>>(h.vertices);
+    auto faces = std::make_shared<const std::vector<int>>(h.faces);
+    auto convex = std::make_shared<fcl::Convexd>(vertices, h.face_count, faces);
+    convex->computeLocalAABB();
+    impl_->link_geometry.push_back(std::move(convex));
+  }
+  impl_->links = std::move(links);
+}
+
+CollisionScene::~CollisionScene() = default;
+CollisionScene::CollisionScene(CollisionScene&&) noexcept = default;
+CollisionScene& CollisionScene::operator=(CollisionScene&&) noexcept = default;
+
+int CollisionScene::link_count() const { return static_cast<int>(impl_->links.size()); }
+const ConvexHull& CollisionScene::link(int index) const {
+  return impl_->links[static_cast<std::size_t>(index)];
+}
+const std::vector<Obstacle>& CollisionScene::obstacles() const { return impl_->obstacles; }
+
+void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
+  Impl& s = *impl_;
+  const bool refit = obstacles.size() == s.obstacles.size() && !obstacles.empty() &&
+                     std::equal(obstacles.begin(), obstacles.end(), s.obstacles.begin(), SameShape);
+  if (refit) {
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const Eigen::Isometry3d pose = Eigen::Translation3d(obstacles[i].position) *
+                                     obstacles[i].orientation.normalized();
+      s.objects[i]->setTransform(ToFcl(pose));
+      s.objects[i]->computeAABB();
+    }
+    s.obstacles = obstacles;
+    s.manager.update();
+    return;
+  }
+  s.manager.clear();
+  s.objects.clear();
+  s.obstacles = obstacles;
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    const Eigen::Isometry3d pose = Eigen::Translation3d(o.position) * o.orientation.normalized();
+    auto object = std::make_unique<fcl::CollisionObjectd>(ObstacleGeometry(o, s.inflation),
+                                                          ToFcl(pose));
+    object->computeAABB();
+    object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+    raw.push_back(object.get());
+    s.objects.push_back(std::move(object));
+  }
+  s.manager.registerObjects(raw);
+  s.manager.setup();
+}
+
+Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int obstacle) const {
+  return impl_->Pair(impl_->LinkObject(link, pose), obstacle);
+}
+
+std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,
+                                            double radius) const {
+  struct Data {
+    const Impl* scene;
+    const fcl::CollisionObjectd* door;
+    double radius;
+    std::vector<Proximity> found;
+  } data{impl_.get(), nullptr, radius, {}};
+  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
+  data.door = &door;
+  // The tree skips every node whose box lies `dist` or more from the door's box; keeping
+  // `dist` just above the radius makes the walk visit exactly the candidates within it.
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
+                     double& dist) {
+    auto* d = static_cast<Data*>(cdata);
+    const Proximity p = d->scene->Pair(*d->door, d->scene->IndexOf(o));
+    if (p.distance <= d->radius) d->found.push_back(p);
+    dist = d->radius + 1e-9;
+    return false;
+  };
+  impl_->manager.distance(&door, &data, callback);
+  return data.found;
+}
+
+Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const {
+  struct Data {
+    const Impl* scene;
+    const fcl::CollisionObjectd* door;
+    Proximity best;
+  } data{impl_.get(), nullptr, {}};
+  data.best.distance = kInf;
+  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
+  data.door = &door;
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
+                     double& dist) {
+    auto* d = static_cast<Data*>(cdata);
+    const Proximity p = d->scene->Pair(*d->door, d->scene->IndexOf(o));
+    if (p.distance < d->best.distance) d->best = p;
+    dist = std::max(d->best.distance, 0.0);
+    return d->best.distance < 0.0;  // penetrating: nothing is nearer
+  };
+  impl_->manager.distance(&door, &data, callback);
+  return data.best;
+}
+
+double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
+                                      const RevoluteSweep& sweep, int obstacle,
+                                      double clearance) const {
+  return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle);
+}
+
+double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
+                                    const RevoluteSweep& sweep, double clearance) const {
+  if (sweep.max_angle <= 0.0 || impl_->objects.empty()) return std::max(sweep.max_angle, 0.0);
+  // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
+  // lies more than clearance + lever * best from the door's box cannot stop the door before
+  // `best`: the tree walk prunes it, and the walk goes nearest box first.
+  double lever = 0.0;
+  for (const Eigen::Vector3d& v : impl_->links[static_cast<std::size_t>(link)].vertices) {
+    const Eigen::Vector3d r = pose * v - sweep.point;
+    lever = std::max(lever, (r - sweep.axis.dot(r) * sweep.axis).norm());
+  }
+  struct Data {
+    const Impl* scene;
+    int link;
+    const Eigen::Isometry3d* pose;
+    const RevoluteSweep* sweep;
+    double clearance, lever, best;
+  } data{impl_.get(), link, &pose, &sweep, clearance, lever, sweep.max_angle};
+  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
+                     double& dist) {
+    auto* d = static_cast<Data*>(cdata);
+    const double reach = d->scene->Advance(d->link, *d->pose, *d->sweep,
+                                           d->scene->IndexOf(o), d->clearance, d->best);
+    d->best = std::min(d->best, reach);
+    dist = d->clearance + d->lever * d->best + 1e-9;
+    return d->best <= 0.0;
+  };
+  impl_->manager.distance(&door, &data, callback);
+  return data.best;
+}
+
+}  // namespace activedoor::collision

@@ -24,10 +24,11 @@ add_subdirectory(motion_control)
 add_subdirectory(impedance_control)
 add_subdirectory(sim_runner)
 add_subdirectory(config)
+add_subdirectory(collision)
 
 # Everything the sanitizer preset builds and runs.
 add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_tests can_fuzz_tests
                   can_bus_load devices_unit_tests hal_unit_tests sim_ecus_unit_tests
                   door_model_unit_tests state_estimation_unit_tests state_machine_unit_tests
                   motion_control_unit_tests impedance_control_unit_tests sim_runner_unit_tests
-                  config_unit_tests)
+                  config_unit_tests collision_unit_tests)

@@ -60,6 +60,10 @@ struct CollisionScene::Impl {
     out.obstacle = index;
     out.id = obstacles[static_cast<std::size_t>(index)].id;
     fcl::DistanceRequestd request(true);  // nearest points
+    // FCL 0.7's libccd GJK misjudges box distances off an axis (FCL issue 508: two unit boxes
+    // 3 m apart come out 3.16 m apart; CollisionScene.BoxBoxDistanceAndNearestPoints caught
+    // the same); its own GJK answers them exactly.
+    request.gjk_solver_type = fcl::GST_INDEP;
     fcl::DistanceResultd result;
     fcl::distance(&door, &obstacle, request, result);
     if (result.min_distance > 0.0) {

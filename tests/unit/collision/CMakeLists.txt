@@ -1,0 +1,12 @@
+# Unit tests of the collision library: hand-computed distances, phi_obs against analytic
+# pillar and wall cases, danger-level boundaries, clamping.
+add_executable(collision_unit_tests
+  collision_scene_test.cc
+  danger_levels_test.cc
+  swing_door_collision_test.cc
+)
+target_link_libraries(collision_unit_tests PRIVATE activedoor_collision GTest::gtest_main)
+target_compile_definitions(collision_unit_tests PRIVATE
+  ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")
+activedoor_warnings(collision_unit_tests)
+gtest_discover_tests(collision_unit_tests PROPERTIES LABELS unit)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "test_shapes.h"
 
@@ -101,6 +102,36 @@ TEST(CollisionScene, DoorHullToCylinderDistance) {
   EXPECT_EQ(geometry->body.size(), 10u);
 }
 
+TEST(CollisionScene, SphereClosedFormAgreesWithGjk) {
+  // Spheres take a closed form instead of GJK. A sphere's distance is that of its centre minus
+  // its radius, and a 1 um box at the centre goes through FCL's GJK: both must agree within
+  // GJK's tolerance plus the box's half diagonal (0.9 um), at random spots around the shipped
+  // door turned to 0.7 rad (seed 3).
+  auto geometry = LoadDoorCollisionGeometry(ACTIVEDOOR_SIM_PARAMS_DIR "/door_geometry_bmw6.yaml");
+  ASSERT_TRUE(geometry.ok());
+  CollisionScene scene({geometry->hull});
+  std::vector<Obstacle> set;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(-0.4, 1.8), y(-0.6, 0.6), z(-0.6, 1.2);
+  for (std::uint32_t i = 0; i < 200; i += 2) {
+    const Eigen::Vector3d c(x(rng), y(rng), z(rng));
+    set.push_back(test::Sphere(i, c, 0.05));
+    set.push_back(Box(i + 1, c, Eigen::Vector3d::Constant(1e-6)));
+  }
+  scene.SetObstacles(set);
+  const Eigen::Isometry3d pose(Eigen::AngleAxisd(-0.7, Eigen::Vector3d::UnitZ()));
+  int outside = 0;
+  for (int i = 0; i < 200; i += 2) {
+    const Proximity point = scene.Between(0, pose, i + 1);
+    if (point.distance <= 1e-4) continue;  // centre inside: GJK has no distance to compare
+    ++outside;
+    const Proximity sphere = scene.Between(0, pose, i);
+    EXPECT_NEAR(sphere.distance, point.distance - 0.05, 2e-6) << "sphere " << i;
+    EXPECT_LT((sphere.point_door - point.point_door).norm(), 1e-4) << "sphere " << i;
+  }
+  EXPECT_GT(outside, 50);  // most centres lie outside the door (94 of 100 for this seed)
+}
+
 // The plate turns about the z axis through the origin; opening (direction +1) by phi takes a
 // door point (x, y) to (x cos phi + y sin phi, -x sin phi + y cos phi).
 RevoluteSweep Opening(double max_angle, int direction = 1) {
@@ -152,7 +183,7 @@ TEST(CollisionScene, ObstacleBehindTheMotionDoesNotLimitIt) {
   const Eigen::Isometry3d at(Eigen::AngleAxisd(-0.75, Eigen::Vector3d::UnitZ()));
   EXPECT_DOUBLE_EQ(scene.FreeRotation(0, at, Opening(0.5)), 0.5);
   const double closing = scene.FreeRotation(0, at, Opening(0.75, -1));
-  ExpectConservative(0.75 - closing >= 0 ? closing : -1, 0.75 - (beta + std::asin(0.07 / R)));
+  ExpectConservative(closing, 0.75 - (beta + std::asin(0.07 / R)));
 }
 
 TEST(CollisionScene, AlreadyTouchingGivesNoFreeRotation) {

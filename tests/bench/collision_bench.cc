@@ -1,0 +1,288 @@
+// Cost of the collision checks of one control cycle (thesis 3.3.1's benchmark scene): a door
+// hull of 64 vertices, the ten body boxes of door_geometry_bmw6.yaml, and a lamppost (stacked
+// cylinders) plus an irregular bush (spheres) in the door's swing. Scenes are placed at random
+// (seed 1) and each is queried at random door angles and speeds, as the obstacle set changes
+// slowly and the door every cycle. Per query: min / median / p99 / p99.9 / max; then the same
+// queries by a naive loop over every door-obstacle pair with FCL's narrow phase, and the ratio.
+// Prints figures, asserts nothing.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <thread>
+#include <time.h>
+#include <vector>
+
+#include "activedoor/collision/swing_door_collision.h"
+#include "activedoor/sim/swing_door_params.h"
+
+namespace {
+
+using namespace activedoor::collision;
+
+struct Figures {
+  double min_us, median_us, p99_us, p999_us, max_us, mean_us;
+};
+
+Figures Summarize(std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  double sum = 0.0;
+  for (double v : us) sum += v;
+  const auto at = [&](double q) {
+    return us[static_cast<std::size_t>(q * static_cast<double>(us.size() - 1))];
+  };
+  return {us.front(), at(0.5), at(0.99), at(0.999), us.back(), sum / static_cast<double>(us.size())};
+}
+
+void Print(const std::string& name, const char* clock, int samples, const Figures& f) {
+  std::printf("%-38s %-4s n %5d  min %7.1f  median %7.1f  p99 %7.1f  p99.9 %7.1f  max %8.1f us\n",
+              name.c_str(), clock, samples, f.min_us, f.median_us, f.p99_us, f.p999_us, f.max_us);
+}
+
+// A 32-point rounded outline (a superellipse of the shipped door's extent: 1.36 m long behind
+// the hinge, 1.26 m high) on the two skins of door_geometry_bmw6.yaml: 64 vertices.
+ConvexHull Hull64() {
+  std::vector<Eigen::Vector3d> p;
+  for (double y : {-0.03, 0.15})
+    for (int i = 0; i < 32; ++i) {
+      const double t = 2 * M_PI * i / 32;
+      const double c = std::cos(t), s = std::sin(t);
+      const double x = 0.65 + 0.71 * std::copysign(std::sqrt(std::abs(c)), c);
+      const double z = 0.29 + 0.63 * std::copysign(std::sqrt(std::abs(s)), s);
+      p.emplace_back(x, y, z);
+    }
+  return ExtrudedHull(p).value();
+}
+
+// A lamppost of stacked cylinders and a bush of spheres in the swing of the door, `count`
+// primitives in all (a tenth of them the post).
+std::vector<Obstacle> Scene(std::mt19937& rng, const Eigen::Vector3d& hinge, int count) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto place = [&](double r_lo, double r_hi) {
+    const double r = r_lo + (r_hi - r_lo) * u(rng), bearing = 0.1 + 1.1 * u(rng);
+    return Eigen::Vector3d(hinge.x() + r * std::cos(bearing), hinge.y() - r * std::sin(bearing),
+                           0.0);
+  };
+  std::vector<Obstacle> out;
+  const int post = std::max(1, count / 10);
+  const Eigen::Vector3d base = place(0.8, 1.8);
+  for (int i = 0; i < post; ++i) {
+    Obstacle o;
+    o.id = static_cast<std::uint32_t>(out.size());
+    o.shape = ObstacleShape::kCylinder;
+    o.position = base + Eigen::Vector3d(0, 0, -0.4 + 2.0 * (i + 0.5) / post);
+    o.size = {0.06 + 0.02 * u(rng), 0, 2.0 / post};
+    out.push_back(o);
+  }
+  const Eigen::Vector3d bush = place(0.6, 1.6) + Eigen::Vector3d(0, 0, -0.2);
+  std::normal_distribution<double> spread(0.0, 0.18);
+  while (static_cast<int>(out.size()) < count) {
+    Obstacle o;
+    o.id = static_cast<std::uint32_t>(out.size());
+    o.shape = ObstacleShape::kSphere;
+    o.position = bush + Eigen::Vector3d(spread(rng), spread(rng), 0.6 * std::abs(spread(rng)));
+    o.size = {0.03 + 0.05 * u(rng), 0, 0};
+    out.push_back(o);
+  }
+  return out;
+}
+
+struct Query {
+  SwingDoorState state;
+};
+
+std::vector<Query> Poses(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> angle(0.0, 1.2), speed(-1.5, 1.5);
+  std::vector<Query> q;
+  for (int i = 0; i < n; ++i) q.push_back({{angle(rng), speed(rng), 0}});
+  return q;
+}
+
+// The naive answer to the same questions: every pair through FCL's narrow phase.
+struct Naive {
+  static double Distances(const SwingDoorCollision& c, const SwingDoorState& s) {
+    const Eigen::Isometry3d pose = c.DoorPose(s.angle);
+    double best = 1e9;
+    const int n = static_cast<int>(c.scene().obstacles().size());
+    for (int i = 0; i < n; ++i) best = std::min(best, c.scene().Between(0, pose, i).distance);
+    return best;
+  }
+  static double PhiObs(const SwingDoorCollision& c, const SwingDoorState& s) {
+    const auto& p = c.params();
+    const int dir = s.velocity < 0 ? -1 : 1;
+    const double range = std::max(0.0, dir > 0 ? p.open_angle - s.angle : s.angle - p.closed_angle);
+    const RevoluteSweep sweep{p.hinge_lower, (p.hinge_upper - p.hinge_lower).normalized(), dir,
+                              range};
+    double best = range;
+    const int n = static_cast<int>(c.scene().obstacles().size());
+    for (int i = 0; i < n; ++i)
+      best = std::min(best, c.scene().FreeRotationTo(0, c.DoorPose(s.angle), sweep, i));
+    return s.angle + dir * best;
+  }
+};
+
+// [us] CPU time of this thread: on a shared machine the wall clock also counts the time the
+// thread waited for a core, which says nothing about the algorithm.
+double ThreadCpuUs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
+}
+
+struct Samples {
+  std::vector<double> wall_us, cpu_us;
+};
+
+// Times `fn` over `scenes` random scenes of `count` primitives, `per_scene` poses each.
+Samples Run(const std::vector<SwingDoorCollision*>& checkers, int count, int scenes, int per_scene,
+            const std::function<void(const SwingDoorState&)>& fn) {
+  std::mt19937 rng(1);
+  Samples us;
+  for (int k = 0; k < scenes; ++k) {
+    const auto obstacles = Scene(rng, checkers[0]->params().hinge_lower, count);
+    if (checkers.size() == 1) {
+      checkers[0]->SetObstacles(obstacles);
+    } else {  // split over the checkers, one per thread
+      for (std::size_t t = 0; t < checkers.size(); ++t) {
+        std::vector<Obstacle> part;
+        for (std::size_t i = t; i < obstacles.size(); i += checkers.size()) part.push_back(obstacles[i]);
+        checkers[t]->SetObstacles(part);
+      }
+    }
+    for (const Query& q : Poses(rng, per_scene)) {
+      const double c0 = ThreadCpuUs();
+      const auto t0 = std::chrono::steady_clock::now();
+      fn(q.state);
+      const auto t1 = std::chrono::steady_clock::now();
+      us.cpu_us.push_back(ThreadCpuUs() - c0);
+      us.wall_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+  }
+  return us;
+}
+
+// A worker thread that runs one Check() on its own checker whenever asked; it spins, as a
+// control cycle cannot afford a futex wake-up.
+class Worker {
+ public:
+  explicit Worker(const SwingDoorCollision& c) : checker_(c), thread_([this] { Loop(); }) {}
+  ~Worker() {
+    stop_ = true;
+    thread_.join();
+  }
+  void Start(const SwingDoorState& s) {
+    state_ = s;
+    go_.store(true, std::memory_order_release);
+  }
+  const SwingDoorCollisionReport& Wait() {
+    while (go_.load(std::memory_order_acquire)) {
+    }
+    return report_;
+  }
+
+ private:
+  void Loop() {
+    while (!stop_) {
+      if (!go_.load(std::memory_order_acquire)) continue;
+      report_ = checker_.Check(state_);
+      go_.store(false, std::memory_order_release);
+    }
+  }
+  const SwingDoorCollision& checker_;
+  SwingDoorState state_;
+  SwingDoorCollisionReport report_;
+  std::atomic<bool> go_{false};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int poses = 10000;
+  std::string dir = ACTIVEDOOR_SIM_PARAMS_DIR;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--poses") == 0) poses = std::max(1000, std::atoi(argv[i + 1]));
+    if (std::strcmp(argv[i], "--params") == 0) dir = argv[i + 1];
+  }
+  auto door = activedoor::sim::LoadSwingDoorParams(dir + "/swing_door_bmw3_like.yaml");
+  auto geometry = LoadDoorCollisionGeometry(dir + "/door_geometry_bmw6.yaml");
+  if (!door || !geometry) {
+    std::fprintf(stderr, "%s\n", !door ? door.message().c_str() : geometry.message().c_str());
+    return 1;
+  }
+  geometry->hull = Hull64();
+  SwingDoorCollisionParams params;
+  params.hinge_lower = door->hinge_lower;
+  params.hinge_upper = door->hinge_upper;
+  params.closed_angle = 0.0;
+  params.open_angle = 1.2;
+  auto make = [&] { return std::move(SwingDoorCollision::Create(*geometry, params).value()); };
+  SwingDoorCollision a = make(), b = make();
+
+  const int scenes = 100, per_scene = poses / scenes;
+  std::printf("collision checks per cycle: door hull %zu vertices, %zu body boxes, %d scenes x %d "
+              "door poses; cpu = this thread's CPU time, wall = steady clock (includes waiting "
+              "for a core on a shared machine)\n",
+              geometry->hull.vertices.size(), geometry->body.size(), scenes, per_scene);
+  volatile double sink = 0.0;
+  const auto& p = a.params();
+  const Eigen::Vector3d axis = (p.hinge_upper - p.hinge_lower).normalized();
+  auto measure = [&](const std::string& name, int count, int per, bool wall_only,
+                     const std::vector<SwingDoorCollision*>& checkers,
+                     const std::function<void(const SwingDoorState&)>& fn) {
+    Samples s = Run(checkers, count, scenes, per, fn);
+    const int n = static_cast<int>(s.wall_us.size());
+    const Figures cpu = Summarize(s.cpu_us), wall = Summarize(s.wall_us);
+    if (!wall_only) Print(name, "cpu", n, cpu);
+    Print(name, "wall", n, wall);
+    return wall_only ? wall : cpu;
+  };
+  for (int count : {100, 200, 500, 1000}) {
+    std::printf("-- %d primitives\n", count);
+    const Figures near = measure("distances within 0.3 m (tree)", count, per_scene, false, {&a},
+                                 [&](const SwingDoorState& s) {
+      sink = sink + static_cast<double>(a.scene().Near(0, a.DoorPose(s.angle), 0.3).size());
+    });
+    const Figures phi = measure("phi_obs (tree + advancement)", count, per_scene, false, {&a},
+                                [&](const SwingDoorState& s) {
+      const int d = s.velocity < 0 ? -1 : 1;
+      const RevoluteSweep sw{p.hinge_lower, axis, d, d > 0 ? p.open_angle - s.angle : s.angle};
+      sink = sink + a.scene().FreeRotation(0, a.DoorPose(s.angle), sw);
+    });
+    const Figures full = measure("full Check() per cycle", count, per_scene, false, {&a},
+                                 [&](const SwingDoorState& s) { sink = sink + a.Check(s).phi_obs; });
+    const Figures full_wall = Summarize(Run({&a}, count, scenes, per_scene, [&](const SwingDoorState& s) {
+      sink = sink + a.Check(s).phi_obs;
+    }).wall_us);
+    {
+      Worker worker(b);
+      const Figures two = measure("full Check(), 2 threads (half each)", count, per_scene, true,
+                                  {&a, &b}, [&](const SwingDoorState& s) {
+        worker.Start(s);
+        const auto mine = a.Check(s);
+        const auto& other = worker.Wait();
+        sink = sink + std::min(mine.phi_obs, other.phi_obs);
+      });
+      std::printf("%-43s wall median %.2fx, p99.9 %.2fx the one-thread wall figures\n", "",
+                  full_wall.median_us / two.median_us, full_wall.p999_us / two.p999_us);
+    }
+    // The naive loop is slow: a tenth of the poses.
+    const int naive_per = std::max(10, per_scene / 10);
+    const Figures nd = measure("naive: distance to every obstacle", count, naive_per, false, {&a},
+                               [&](const SwingDoorState& s) { sink = sink + Naive::Distances(a, s); });
+    const Figures np = measure("naive: phi_obs against every obstacle", count, naive_per, false,
+                               {&a}, [&](const SwingDoorState& s) { sink = sink + Naive::PhiObs(a, s); });
+    std::printf("%-43s cpu median: distances %.1fx, phi_obs %.1fx; p99.9: %.1fx, %.1fx faster\n",
+                "tree vs naive", nd.median_us / near.median_us, np.median_us / phi.median_us,
+                nd.p999_us / near.p999_us, np.p999_us / phi.p999_us);
+    (void)full;
+  }
+  return 0;
+}

@@ -5,6 +5,8 @@
 // slowly and the door every cycle. Per query: min / median / p99 / p99.9 / max; then the same
 // queries by a naive loop over every door-obstacle pair with FCL's narrow phase, and the ratio.
 // Prints figures, asserts nothing.
+#include <time.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -16,7 +18,6 @@
 #include <random>
 #include <string>
 #include <thread>
-#include <time.h>
 #include <vector>
 
 #include "activedoor/collision/swing_door_collision.h"
@@ -37,7 +38,8 @@ Figures Summarize(std::vector<double> us) {
   const auto at = [&](double q) {
     return us[static_cast<std::size_t>(q * static_cast<double>(us.size() - 1))];
   };
-  return {us.front(), at(0.5), at(0.99), at(0.999), us.back(), sum / static_cast<double>(us.size())};
+  return {us.front(), at(0.5),   at(0.99),
+          at(0.999),  us.back(), sum / static_cast<double>(us.size())};
 }
 
 void Print(const std::string& name, const char* clock, int samples, const Figures& f) {
@@ -151,7 +153,8 @@ Samples Run(const std::vector<SwingDoorCollision*>& checkers, int count, int sce
     } else {  // split over the checkers, one per thread
       for (std::size_t t = 0; t < checkers.size(); ++t) {
         std::vector<Obstacle> part;
-        for (std::size_t i = t; i < obstacles.size(); i += checkers.size()) part.push_back(obstacles[i]);
+        for (std::size_t i = t; i < obstacles.size(); i += checkers.size())
+          part.push_back(obstacles[i]);
         checkers[t]->SetObstacles(part);
       }
     }
@@ -227,10 +230,11 @@ int main(int argc, char** argv) {
   SwingDoorCollision a = make(), b = make();
 
   const int scenes = 100, per_scene = poses / scenes;
-  std::printf("collision checks per cycle: door hull %zu vertices, %zu body boxes, %d scenes x %d "
-              "door poses; cpu = this thread's CPU time, wall = steady clock (includes waiting "
-              "for a core on a shared machine)\n",
-              geometry->hull.vertices.size(), geometry->body.size(), scenes, per_scene);
+  std::printf(
+      "collision checks per cycle: door hull %zu vertices, %zu body boxes, %d scenes x %d "
+      "door poses; cpu = this thread's CPU time, wall = steady clock (includes waiting "
+      "for a core on a shared machine)\n",
+      geometry->hull.vertices.size(), geometry->body.size(), scenes, per_scene);
   volatile double sink = 0.0;
   const auto& p = a.params();
   const Eigen::Vector3d axis = (p.hinge_upper - p.hinge_lower).normalized();
@@ -246,39 +250,45 @@ int main(int argc, char** argv) {
   };
   for (int count : {100, 200, 500, 1000}) {
     std::printf("-- %d primitives\n", count);
-    const Figures near = measure("distances within 0.3 m (tree)", count, per_scene, false, {&a},
-                                 [&](const SwingDoorState& s) {
-      sink = sink + static_cast<double>(a.scene().Near(0, a.DoorPose(s.angle), 0.3).size());
-    });
-    const Figures phi = measure("phi_obs (tree + advancement)", count, per_scene, false, {&a},
-                                [&](const SwingDoorState& s) {
-      const int d = s.velocity < 0 ? -1 : 1;
-      const RevoluteSweep sw{p.hinge_lower, axis, d, d > 0 ? p.open_angle - s.angle : s.angle};
-      sink = sink + a.scene().FreeRotation(0, a.DoorPose(s.angle), sw);
-    });
-    const Figures full = measure("full Check() per cycle", count, per_scene, false, {&a},
-                                 [&](const SwingDoorState& s) { sink = sink + a.Check(s).phi_obs; });
-    const Figures full_wall = Summarize(Run({&a}, count, scenes, per_scene, [&](const SwingDoorState& s) {
-      sink = sink + a.Check(s).phi_obs;
-    }).wall_us);
+    const Figures near = measure(
+        "distances within 0.3 m (tree)", count, per_scene, false, {&a},
+        [&](const SwingDoorState& s) {
+          sink = sink + static_cast<double>(a.scene().Near(0, a.DoorPose(s.angle), 0.3).size());
+        });
+    const Figures phi = measure(
+        "phi_obs (tree + advancement)", count, per_scene, false, {&a},
+        [&](const SwingDoorState& s) {
+          const int d = s.velocity < 0 ? -1 : 1;
+          const RevoluteSweep sw{p.hinge_lower, axis, d, d > 0 ? p.open_angle - s.angle : s.angle};
+          sink = sink + a.scene().FreeRotation(0, a.DoorPose(s.angle), sw);
+        });
+    const Figures full =
+        measure("full Check() per cycle", count, per_scene, false, {&a},
+                [&](const SwingDoorState& s) { sink = sink + a.Check(s).phi_obs; });
+    const Figures full_wall =
+        Summarize(Run({&a}, count, scenes, per_scene, [&](const SwingDoorState& s) {
+                    sink = sink + a.Check(s).phi_obs;
+                  }).wall_us);
     {
       Worker worker(b);
       const Figures two = measure("full Check(), 2 threads (half each)", count, per_scene, true,
                                   {&a, &b}, [&](const SwingDoorState& s) {
-        worker.Start(s);
-        const auto mine = a.Check(s);
-        const auto& other = worker.Wait();
-        sink = sink + std::min(mine.phi_obs, other.phi_obs);
-      });
+                                    worker.Start(s);
+                                    const auto mine = a.Check(s);
+                                    const auto& other = worker.Wait();
+                                    sink = sink + std::min(mine.phi_obs, other.phi_obs);
+                                  });
       std::printf("%-43s wall median %.2fx, p99.9 %.2fx the one-thread wall figures\n", "",
                   full_wall.median_us / two.median_us, full_wall.p999_us / two.p999_us);
     }
     // The naive loop is slow: a tenth of the poses.
     const int naive_per = std::max(10, per_scene / 10);
-    const Figures nd = measure("naive: distance to every obstacle", count, naive_per, false, {&a},
-                               [&](const SwingDoorState& s) { sink = sink + Naive::Distances(a, s); });
-    const Figures np = measure("naive: phi_obs against every obstacle", count, naive_per, false,
-                               {&a}, [&](const SwingDoorState& s) { sink = sink + Naive::PhiObs(a, s); });
+    const Figures nd =
+        measure("naive: distance to every obstacle", count, naive_per, false, {&a},
+                [&](const SwingDoorState& s) { sink = sink + Naive::Distances(a, s); });
+    const Figures np =
+        measure("naive: phi_obs against every obstacle", count, naive_per, false, {&a},
+                [&](const SwingDoorState& s) { sink = sink + Naive::PhiObs(a, s); });
     std::printf("%-43s cpu median: distances %.1fx, phi_obs %.1fx; p99.9: %.1fx, %.1fx faster\n",
                 "tree vs naive", nd.median_us / near.median_us, np.median_us / phi.median_us,
                 nd.p999_us / near.p999_us, np.p999_us / phi.p999_us);

@@ -1,11 +1,12 @@
 #include "activedoor/collision/collision_scene.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 namespace activedoor::collision {
 namespace {
@@ -37,9 +38,12 @@ fcl::Transform3d ToFcl(const Eigen::Isometry3d& pose) {
 // Radius of the sphere about the obstacle's centre that holds it.
 double BoundingRadius(const Obstacle& o, double inflation) {
   switch (o.shape) {
-    case ObstacleShape::kBox: return 0.5 * o.size.norm() + std::sqrt(3.0) * inflation;
-    case ObstacleShape::kSphere: return o.size.x() + inflation;
-    case ObstacleShape::kCylinder: return std::hypot(o.size.x(), 0.5 * o.size.z()) + 2 * inflation;
+    case ObstacleShape::kBox:
+      return 0.5 * o.size.norm() + std::sqrt(3.0) * inflation;
+    case ObstacleShape::kSphere:
+      return o.size.x() + inflation;
+    case ObstacleShape::kCylinder:
+      return std::hypot(o.size.x(), 0.5 * o.size.z()) + 2 * inflation;
   }
   return 0.0;
 }
@@ -90,7 +94,8 @@ struct CollisionScene::Impl {
       bool inside = true;
       for (std::size_t i = 0; i < f.corners.size() && inside; ++i) {
         const Eigen::Vector3d& a = v[static_cast<std::size_t>(f.corners[i])];
-        const Eigen::Vector3d& b = v[static_cast<std::size_t>(f.corners[(i + 1) % f.corners.size()])];
+        const Eigen::Vector3d& b =
+            v[static_cast<std::size_t>(f.corners[(i + 1) % f.corners.size()])];
         inside = (b - a).cross(q - a).dot(f.normal) >= 0.0;
       }
       if (inside) {
@@ -99,7 +104,8 @@ struct CollisionScene::Impl {
       }
       for (std::size_t i = 0; i < f.corners.size(); ++i) {
         const Eigen::Vector3d& a = v[static_cast<std::size_t>(f.corners[i])];
-        const Eigen::Vector3d& b = v[static_cast<std::size_t>(f.corners[(i + 1) % f.corners.size()])];
+        const Eigen::Vector3d& b =
+            v[static_cast<std::size_t>(f.corners[(i + 1) % f.corners.size()])];
         const Eigen::Vector3d ab = b - a;
         const double t = std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
         const Eigen::Vector3d e = a + t * ab;
@@ -174,6 +180,16 @@ struct CollisionScene::Impl {
     return out.norm() - bounding_radius[static_cast<std::size_t>(index)];
   }
 
+  // [m] The longest lever of the link's hull about the sweep axis.
+  double Lever(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
+    double lever = 0.0;
+    for (const Eigen::Vector3d& v : links[static_cast<std::size_t>(link)].vertices) {
+      const Eigen::Vector3d r = pose * v - sweep.point;
+      lever = std::max(lever, (r - sweep.axis.dot(r) * sweep.axis).norm());
+    }
+    return lever;
+  }
+
   int IndexOf(const fcl::CollisionObjectd* o) const {
     return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
   }
@@ -181,9 +197,14 @@ struct CollisionScene::Impl {
   // The first delta > 0 at which a hull vertex, turned by -s delta about the sweep axis, reaches
   // the plane n.x = k; +inf if none does. Per vertex n.x(delta) = c + a cos(delta) + b sin(delta)
   // (Rodrigues' formula), which meets k at delta = theta0 - acos((k - c) / rho) modulo 2 pi.
+  // Only crossings before `limit` [rad] matter: a vertex whose sinusoid stays below k over
+  // [0, limit] (checked at the ends and at its peak, without trigonometry) is skipped.
   static double FirstCrossing(const std::vector<Eigen::Vector3d>& vertices,
-                              const RevoluteSweep& sweep, const Eigen::Vector3d& n, double k) {
+                              const RevoluteSweep& sweep, const Eigen::Vector3d& n, double k,
+                              double limit) {
     const Eigen::Vector3d& u = sweep.axis;
+    const bool short_range = limit < M_PI;
+    const double cos_l = std::cos(limit), sin_l = std::sin(limit);
     double first = kInf;
     for (const Eigen::Vector3d& x : vertices) {
       const Eigen::Vector3d r = x - sweep.point;
@@ -191,10 +212,14 @@ struct CollisionScene::Impl {
       const double a = n.dot(r - r_par);
       const double b = -sweep.direction * n.dot(u.cross(r));
       const double c = n.dot(sweep.point + r_par);
-      const double rho = std::hypot(a, b);
       const double need = k - c;
-      if (need > rho) continue;  // this vertex never reaches the plane
-      if (c + a >= k) return 0.0;  // already on it
+      if (c + a >= k) return 0.0;                               // already on it
+      if (need > 0.0 && need * need > a * a + b * b) continue;  // never reaches the plane
+      if (short_range) {
+        const bool peak_inside = b >= 0.0 && a * sin_l - b * cos_l >= 0.0;
+        if (!peak_inside && a * cos_l + b * sin_l < need) continue;  // not before `limit`
+      }
+      const double rho = std::hypot(a, b);
       const double theta0 = std::atan2(b, a);
       double delta = std::fmod(theta0 - std::acos(std::max(-1.0, need / rho)), 2 * M_PI);
       if (delta < 0) delta += 2 * M_PI;
@@ -203,22 +228,25 @@ struct CollisionScene::Impl {
     return first;
   }
 
+  // `lever` [m]: the longest lever of the hull about the axis (0: not known).
   double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
-                 double clearance, double limit) const {
+                 double clearance, double limit, double lever = 0.0) const {
     const ConvexHull& hull = links[static_cast<std::size_t>(link)];
     std::vector<Eigen::Vector3d> moved(hull.vertices.size());
     double delta = 0.0;
     for (int step = 0; step < kMaxAdvancementSteps; ++step) {
-      const Eigen::Isometry3d at =
-          Eigen::Translation3d(sweep.point) *
-          Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
-          Eigen::Translation3d(-sweep.point) * pose;
+      const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) *
+                                   Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
+                                   Eigen::Translation3d(-sweep.point) * pose;
       const Proximity p = Pair(link, at, LinkObject(link, at), index);
       if (p.distance <= clearance) return delta;
+      // No hull point travels farther than lever * angle: an obstacle farther than the rest of
+      // the range allows is out of reach, without the exact (trigonometric) step.
+      if (lever > 0.0 && p.distance - clearance > lever * (limit - delta)) return kInf;
       const Eigen::Vector3d n = (p.point_obstacle - p.point_door) / p.distance;
       for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = at * hull.vertices[i];
       const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
-      const double turn = FirstCrossing(moved, sweep, n, k);
+      const double turn = FirstCrossing(moved, sweep, n, k, limit - delta);
       if (delta + turn >= limit) return kInf;
       delta += turn;
       if (turn < kMinAdvancement) return delta;
@@ -272,8 +300,8 @@ void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
                      std::equal(obstacles.begin(), obstacles.end(), s.obstacles.begin(), SameShape);
   if (refit) {
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const Eigen::Isometry3d pose = Eigen::Translation3d(obstacles[i].position) *
-                                     obstacles[i].orientation.normalized();
+      const Eigen::Isometry3d pose =
+          Eigen::Translation3d(obstacles[i].position) * obstacles[i].orientation.normalized();
       s.objects[i]->setTransform(ToFcl(pose));
       s.objects[i]->computeAABB();
     }
@@ -289,8 +317,8 @@ void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
     const Eigen::Isometry3d pose = Eigen::Translation3d(o.position) * o.orientation.normalized();
-    auto object = std::make_unique<fcl::CollisionObjectd>(ObstacleGeometry(o, s.inflation),
-                                                          ToFcl(pose));
+    auto object =
+        std::make_unique<fcl::CollisionObjectd>(ObstacleGeometry(o, s.inflation), ToFcl(pose));
     object->computeAABB();
     object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
     s.bounding_radius.push_back(BoundingRadius(o, s.inflation));
@@ -320,8 +348,7 @@ std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& p
   data.door = &door;
   // The tree skips every node whose box lies `dist` or more from the door's box; keeping
   // `dist` just above the radius makes the walk visit exactly the candidates within it.
-  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
-                     double& dist) {
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
     auto* d = static_cast<Data*>(cdata);
     dist = d->radius + 1e-9;
     const int index = d->scene->IndexOf(o);
@@ -346,8 +373,7 @@ Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const
   data.best.distance = kInf;
   fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
   data.door = &door;
-  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
-                     double& dist) {
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
     auto* d = static_cast<Data*>(cdata);
     const int index = d->scene->IndexOf(o);
     if (d->scene->LowerBound(d->link, d->inverse, index) >= d->best.distance) return false;
@@ -363,7 +389,8 @@ Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const
 double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
                                       const RevoluteSweep& sweep, int obstacle,
                                       double clearance) const {
-  return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle);
+  return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle,
+                        impl_->Lever(link, pose, sweep));
 }
 
 double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
@@ -372,11 +399,7 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
   // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
   // lies more than clearance + lever * best from the door's box cannot stop the door before
   // `best`: the tree walk prunes it, and the walk goes nearest box first.
-  double lever = 0.0;
-  for (const Eigen::Vector3d& v : impl_->links[static_cast<std::size_t>(link)].vertices) {
-    const Eigen::Vector3d r = pose * v - sweep.point;
-    lever = std::max(lever, (r - sweep.axis.dot(r) * sweep.axis).norm());
-  }
+  const double lever = impl_->Lever(link, pose, sweep);
   struct Data {
     const Impl* scene;
     int link;
@@ -386,14 +409,13 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
     double clearance, lever, best;
   } data{impl_.get(), link, &pose, pose.inverse(), &sweep, clearance, lever, sweep.max_angle};
   fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
-  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
-                     double& dist) {
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
     auto* d = static_cast<Data*>(cdata);
     const int index = d->scene->IndexOf(o);
     dist = d->clearance + d->lever * d->best + 1e-9;
     if (d->scene->LowerBound(d->link, d->inverse, index) > dist) return false;
     const double reach =
-        d->scene->Advance(d->link, *d->pose, *d->sweep, index, d->clearance, d->best);
+        d->scene->Advance(d->link, *d->pose, *d->sweep, index, d->clearance, d->best, d->lever);
     d->best = std::min(d->best, reach);
     dist = d->clearance + d->lever * d->best + 1e-9;
     return d->best <= 0.0;

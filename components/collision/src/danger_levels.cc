@@ -14,11 +14,16 @@ runtime::Status Bad(const std::string& key, double value, const std::string& why
 
 std::string_view ToString(DangerLevel level) {
   switch (level) {
-    case DangerLevel::kNone: return "none";
-    case DangerLevel::kDamping: return "damping";
-    case DangerLevel::kRepulsiveSpring: return "repulsive_spring";
-    case DangerLevel::kStiffWall: return "stiff_wall";
-    case DangerLevel::kCollision: return "collision";
+    case DangerLevel::kNone:
+      return "none";
+    case DangerLevel::kDamping:
+      return "damping";
+    case DangerLevel::kRepulsiveSpring:
+      return "repulsive_spring";
+    case DangerLevel::kStiffWall:
+      return "stiff_wall";
+    case DangerLevel::kCollision:
+      return "collision";
   }
   return "?";
 }

@@ -22,8 +22,8 @@ ConvexHull BoxHull(const BodyBox& box) {
     hull.vertices.push_back(box.center + box.rotation * corner.cwiseProduct(box.half_extents));
   }
   // Corner i has bit 0: +x, bit 1: +y, bit 2: +z; faces counter-clockwise from outside.
-  hull.faces = {4, 0, 4, 6, 2,  4, 1, 3, 7, 5,  4, 0, 1, 5, 4,
-                4, 2, 6, 7, 3,  4, 0, 2, 3, 1,  4, 4, 5, 7, 6};
+  hull.faces = {4, 0, 4, 6, 2, 4, 1, 3, 7, 5, 4, 0, 1, 5, 4,
+                4, 2, 6, 7, 3, 4, 0, 2, 3, 1, 4, 4, 5, 7, 6};
   hull.face_count = 6;
   return hull;
 }
@@ -48,7 +48,8 @@ runtime::Status SwingDoorCollisionParams::Validate() const {
   if (!hinge_lower.allFinite() || !hinge_upper.allFinite() ||
       (hinge_upper - hinge_lower).norm() < 1e-6)
     return runtime::Error{"collision.hinge_lower/hinge_upper: must be finite and distinct"};
-  if (!(open_angle > closed_angle)) return Bad("open_angle", open_angle, "must exceed closed_angle");
+  if (!(open_angle > closed_angle))
+    return Bad("open_angle", open_angle, "must exceed closed_angle");
   if (!(free_clearance >= 0.0)) return Bad("free_clearance", free_clearance, "must be >= 0");
   if (!(extra_inflation >= 0.0)) return Bad("extra_inflation", extra_inflation, "must be >= 0");
   if (!(clamping.stop_gap > 0.0 && clamping.warning_gap > clamping.stop_gap))
@@ -103,15 +104,14 @@ void SwingDoorCollision::SetObstacles(const std::vector<Obstacle>& obstacles) {
 SwingDoorCollisionReport SwingDoorCollision::Check(const SwingDoorState& state) const {
   SwingDoorCollisionReport report;
   const Eigen::Isometry3d pose = DoorPose(state.angle);
-  report.direction = state.direction != 0 ? (state.direction > 0 ? 1 : -1)
-                                          : (state.velocity < 0.0 ? -1 : 1);
+  report.direction =
+      state.direction != 0 ? (state.direction > 0 ? 1 : -1) : (state.velocity < 0.0 ? -1 : 1);
   // Eq. (3.9) turned into distance: no door point travels farther than the longest lever times
   // the stopping angle. It applies to obstacles the door approaches.
   const double margin = max_lever_ * StoppingAngle(params_.danger, state.velocity);
   const Eigen::Vector3d omega = -state.velocity * axis_;
 
-  for (const Proximity& p :
-       scene_.Near(0, pose, params_.danger.damping_clearance + margin)) {
+  for (const Proximity& p : scene_.Near(0, pose, params_.danger.damping_clearance + margin)) {
     ObstacleDanger d{p, 0.0, 0.0, DangerLevel::kNone};
     d.closing_speed = omega.cross(p.point_door - params_.hinge_lower).dot(TowardsObstacle(p));
     d.margin = d.closing_speed > 0.0 ? margin : 0.0;
@@ -150,13 +150,14 @@ std::optional<ClampingAlert> SwingDoorCollision::CheckClamping(
     // Only an object the closing door actually reaches is in the gap.
     if (!std::isfinite(scene_.FreeRotationTo(0, pose, closing, n.obstacle))) continue;
     ClampingAlert alert;
-    alert.level = p.distance <= c.stop_gap + margin ? ClampingLevel::kStop : ClampingLevel::kWarning;
+    alert.level =
+        p.distance <= c.stop_gap + margin ? ClampingLevel::kStop : ClampingLevel::kWarning;
     const Eigen::Vector3d r = p.point_door - params_.hinge_lower;
     const double lever = (r - axis_.dot(r) * axis_).norm();
     const Eigen::Vector3d in_door = pose.inverse() * p.point_door;
-    alert.zone = lever < c.hinge_side_lever           ? ClampingZone::kHingeSide
+    alert.zone = lever < c.hinge_side_lever                ? ClampingZone::kHingeSide
                  : in_door.z() < hull_min_z_ + c.sill_band ? ClampingZone::kSillInside
-                                                            : ClampingZone::kClosingEdgeOutside;
+                                                           : ClampingZone::kClosingEdgeOutside;
     alert.body_part = geometry_.body[static_cast<std::size_t>(n.box)].name;
     const Obstacle& o = scene_.obstacles()[static_cast<std::size_t>(n.obstacle)];
     alert.obstacle_id = o.id;

@@ -55,8 +55,8 @@ TEST(CollisionScene, BoxBoxDistanceAndNearestPoints) {
   // Cube [0,1]^3; a unit box centred at x = 2.5: faces x = 1 and x = 2 are 1.0 apart.
   // A second box of edge 1 turned 45 deg about z, centred at (3.5, 0.5, 0.5): its nearest edge
   // lies half a face diagonal, sqrt(2)/2, before the centre: gap 3.5 - 0.7071 - 1 = 1.7929.
-  scene.SetObstacles({Box(7, {2.5, 0.5, 0.5}, {1, 1, 1}),
-                      Box(8, {3.5, 0.5, 0.5}, {1, 1, 1}, M_PI / 4)});
+  scene.SetObstacles(
+      {Box(7, {2.5, 0.5, 0.5}, {1, 1, 1}), Box(8, {3.5, 0.5, 0.5}, {1, 1, 1}, M_PI / 4)});
   const Proximity a = scene.Between(0, Eigen::Isometry3d::Identity(), 0);
   EXPECT_EQ(a.id, 7u);
   EXPECT_NEAR(a.distance, 1.0, kDistanceTol);
@@ -73,8 +73,8 @@ TEST(CollisionScene, BoxBoxDistanceAndNearestPoints) {
   EXPECT_EQ(near[0].id, 7u);
   EXPECT_EQ(scene.Nearest(0, Eigen::Isometry3d::Identity()).id, 7u);
   // And after the set moves by 0.5 m in x (same ids and sizes: the tree is refitted).
-  scene.SetObstacles({Box(7, {3.0, 0.5, 0.5}, {1, 1, 1}),
-                      Box(8, {3.5, 0.5, 0.5}, {1, 1, 1}, M_PI / 4)});
+  scene.SetObstacles(
+      {Box(7, {3.0, 0.5, 0.5}, {1, 1, 1}), Box(8, {3.5, 0.5, 0.5}, {1, 1, 1}, M_PI / 4)});
   EXPECT_NEAR(scene.Nearest(0, Eigen::Isometry3d::Identity()).distance, 1.5, kDistanceTol);
 }
 

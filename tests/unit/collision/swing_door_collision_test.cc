@@ -19,8 +19,8 @@ using test::Sphere;
 
 // A 1 m plate with a B-pillar box just behind its closed tip: x in [1.05, 1.15], y in [0, 0.1].
 DoorCollisionGeometry PlateWithPillar() {
-  return {Plate(), {BodyBox{"b_pillar", {1.10, 0.05, 0.5}, {0.05, 0.05, 0.5},
-                            Eigen::Matrix3d::Identity()}}};
+  return {Plate(),
+          {BodyBox{"b_pillar", {1.10, 0.05, 0.5}, {0.05, 0.05, 0.5}, Eigen::Matrix3d::Identity()}}};
 }
 
 SwingDoorCollisionParams Params() {

@@ -32,10 +32,10 @@ struct Proximity {
 // or -1 the direction (the swing door's convention of sim/door_pose.h: opening turns by -phi
 // about the axis from the lower to the upper hinge).
 struct RevoluteSweep {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // [m] car frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   // unit, car frame
-  int direction = 1;                                 // +1 or -1
-  double max_angle = 0.0;                            // [rad] >= 0, how far to look
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // [m] car frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, car frame
+  int direction = 1;                                // +1 or -1
+  double max_angle = 0.0;                           // [rad] >= 0, how far to look
 };
 
 class CollisionScene {

@@ -21,9 +21,9 @@ enum class ClampingZone { kClosingEdgeOutside, kSillInside, kHingeSide };
 enum class ClampingLevel { kNone, kWarning, kStop };
 
 struct ClampingParams {
-  double body_proximity = 0.10;  // [m] an obstacle this close to a body box is "in the gap"
-  double warning_gap = 0.20;     // [m] door-to-object gap that warns (plus the stopping margin)
-  double stop_gap = 0.05;        // [m] gap that stops the closing motion (plus the margin)
+  double body_proximity = 0.10;    // [m] an obstacle this close to a body box is "in the gap"
+  double warning_gap = 0.20;       // [m] door-to-object gap that warns (plus the stopping margin)
+  double stop_gap = 0.05;          // [m] gap that stops the closing motion (plus the margin)
   double hinge_side_lever = 0.35;  // [m] objects nearer the hinge axis are on the hinge side
   double sill_band = 0.12;  // [m] objects this far above the door's lower edge are at the sill
 };
@@ -31,9 +31,9 @@ struct ClampingParams {
 struct SwingDoorCollisionParams {
   Eigen::Vector3d hinge_lower = Eigen::Vector3d::Zero();  // [m] car frame, door-frame origin
   Eigen::Vector3d hinge_upper = Eigen::Vector3d::UnitZ();
-  double closed_angle = 0.0;  // [rad] the joint range phi_obs is searched in
-  double open_angle = 1.2;    // [rad]
-  double free_clearance = 0.0;  // [m] phi_obs is where the door comes this close
+  double closed_angle = 0.0;     // [rad] the joint range phi_obs is searched in
+  double open_angle = 1.2;       // [rad]
+  double free_clearance = 0.0;   // [m] phi_obs is where the door comes this close
   double extra_inflation = 0.0;  // [m] added to every obstacle
   DangerParams danger;
   ClampingParams clamping;
@@ -58,7 +58,7 @@ struct ObstacleDanger {
 struct ClampingAlert {
   ClampingLevel level = ClampingLevel::kNone;
   ClampingZone zone = ClampingZone::kClosingEdgeOutside;
-  std::string body_part;   // the body box the object is next to
+  std::string body_part;  // the body box the object is next to
   std::uint32_t obstacle_id = 0;
   double gap = 0.0;            // [m] door to object
   double closing_speed = 0.0;  // [m/s] of the door's nearest point towards the object
@@ -67,8 +67,8 @@ struct ClampingAlert {
 };
 
 struct SwingDoorCollisionReport {
-  std::vector<ObstacleDanger> near;  // obstacles within the outermost zone, nearest first
-  Proximity nearest;                 // nearest obstacle overall (obstacle -1: none)
+  std::vector<ObstacleDanger> near;        // obstacles within the outermost zone, nearest first
+  Proximity nearest;                       // nearest obstacle overall (obstacle -1: none)
   DangerLevel level = DangerLevel::kNone;  // the worst of `near`
   int direction = 1;                       // the direction phi_obs was searched in
   double phi_obs = 0.0;  // [rad] largest collision-free angle in `direction` (within the range)

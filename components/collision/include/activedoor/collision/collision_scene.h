@@ -69,7 +69,8 @@ class CollisionScene {
   // already that close. Conservative advancement with separating planes: each step turns the
   // link exactly until a hull vertex reaches the plane that separates it from the obstacle
   // (closed form per vertex), so every step is certified collision-free and the answer never
-  // exceeds the true free angle; it converges to it within `tolerance` [rad].
+  // exceeds the true free angle; it stops when a step falls below kMinAdvancement [rad] or
+  // after kMaxAdvancementSteps steps (still certified).
   double FreeRotation(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep,
                       double clearance = 0.0) const;
   // The same for one obstacle (+inf when it is not reached within sweep.max_angle).

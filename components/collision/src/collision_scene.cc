@@ -1,0 +1,427 @@
+#include "activedoor/collision/collision_scene.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace activedoor::collision {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// [m] FCL's GJK answers within its distance tolerance (1e-6 m); separating planes are moved
+// this much towards the door so an inexact nearest point cannot certify a step too far.
+constexpr double kPlaneSlack = 1e-5;
+
+std::shared_ptr<fcl::CollisionGeometryd> ObstacleGeometry(const Obstacle& o, double inflation) {
+  switch (o.shape) {
+    case ObstacleShape::kBox:
+      return std::make_shared<fcl::Boxd>(o.size + Eigen::Vector3d::Constant(2 * inflation));
+    case ObstacleShape::kSphere:
+      return std::make_shared<fcl::Sphered>(o.size.x() + inflation);
+    case ObstacleShape::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(o.size.x() + inflation, o.size.z() + 2 * inflation);
+  }
+  return nullptr;
+}
+
+fcl::Transform3d ToFcl(const Eigen::Isometry3d& pose) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = pose.linear();
+  t.translation() = pose.translation();
+  return t;
+}
+
+// Radius of the sphere about the obstacle's centre that holds it.
+double BoundingRadius(const Obstacle& o, double inflation) {
+  switch (o.shape) {
+    case ObstacleShape::kBox:
+      return 0.5 * o.size.norm() + std::sqrt(3.0) * inflation;
+    case ObstacleShape::kSphere:
+      return o.size.x() + inflation;
+    case ObstacleShape::kCylinder:
+      return std::hypot(o.size.x(), 0.5 * o.size.z()) + 2 * inflation;
+  }
+  return 0.0;
+}
+
+bool SameShape(const Obstacle& a, const Obstacle& b) {
+  return a.id == b.id && a.shape == b.shape && a.size == b.size;
+}
+
+}  // namespace
+
+struct CollisionScene::Impl {
+  std::vector<ConvexHull> links;
+  std::vector<std::shared_ptr<fcl::Convexd>> link_geometry;
+  std::vector<Eigen::AlignedBox3d> link_box;  // link frame
+  struct Face {
+    Eigen::Vector3d normal;  // outward unit normal, link frame
+    double offset;           // normal . x = offset on the face
+    std::vector<int> corners;
+  };
+  std::vector<std::vector<Face>> link_faces;
+  double inflation = 0.0;
+  std::vector<Obstacle> obstacles;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<double> bounding_radius;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+
+  fcl::CollisionObjectd LinkObject(int link, const Eigen::Isometry3d& pose) const {
+    fcl::CollisionObjectd object(link_geometry[static_cast<std::size_t>(link)], ToFcl(pose));
+    object.computeAABB();
+    return object;
+  }
+
+  // A sphere against a link in closed form: the centre's nearest point on the hull lies on a
+  // face whose plane the centre is outside of (in the face, or on one of its edges); inside
+  // the hull it lies on the nearest face plane. Exact, and ~20x cheaper than GJK on 64 vertices.
+  Proximity SpherePair(int link, const Eigen::Isometry3d& pose, int index) const {
+    const Obstacle& o = obstacles[static_cast<std::size_t>(index)];
+    const double radius = o.size.x() + inflation;
+    const std::vector<Eigen::Vector3d>& v = links[static_cast<std::size_t>(link)].vertices;
+    const Eigen::Vector3d c = pose.inverse() * o.position;
+    double best = kInf, deepest = -kInf;
+    Eigen::Vector3d nearest = c, deepest_point = c;
+    for (const Face& f : link_faces[static_cast<std::size_t>(link)]) {
+      const double s = f.normal.dot(c) - f.offset;
+      if (s > deepest) deepest = s, deepest_point = c - s * f.normal;
+      if (s <= 0.0) continue;
+      const Eigen::Vector3d q = c - s * f.normal;
+      bool inside = true;
+      for (std::size_t i = 0; i < f.corners.size() && inside; ++i) {
+        const Eigen::Vector3d& a = v[static_cast<std::size_t>(f.corners[i])];
+        const Eigen::Vector3d& b =
+            v[static_cast<std::size_t>(f.corners[(i + 1) % f.corners.size()])];
+        inside = (b - a).cross(q - a).dot(f.normal) >= 0.0;
+      }
+      if (inside) {
+        if (s < best) best = s, nearest = q;
+        continue;
+      }
+      for (std::size_t i = 0; i < f.corners.size(); ++i) {
+        const Eigen::Vector3d& a = v[static_cast<std::size_t>(f.corners[i])];
+        const Eigen::Vector3d& b =
+            v[static_cast<std::size_t>(f.corners[(i + 1) % f.corners.size()])];
+        const Eigen::Vector3d ab = b - a;
+        const double t = std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        const Eigen::Vector3d e = a + t * ab;
+        const double d = (c - e).norm();
+        if (d < best) best = d, nearest = e;
+      }
+    }
+    Proximity out;
+    out.obstacle = index;
+    out.id = o.id;
+    if (deepest <= 0.0) {  // centre inside the hull: depth = radius + distance to the nearest face
+      const Eigen::Vector3d n = (deepest_point - c).normalized();
+      out.distance = deepest - radius;
+      out.point_door = pose * deepest_point;
+      out.point_obstacle = pose * (c - radius * n);
+      return out;
+    }
+    const Eigen::Vector3d n = (c - nearest) / best;
+    out.distance = best - radius;
+    out.point_door = pose * nearest;
+    out.point_obstacle = pose * (c - radius * n);
+    return out;
+  }
+
+  Proximity Pair(int link, const Eigen::Isometry3d& pose, const fcl::CollisionObjectd& door,
+                 int index) const {
+    if (obstacles[static_cast<std::size_t>(index)].shape == ObstacleShape::kSphere)
+      return SpherePair(link, pose, index);
+    const fcl::CollisionObjectd& obstacle = *objects[static_cast<std::size_t>(index)];
+    Proximity out;
+    out.obstacle = index;
+    out.id = obstacles[static_cast<std::size_t>(index)].id;
+    fcl::DistanceRequestd request(true);  // nearest points
+    // FCL 0.7's libccd GJK misjudges box distances off an axis (FCL issue 508: two unit boxes
+    // 3 m apart come out 3.16 m apart; CollisionScene.BoxBoxDistanceAndNearestPoints caught
+    // the same); its own GJK answers them exactly.
+    request.gjk_solver_type = fcl::GST_INDEP;
+    fcl::DistanceResultd result;
+    fcl::distance(&door, &obstacle, request, result);
+    if (result.min_distance > 0.0) {
+      out.distance = result.min_distance;
+      out.point_door = result.nearest_points[0];
+      out.point_obstacle = result.nearest_points[1];
+      return out;
+    }
+    // Touching or penetrating: the depth and the contact from the collision query (EPA).
+    fcl::CollisionRequestd crequest(1, true);
+    fcl::CollisionResultd cresult;
+    fcl::collide(&door, &obstacle, crequest, cresult);
+    if (cresult.numContacts() == 0) {
+      out.distance = 0.0;
+      out.point_door = out.point_obstacle = result.nearest_points[0];
+      return out;
+    }
+    const fcl::Contactd& c = cresult.getContact(0);
+    out.distance = -c.penetration_depth;
+    // c.normal points from the door into the obstacle; the deepest points lie half a depth
+    // either side of the contact position.
+    out.point_door = c.pos + 0.5 * c.penetration_depth * c.normal;
+    out.point_obstacle = c.pos - 0.5 * c.penetration_depth * c.normal;
+    return out;
+  }
+
+  // A lower bound on the link-obstacle distance from the link's own box (tight for a thin door,
+  // unlike the car-frame box of a turned door the tree sees) and the obstacle's bounding sphere:
+  // it spares the narrow phase for most obstacles the tree lets through.
+  double LowerBound(int link, const Eigen::Isometry3d& inverse_pose, int index) const {
+    const Eigen::Vector3d c = inverse_pose * obstacles[static_cast<std::size_t>(index)].position;
+    const Eigen::AlignedBox3d& box = link_box[static_cast<std::size_t>(link)];
+    const Eigen::Vector3d out =
+        (box.min() - c).cwiseMax(c - box.max()).cwiseMax(Eigen::Vector3d::Zero());
+    return out.norm() - bounding_radius[static_cast<std::size_t>(index)];
+  }
+
+  // [m] The longest lever of the link's hull about the sweep axis.
+  double Lever(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
+    double lever = 0.0;
+    for (const Eigen::Vector3d& v : links[static_cast<std::size_t>(link)].vertices) {
+      const Eigen::Vector3d r = pose * v - sweep.point;
+      lever = std::max(lever, (r - sweep.axis.dot(r) * sweep.axis).norm());
+    }
+    return lever;
+  }
+
+  int IndexOf(const fcl::CollisionObjectd* o) const {
+    return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
+  }
+
+  // The first delta > 0 at which a hull vertex, turned by -s delta about the sweep axis, reaches
+  // the plane n.x = k; +inf if none does. Per vertex n.x(delta) = c + a cos(delta) + b sin(delta)
+  // (Rodrigues' formula), which meets k at delta = theta0 - acos((k - c) / rho) modulo 2 pi.
+  // Only crossings before `limit` [rad] matter: a vertex whose sinusoid stays below k over
+  // [0, limit] (checked at the ends and at its peak, without trigonometry) is skipped.
+  static double FirstCrossing(const std::vector<Eigen::Vector3d>& vertices,
+                              const RevoluteSweep& sweep, const Eigen::Vector3d& n, double k,
+                              double limit) {
+    const Eigen::Vector3d& u = sweep.axis;
+    const bool short_range = limit < M_PI;
+    const double cos_l = std::cos(limit), sin_l = std::sin(limit);
+    double first = kInf;
+    for (const Eigen::Vector3d& x : vertices) {
+      const Eigen::Vector3d r = x - sweep.point;
+      const Eigen::Vector3d r_par = u.dot(r) * u;
+      const double a = n.dot(r - r_par);
+      const double b = -sweep.direction * n.dot(u.cross(r));
+      const double c = n.dot(sweep.point + r_par);
+      const double need = k - c;
+      if (c + a >= k) return 0.0;                               // already on it
+      if (need > 0.0 && need * need > a * a + b * b) continue;  // never reaches the plane
+      if (short_range) {
+        const bool peak_inside = b >= 0.0 && a * sin_l - b * cos_l >= 0.0;
+        if (!peak_inside && a * cos_l + b * sin_l < need) continue;  // not before `limit`
+      }
+      const double rho = std::hypot(a, b);
+      const double theta0 = std::atan2(b, a);
+      double delta = std::fmod(theta0 - std::acos(std::max(-1.0, need / rho)), 2 * M_PI);
+      if (delta < 0) delta += 2 * M_PI;
+      first = std::min(first, delta);
+    }
+    return first;
+  }
+
+  // `lever` [m]: the longest lever of the hull about the axis (0: not known).
+  double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
+                 double clearance, double limit, double lever = 0.0) const {
+    const ConvexHull& hull = links[static_cast<std::size_t>(link)];
+    std::vector<Eigen::Vector3d> moved(hull.vertices.size());
+    double delta = 0.0;
+    for (int step = 0; step < kMaxAdvancementSteps; ++step) {
+      const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) *
+                                   Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
+                                   Eigen::Translation3d(-sweep.point) * pose;
+      const Proximity p = Pair(link, at, LinkObject(link, at), index);
+      if (p.distance <= clearance) return delta;
+      // No hull point travels farther than lever * angle: an obstacle farther than the rest of
+      // the range allows is out of reach, without the exact (trigonometric) step.
+      if (lever > 0.0 && p.distance - clearance > lever * (limit - delta)) return kInf;
+      const Eigen::Vector3d n = (p.point_obstacle - p.point_door) / p.distance;
+      for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = at * hull.vertices[i];
+      const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
+      const double turn = FirstCrossing(moved, sweep, n, k, limit - delta);
+      if (delta + turn >= limit) return kInf;
+      delta += turn;
+      if (turn < kMinAdvancement) return delta;
+    }
+    return delta;  // every step so far was certified free
+  }
+};
+
+CollisionScene::CollisionScene(std::vector<ConvexHull> links, double extra_inflation)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->inflation = extra_inflation;
+  for (const ConvexHull& h : links) {
+    auto vertices = std::make_shared<const std::vector<Eigen::Vector3d>>(h.vertices);
+    auto faces = std::make_shared<const std::vector<int>>(h.faces);
+    auto convex = std::make_shared<fcl::Convexd>(vertices, h.face_count, faces);
+    convex->computeLocalAABB();
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& v : h.vertices) box.extend(v);
+    impl_->link_box.push_back(box);
+    std::vector<Impl::Face> planes;
+    for (std::size_t at = 0; at < h.faces.size();) {
+      const int n = h.faces[at];
+      Impl::Face f{Eigen::Vector3d::Zero(), 0.0, {}};
+      for (int i = 0; i < n; ++i) f.corners.push_back(h.faces[at + 1 + i]);
+      for (int i = 0; i < n; ++i)  // Newell's normal: robust for any planar polygon
+        f.normal += h.vertices[f.corners[i]].cross(h.vertices[f.corners[(i + 1) % n]]);
+      f.normal.normalize();
+      f.offset = f.normal.dot(h.vertices[f.corners[0]]);
+      planes.push_back(std::move(f));
+      at += 1 + n;
+    }
+    impl_->link_faces.push_back(std::move(planes));
+    impl_->link_geometry.push_back(std::move(convex));
+  }
+  impl_->links = std::move(links);
+}
+
+CollisionScene::~CollisionScene() = default;
+CollisionScene::CollisionScene(CollisionScene&&) noexcept = default;
+CollisionScene& CollisionScene::operator=(CollisionScene&&) noexcept = default;
+
+int CollisionScene::link_count() const { return static_cast<int>(impl_->links.size()); }
+const ConvexHull& CollisionScene::link(int index) const {
+  return impl_->links[static_cast<std::size_t>(index)];
+}
+const std::vector<Obstacle>& CollisionScene::obstacles() const { return impl_->obstacles; }
+
+void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
+  Impl& s = *impl_;
+  const bool refit = obstacles.size() == s.obstacles.size() && !obstacles.empty() &&
+                     std::equal(obstacles.begin(), obstacles.end(), s.obstacles.begin(), SameShape);
+  if (refit) {
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const Eigen::Isometry3d pose =
+          Eigen::Translation3d(obstacles[i].position) * obstacles[i].orientation.normalized();
+      s.objects[i]->setTransform(ToFcl(pose));
+      s.objects[i]->computeAABB();
+    }
+    s.obstacles = obstacles;
+    s.manager.update();
+    return;
+  }
+  s.manager.clear();
+  s.objects.clear();
+  s.bounding_radius.clear();
+  s.obstacles = obstacles;
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    const Eigen::Isometry3d pose = Eigen::Translation3d(o.position) * o.orientation.normalized();
+    auto object =
+        std::make_unique<fcl::CollisionObjectd>(ObstacleGeometry(o, s.inflation), ToFcl(pose));
+    object->computeAABB();
+    object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+    s.bounding_radius.push_back(BoundingRadius(o, s.inflation));
+    raw.push_back(object.get());
+    s.objects.push_back(std::move(object));
+  }
+  s.manager.registerObjects(raw);
+  s.manager.setup();
+}
+
+Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int obstacle) const {
+  return impl_->Pair(link, pose, impl_->LinkObject(link, pose), obstacle);
+}
+
+std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,
+                                            double radius) const {
+  struct Data {
+    const Impl* scene;
+    int link;
+    const Eigen::Isometry3d* pose;
+    Eigen::Isometry3d inverse;
+    const fcl::CollisionObjectd* door;
+    double radius;
+    std::vector<Proximity> found;
+  } data{impl_.get(), link, &pose, pose.inverse(), nullptr, radius, {}};
+  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
+  data.door = &door;
+  // The tree skips every node whose box lies `dist` or more from the door's box; keeping
+  // `dist` just above the radius makes the walk visit exactly the candidates within it.
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
+    auto* d = static_cast<Data*>(cdata);
+    dist = d->radius + 1e-9;
+    const int index = d->scene->IndexOf(o);
+    if (d->scene->LowerBound(d->link, d->inverse, index) > d->radius) return false;
+    const Proximity p = d->scene->Pair(d->link, *d->pose, *d->door, index);
+    if (p.distance <= d->radius) d->found.push_back(p);
+    return false;
+  };
+  impl_->manager.distance(&door, &data, callback);
+  return data.found;
+}
+
+Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const {
+  struct Data {
+    const Impl* scene;
+    int link;
+    const Eigen::Isometry3d* pose;
+    Eigen::Isometry3d inverse;
+    const fcl::CollisionObjectd* door;
+    Proximity best;
+  } data{impl_.get(), link, &pose, pose.inverse(), nullptr, {}};
+  data.best.distance = kInf;
+  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
+  data.door = &door;
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
+    auto* d = static_cast<Data*>(cdata);
+    const int index = d->scene->IndexOf(o);
+    if (d->scene->LowerBound(d->link, d->inverse, index) >= d->best.distance) return false;
+    const Proximity p = d->scene->Pair(d->link, *d->pose, *d->door, index);
+    if (p.distance < d->best.distance) d->best = p;
+    dist = std::max(d->best.distance, 0.0);
+    return d->best.distance < 0.0;  // penetrating: nothing is nearer
+  };
+  impl_->manager.distance(&door, &data, callback);
+  return data.best;
+}
+
+double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
+                                      const RevoluteSweep& sweep, int obstacle,
+                                      double clearance) const {
+  return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle,
+                        impl_->Lever(link, pose, sweep));
+}
+
+double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
+                                    const RevoluteSweep& sweep, double clearance) const {
+  if (sweep.max_angle <= 0.0 || impl_->objects.empty()) return std::max(sweep.max_angle, 0.0);
+  // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
+  // lies more than clearance + lever * best from the door's box cannot stop the door before
+  // `best`: the tree walk prunes it, and the walk goes nearest box first.
+  const double lever = impl_->Lever(link, pose, sweep);
+  struct Data {
+    const Impl* scene;
+    int link;
+    const Eigen::Isometry3d* pose;
+    Eigen::Isometry3d inverse;
+    const RevoluteSweep* sweep;
+    double clearance, lever, best;
+  } data{impl_.get(), link, &pose, pose.inverse(), &sweep, clearance, lever, sweep.max_angle};
+  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
+  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
+    auto* d = static_cast<Data*>(cdata);
+    const int index = d->scene->IndexOf(o);
+    dist = d->clearance + d->lever * d->best + 1e-9;
+    if (d->scene->LowerBound(d->link, d->inverse, index) > dist) return false;
+    const double reach =
+        d->scene->Advance(d->link, *d->pose, *d->sweep, index, d->clearance, d->best, d->lever);
+    d->best = std::min(d->best, reach);
+    dist = d->clearance + d->lever * d->best + 1e-9;
+    return d->best <= 0.0;
+  };
+  impl_->manager.distance(&door, &data, callback);
+  return data.best;
+}
+
+}  // namespace activedoor::collision

@@ -2,6 +2,8 @@
 
 #include <mutex>
 
+#include "activedoor/runtime/sample_copy.h"
+
 namespace activedoor::runtime {
 namespace {
 
@@ -41,9 +43,7 @@ class PostingReader final : public ReaderPort, private ReaderListener {
   // Transport threads: nothing here takes a lock a component holds (the loop's own mutex only).
   void OnSample(const void* sample) override { OnSampleAt(sample, Time::min()); }
   void OnSampleAt(const void* sample, Time written) override {
-    const TopicType* type = &type_;
-    std::shared_ptr<void> copy(type->create(), [type](void* s) { type->destroy(s); });
-    type->copy(sample, copy.get());
+    std::shared_ptr<void> copy = CopySample(type_, sample);
     Post([copy, written](ReaderListener& l) { l.OnSampleAt(copy.get(), written); });
   }
   void OnDeadlineMissed(std::uint32_t total) override {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "activedoor/runtime/sample_copy.h"
+
 namespace activedoor::runtime {
 
 EventLoop::TaskId SharedClockLoop::ScheduleAt(Time when, std::function<void()> task) {
@@ -106,9 +108,7 @@ class PostingReader final : public ReaderPort, private ReaderListener {
  private:
   void OnSample(const void* sample) override { OnSampleAt(sample, Time::min()); }
   void OnSampleAt(const void* sample, Time written) override {
-    const TopicType* type = spec_.type;
-    std::shared_ptr<void> copy(type->create(), [type](void* s) { type->destroy(s); });
-    type->copy(sample, copy.get());
+    std::shared_ptr<void> copy = CopySample(*spec_.type, sample);
     loop_.PostDelivery(spec_.topic, written, [target = target_, copy] {
       if (*target) (*target)->OnSample(copy.get());
     });

@@ -194,6 +194,30 @@ struct CollisionScene::Impl {
     return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
   }
 
+  // Walks the obstacle tree around one link at `pose`, nearest box first. For each candidate
+  // the tree offers, visit(index, bound, door, dist) gets the obstacle, a lower bound on its
+  // distance from the link's hull and the link's FCL object; it sets `dist` (the tree skips
+  // every node whose box lies `dist` or more from the door's box) and returns true to stop.
+  template <class Visit>
+  void Walk(int link, const Eigen::Isometry3d& pose, Visit&& visit) {
+    struct Data {
+      Impl* scene;
+      int link;
+      Eigen::Isometry3d inverse;
+      const fcl::CollisionObjectd* door;
+      Visit* visit;
+    };
+    fcl::CollisionObjectd door = LinkObject(link, pose);
+    Data data{this, link, pose.inverse(), &door, &visit};
+    auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
+                       double& dist) {
+      auto* d = static_cast<Data*>(cdata);
+      const int index = d->scene->IndexOf(o);
+      return (*d->visit)(index, d->scene->LowerBound(d->link, d->inverse, index), *d->door, dist);
+    };
+    manager.distance(&door, &data, callback);
+  }
+
   // The first delta > 0 at which a hull vertex, turned by -s delta about the sweep axis, reaches
   // the plane n.x = k; +inf if none does. Per vertex n.x(delta) = c + a cos(delta) + b sin(delta)
   // (Rodrigues' formula), which meets k at delta = theta0 - acos((k - c) / rho) modulo 2 pi.
@@ -335,55 +359,31 @@ Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int o
 
 std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,
                                             double radius) const {
-  struct Data {
-    const Impl* scene;
-    int link;
-    const Eigen::Isometry3d* pose;
-    Eigen::Isometry3d inverse;
-    const fcl::CollisionObjectd* door;
-    double radius;
-    std::vector<Proximity> found;
-  } data{impl_.get(), link, &pose, pose.inverse(), nullptr, radius, {}};
-  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
-  data.door = &door;
-  // The tree skips every node whose box lies `dist` or more from the door's box; keeping
-  // `dist` just above the radius makes the walk visit exactly the candidates within it.
-  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
-    auto* d = static_cast<Data*>(cdata);
-    dist = d->radius + 1e-9;
-    const int index = d->scene->IndexOf(o);
-    if (d->scene->LowerBound(d->link, d->inverse, index) > d->radius) return false;
-    const Proximity p = d->scene->Pair(d->link, *d->pose, *d->door, index);
-    if (p.distance <= d->radius) d->found.push_back(p);
-    return false;
-  };
-  impl_->manager.distance(&door, &data, callback);
-  return data.found;
+  std::vector<Proximity> found;
+  // Keeping `dist` just above the radius makes the walk visit exactly the candidates within it.
+  impl_->Walk(link, pose,
+              [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
+                dist = radius + 1e-9;
+                if (bound > radius) return false;
+                const Proximity p = impl_->Pair(link, pose, door, index);
+                if (p.distance <= radius) found.push_back(p);
+                return false;
+              });
+  return found;
 }
 
 Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const {
-  struct Data {
-    const Impl* scene;
-    int link;
-    const Eigen::Isometry3d* pose;
-    Eigen::Isometry3d inverse;
-    const fcl::CollisionObjectd* door;
-    Proximity best;
-  } data{impl_.get(), link, &pose, pose.inverse(), nullptr, {}};
-  data.best.distance = kInf;
-  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
-  data.door = &door;
-  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
-    auto* d = static_cast<Data*>(cdata);
-    const int index = d->scene->IndexOf(o);
-    if (d->scene->LowerBound(d->link, d->inverse, index) >= d->best.distance) return false;
-    const Proximity p = d->scene->Pair(d->link, *d->pose, *d->door, index);
-    if (p.distance < d->best.distance) d->best = p;
-    dist = std::max(d->best.distance, 0.0);
-    return d->best.distance < 0.0;  // penetrating: nothing is nearer
-  };
-  impl_->manager.distance(&door, &data, callback);
-  return data.best;
+  Proximity best;
+  best.distance = kInf;
+  impl_->Walk(link, pose,
+              [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
+                if (bound >= best.distance) return false;
+                const Proximity p = impl_->Pair(link, pose, door, index);
+                if (p.distance < best.distance) best = p;
+                dist = std::max(best.distance, 0.0);
+                return best.distance < 0.0;  // penetrating: nothing is nearer
+              });
+  return best;
 }
 
 double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
@@ -400,28 +400,15 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
   // lies more than clearance + lever * best from the door's box cannot stop the door before
   // `best`: the tree walk prunes it, and the walk goes nearest box first.
   const double lever = impl_->Lever(link, pose, sweep);
-  struct Data {
-    const Impl* scene;
-    int link;
-    const Eigen::Isometry3d* pose;
-    Eigen::Isometry3d inverse;
-    const RevoluteSweep* sweep;
-    double clearance, lever, best;
-  } data{impl_.get(), link, &pose, pose.inverse(), &sweep, clearance, lever, sweep.max_angle};
-  fcl::CollisionObjectd door = impl_->LinkObject(link, pose);
-  auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata, double& dist) {
-    auto* d = static_cast<Data*>(cdata);
-    const int index = d->scene->IndexOf(o);
-    dist = d->clearance + d->lever * d->best + 1e-9;
-    if (d->scene->LowerBound(d->link, d->inverse, index) > dist) return false;
-    const double reach =
-        d->scene->Advance(d->link, *d->pose, *d->sweep, index, d->clearance, d->best, d->lever);
-    d->best = std::min(d->best, reach);
-    dist = d->clearance + d->lever * d->best + 1e-9;
-    return d->best <= 0.0;
-  };
-  impl_->manager.distance(&door, &data, callback);
-  return data.best;
+  double best = sweep.max_angle;
+  impl_->Walk(link, pose, [&](int index, double bound, const fcl::CollisionObjectd&, double& dist) {
+    dist = clearance + lever * best + 1e-9;
+    if (bound > dist) return false;
+    best = std::min(best, impl_->Advance(link, pose, sweep, index, clearance, best, lever));
+    dist = clearance + lever * best + 1e-9;
+    return best <= 0.0;
+  });
+  return best;
 }
 
 }  // namespace activedoor::collision

@@ -227,14 +227,16 @@ E2eResult E2eChecker::Check(std::span<const std::uint8_t> payload, std::int64_t 
   return result;
 }
 
-E2eResult E2eChecker::RejectMalformed() {
+E2eResult E2eChecker::Judge(E2eStatus status) {
   E2eResult result;
-  result.status = E2eStatus::kError;
-  Record(result.status);
-  Advance(result.status);
+  result.status = status;
+  Record(status);
+  Advance(status);
   result.state = state_;
   return result;
 }
+
+E2eResult E2eChecker::RejectMalformed() { return Judge(E2eStatus::kError); }
 
 std::optional<E2eResult> E2eChecker::Poll(std::int64_t now_ns) {
   if (!last_fresh_ns_) return std::nullopt;  // NODATA until a first frame: nothing to miss
@@ -243,12 +245,7 @@ std::optional<E2eResult> E2eChecker::Poll(std::int64_t now_ns) {
     return std::nullopt;
   }
   last_timeout_report_ns_ = now_ns;
-  E2eResult result;
-  result.status = E2eStatus::kNoNewData;
-  Record(result.status);
-  Advance(result.status);
-  result.state = state_;
-  return result;
+  return Judge(E2eStatus::kNoNewData);
 }
 
 }  // namespace activedoor::can

@@ -115,6 +115,8 @@ class E2eChecker {
   E2eStatus Classify(std::span<const std::uint8_t> payload, std::uint8_t& lost);
   void Record(E2eStatus status);
   void Advance(E2eStatus status);
+  // Counts and advances by a status that carries no data (malformed frame, timeout).
+  E2eResult Judge(E2eStatus status);
 
   E2eCheckerConfig config_;
   E2eState state_ = E2eState::kNoData;

@@ -5,8 +5,6 @@
 //   topic_command_test --role=writer <domain> <topic>
 //   topic_command_test --role=history-writer <domain> <topic> <history> <period_ms> <ready_file>
 //   topic_command_test --role=topic <output_prefix> <topic subcommand words...>
-#include "topic_command_runner.h"
-
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -40,6 +38,7 @@
 #include "activedoor/msg/introspection.h"
 #include "activedoor/runtime/fastdds_transport.h"
 #include "child_process.h"
+#include "topic_command_runner.h"
 #include "topic_subcommands.h"
 
 namespace activedoor::testing {

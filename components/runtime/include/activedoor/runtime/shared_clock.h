@@ -16,8 +16,9 @@
 //   * What is delivered at one instant is sorted by topic (arrival order between processes
 //     varies; one writer's samples keep their order), before that instant's timers run.
 // This needs one in-order path per participant: UDP without shared memory or data sharing,
-// as the Fast DDS binding configures it whenever FastDdsOptions::source_clock is set. DDS deadlines and liveliness leases run on the wall
-// clock, so the transport turns them off; a lost process stops the clock instead.
+// as the Fast DDS binding configures it whenever FastDdsOptions::source_clock is set. DDS deadlines
+// and liveliness leases run on the wall clock, so the transport turns them off; a lost process
+// stops the clock instead.
 #pragma once
 
 #include <condition_variable>

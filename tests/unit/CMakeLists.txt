@@ -3,6 +3,7 @@ add_executable(runtime_unit_tests
   component_test.cc
   deployment_test.cc
   lockstep_test.cc
+  loop_delivery_test.cc
   qos_test.cc
   shared_clock_test.cc
 )

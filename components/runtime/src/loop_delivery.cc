@@ -1,5 +1,6 @@
 #include "activedoor/runtime/loop_delivery.h"
 
+#include <atomic>
 #include <mutex>
 
 #include "activedoor/runtime/sample_copy.h"
@@ -9,21 +10,25 @@ namespace {
 
 // Where a reader's posted callbacks go. The reader clears `listener` when it goes away; a
 // delivery holds `mutex` while it runs, so the reader's destructor waits for one in progress.
+// `posted` counts the reader's callbacks on the loop not yet run: while there are any, a new
+// sample must queue behind them to keep the reader's order.
 struct Target {
   std::mutex mutex;
   ReaderListener* listener = nullptr;
+  std::atomic<int> posted = 0;
 
   template <class F>
   void Deliver(F f) {
     std::lock_guard lock(mutex);
     if (listener != nullptr) f(*listener);
+    posted.fetch_sub(1, std::memory_order_release);
   }
 };
 
 class PostingReader final : public ReaderPort, private ReaderListener {
  public:
   PostingReader(const TopicSpec& spec, ReaderListener& listener, EventLoop& loop)
-      : type_(*spec.type), target_(std::make_shared<Target>()), loop_(loop) {
+      : type_(*spec.type), listener_(listener), target_(std::make_shared<Target>()), loop_(loop) {
     target_->listener = &listener;
   }
   ~PostingReader() override {
@@ -40,9 +45,16 @@ class PostingReader final : public ReaderPort, private ReaderListener {
   }
 
  private:
-  // Transport threads: nothing here takes a lock a component holds (the loop's own mutex only).
+  // Transport threads: nothing here waits for a lock a component holds (the loop's own mutex
+  // only). The one shortcut: where nothing of this reader is queued and its component's mutex
+  // is free (and this thread holds none, so not inside a Write of a component), the callback
+  // runs here at once, which spares a sample the loop's wake-up (tens of microseconds).
   void OnSample(const void* sample) override { OnSampleAt(sample, Time::min()); }
   void OnSampleAt(const void* sample, Time written) override {
+    if (target_->posted.load(std::memory_order_acquire) == 0 &&
+        listener_.TryOnSampleAt(sample, written)) {
+      return;
+    }
     std::shared_ptr<void> copy = CopySample(type_, sample);
     Post([copy, written](ReaderListener& l) { l.OnSampleAt(copy.get(), written); });
   }
@@ -55,11 +67,13 @@ class PostingReader final : public ReaderPort, private ReaderListener {
 
   template <class F>
   void Post(F f) {
+    target_->posted.fetch_add(1, std::memory_order_relaxed);
     loop_.ScheduleAt(loop_.clock().Now(),
                      [target = target_, f = std::move(f)] { target->Deliver(f); });
   }
 
   const TopicType& type_;
+  ReaderListener& listener_;  // valid while inner_ calls back (the destructor resets it first)
   std::shared_ptr<Target> target_;
   EventLoop& loop_;
   std::unique_ptr<ReaderPort> inner_;

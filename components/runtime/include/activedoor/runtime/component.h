@@ -4,7 +4,8 @@
 // Inactive; shutdown from any state -> Finalized. Timers tick and input callbacks run only while
 // Active — for a component that drives an actuator, Active is the only state that may energise
 // it. Every callback of one component runs under that component's mutex, so a component's code
-// is never entered by two threads at once, whatever the binding.
+// is never entered by two threads at once, whatever the binding (with Fast DDS an input callback
+// may run on a Fast DDS thread, a timer on the loop's: never both at once).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "activedoor/runtime/clock.h"
+#include "activedoor/runtime/component_mutex.h"
 #include "activedoor/runtime/event_loop.h"
 #include "activedoor/runtime/logger.h"
 #include "activedoor/runtime/parameter.h"
@@ -160,7 +162,7 @@ class Component {
 
   ComponentContext context_;
   Logger logger_;
-  mutable std::mutex mutex_;
+  mutable ComponentMutex mutex_;
   LifecycleState state_ = LifecycleState::kUnconfigured;
   std::vector<detail::PortBase*> ports_;
   std::vector<detail::TimerBase*> timers_;

@@ -4,8 +4,8 @@
 // outputs, bit for bit, and a run goes as fast as the CPU allows.
 #pragma once
 
-#include <functional>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>

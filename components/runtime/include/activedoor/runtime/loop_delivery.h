@@ -3,11 +3,15 @@
 // writer's thread, inside Write, while the writing component holds its mutex. A listener that
 // took the reading component's mutex there could deadlock two components of one process (each
 // publishing to the other under its own mutex) or one component reading its own topic. So the
-// listener here only copies the sample and posts it to the loop; the loop thread takes the
-// component's mutex and runs the callback, as it does for timers.
+// listener here never waits for a component's mutex: it copies the sample and posts it to the
+// loop, whose thread takes the mutex and runs the callback, as it does for timers. Only when
+// the mutex can be had at once (ReaderListener::TryOnSampleAt, ComponentMutex::try_lock) by a
+// thread that holds no component mutex does the callback run on the transport's thread,
+// sparing the sample the loop's wake-up.
 //
 // Order: the callbacks of one reader keep their order (one transport thread calls a reader's
-// listener at a time, and the loop runs tasks due at the same time in the order they came).
+// listener at a time, a sample runs at once only while none of the reader's is queued, and the
+// loop runs tasks due at the same time in the order they came).
 #pragma once
 
 #include <memory>

@@ -57,6 +57,15 @@ class Input final : public detail::PortBase, private ReaderListener {
 
   void OnSample(const void* sample) override {
     std::lock_guard lock(owner_.mutex_);
+    TakeLocked(sample);
+  }
+  bool TryOnSampleAt(const void* sample, Time /*written*/) override {
+    std::unique_lock lock(owner_.mutex_, std::try_to_lock);
+    if (!lock) return false;
+    TakeLocked(sample);
+    return true;
+  }
+  void TakeLocked(const void* sample) {
     latest_ = *static_cast<const T*>(sample);
     has_sample_ = true;
     received_at_ = owner_.Now();
@@ -106,8 +115,8 @@ class Output final : public detail::PortBase {
     header.stamp_ns(static_cast<unsigned long long>(owner_.Now().count()));
     std::string violation;
     if (!type().within_bounds(&sample, &violation)) {
-      return Error{owner_.name() + ": sample for '" + declared_topic() + "' not sent: " +
-                   violation};
+      return Error{owner_.name() + ": sample for '" + declared_topic() +
+                   "' not sent: " + violation};
     }
     header.sequence_number(++sequence_number_);
     return writer_->Write(&sample);

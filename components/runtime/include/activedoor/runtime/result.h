@@ -15,7 +15,8 @@ struct Error {
 class Status {
  public:
   Status() = default;
-  Status(Error error) : error_(std::move(error.message)), ok_(false) {}  // NOLINT: implicit by design
+  Status(Error error)
+      : error_(std::move(error.message)), ok_(false) {}  // NOLINT: implicit by design
 
   static Status Ok() { return {}; }
   bool ok() const { return ok_; }

@@ -30,6 +30,9 @@ class ReaderListener {
   // The same, with the time the writer stamped it with on its clock (the DDS source
   // timestamp), for bindings that carry one. A shared simulated clock needs it.
   virtual void OnSampleAt(const void* sample, Time /*written*/) { OnSample(sample); }
+  // Runs OnSampleAt now if that needs no waiting for a lock; false, having done nothing, if it
+  // would (the caller then delivers the sample later, on the loop).
+  virtual bool TryOnSampleAt(const void* /*sample*/, Time /*written*/) { return false; }
   // No sample arrived within the requested deadline; `total` counts misses so far.
   virtual void OnDeadlineMissed(std::uint32_t total) = 0;
   // The number of live matched writers changed; `lost` is true when one lost liveliness.

@@ -39,6 +39,7 @@ function(gtest_discover_tests target)
   _gtest_discover_tests(${target} ${ARGN} DISCOVERY_TIMEOUT 120)
 endfunction()
 include(cmake/ActiveDoorIdl.cmake)
+include(cmake/ActiveDoorDbc.cmake)
 
 # Applies the project's warning set to a target of our own code.
 function(activedoor_warnings target)

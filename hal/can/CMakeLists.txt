@@ -18,6 +18,7 @@ add_library(activedoor_can STATIC
   src/error_event.cc
   src/frame.cc
   src/frame_timing.cc
+  src/generated_codec.cc
   src/id_filter.cc
   src/in_process_bus.cc
   src/socket_can_bus.cc
@@ -27,3 +28,8 @@ target_include_directories(activedoor_can
   PRIVATE src)
 target_compile_features(activedoor_can PUBLIC cxx_std_20)
 activedoor_warnings(activedoor_can)
+
+# dbc_codegen: the build-time generator of typed codecs from a DBC (cmake/ActiveDoorDbc.cmake).
+add_executable(dbc_codegen codegen/dbc_codegen.cc codegen/codec_emitter.cc codegen/codec_model.cc)
+target_link_libraries(dbc_codegen PRIVATE activedoor_can)
+activedoor_warnings(dbc_codegen)

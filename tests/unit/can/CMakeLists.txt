@@ -14,13 +14,15 @@ add_executable(can_unit_tests
   error_event_test.cc
   frame_test.cc
   frame_timing_test.cc
+  generated_codec_test.cc
   in_process_bus_test.cc
 )
 target_include_directories(can_unit_tests PRIVATE .)
 target_compile_definitions(can_unit_tests PRIVATE
   ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
   ACTIVEDOOR_DBC_CORPUS="${PROJECT_SOURCE_DIR}/tests/data/dbc_corpus")
-target_link_libraries(can_unit_tests PRIVATE activedoor_can GTest::gtest_main)
+target_link_libraries(can_unit_tests PRIVATE activedoor_can activedoor_door_codec_testing
+                      GTest::gtest_main)
 activedoor_warnings(can_unit_tests)
 gtest_discover_tests(can_unit_tests PROPERTIES LABELS unit)
 

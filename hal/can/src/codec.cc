@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "bit_layout.h"
@@ -119,6 +120,11 @@ Status PackSignal(const Message& message, const Signal& signal, double physical,
   std::uint64_t raw = 0;
   switch (signal.value_type) {
     case ValueType::kFloat32:
+      // A double beyond the float range has no float: the conversion would be undefined.
+      if (!(std::abs(scaled) <= std::numeric_limits<float>::max())) {
+        return Error{Subject(message, signal) + ": value " + Number(physical) + " needs raw " +
+                     Number(scaled) + ", outside the float32 range"};
+      }
       raw = std::bit_cast<std::uint32_t>(static_cast<float>(scaled));
       break;
     case ValueType::kFloat64:

@@ -288,5 +288,30 @@ TEST(DoorCodecTest, RandomValuesRoundTripThroughEveryDoorMessage) {
   }
 }
 
+TEST(PackSignal, Float32BeyondTheFloatRangeIsAnErrorNotAnInfinity) {
+  // A DBC range is a double range: a float32 signal may allow values (or, with a factor
+  // below 1, scaled values) no float can hold. Converting those to float is undefined
+  // behaviour (x86 gives +inf); the codec must refuse them like any raw overflow.
+  Message message;
+  message.name = "Wide";
+  message.size = 4;
+  Signal signal;
+  signal.name = "Single";
+  signal.length = 32;
+  signal.is_signed = true;
+  signal.value_type = ValueType::kFloat32;
+  signal.factor = 0.5;
+  signal.minimum = -1e300;
+  signal.maximum = 1e300;
+  message.signals.push_back(signal);
+  Frame frame;
+  frame.size = 4;
+  EXPECT_TRUE(PackSignal(message, signal, 1e38, frame));      // scaled 2e38: a float
+  const Status s = PackSignal(message, signal, 3e38, frame);  // scaled 6e38: no float
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.message().find("outside the float32 range"), std::string::npos) << s.message();
+  EXPECT_FALSE(PackSignal(message, signal, -1e200, frame));
+}
+
 }  // namespace
 }  // namespace activedoor::can

@@ -1,6 +1,8 @@
-# activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node, door lock, remote control buttons, ultrasonic array) on top
-# of activedoor_can, and the safety gate. Plain C++: no middleware.
+# activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node, door lock, remote
+# control buttons, ultrasonic array) on the codecs generated from hal/door.dbc, and the safety
+# gate. Plain C++: no middleware.
 add_library(activedoor_devices STATIC
+  src/codec_binding.cc
   src/door_lock.cc
   src/drive.cc
   src/protected_receiver.cc
@@ -9,8 +11,7 @@ add_library(activedoor_devices STATIC
   src/sensor_node.cc
   src/ultrasonic.cc
   src/ultrasonic_array.cc
-  src/signal_lookup.cc
 )
 target_include_directories(activedoor_devices PUBLIC include PRIVATE src)
-target_link_libraries(activedoor_devices PUBLIC activedoor_can)
+target_link_libraries(activedoor_devices PUBLIC activedoor_can PRIVATE activedoor_door_codec)
 activedoor_warnings(activedoor_devices)

@@ -344,7 +344,12 @@ std::string EmitHeader(const std::vector<MessageModel>& models, const EmitOption
     o << "  static constexpr bool kFd = " << (m.fd ? "true" : "false") << ";\n";
     o << "  static constexpr std::uint8_t kSize = " << int(m.size) << ";\n";
     o << "  // The layout this struct was generated from, for can::CheckLayout.\n";
-    o << "  static const " << kCan << "MessageLayout& layout();\n\n";
+    o << "  static const " << kCan << "MessageLayout& layout();\n";
+    o << "  // Index of each signal in the DBC's order (CodecResult::signal).\n";
+    for (const Field& f : model.fields) {
+      o << "  static constexpr std::int16_t " << f.constant << " = " << f.index << ";\n";
+    }
+    o << "\n";
     for (const Field& f : model.fields) {
       if (f.kind != FieldKind::kEnum) continue;
       o << "  enum class " << f.enum_name << " : " << f.underlying << " {";

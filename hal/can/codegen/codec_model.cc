@@ -70,7 +70,15 @@ void BitsRange(const Signal& s, double& lo, double& hi) {
 }
 
 Field MakeField(const Signal& s, std::size_t index) {
-  Field f{&s, index, Snake(Stem(s.name)), FieldKind::kDouble, "double", "", "", {}};
+  Field f{&s,
+          index,
+          Snake(Stem(s.name)),
+          "k" + Identifier(Stem(s.name)) + "Signal",
+          FieldKind::kDouble,
+          "double",
+          "",
+          "",
+          {}};
   const bool unit_scale = s.factor == 1.0 && s.offset == 0.0;
   if (s.value_type == ValueType::kFloat32) {
     if (unit_scale) f.kind = FieldKind::kFloat, f.type = "float";
@@ -97,7 +105,9 @@ Field MakeField(const Signal& s, std::size_t index) {
     f.type = "bool";
     return f;
   }
-  if (Integral(s.factor) && Integral(s.offset) && std::abs(lo) < 9e15 && std::abs(hi) < 9e15) {
+  // An integer member only where it holds the physical value without a second rounding:
+  // factor 1 (a factor of 10 would quantise twice, once to the member and once to raw).
+  if (s.factor == 1.0 && Integral(s.offset) && std::abs(lo) < 9e15 && std::abs(hi) < 9e15) {
     f.kind = FieldKind::kInt;
     f.type = IntType(lo, hi);
   }

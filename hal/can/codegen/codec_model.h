@@ -15,7 +15,7 @@ namespace activedoor::can::codegen {
 enum class FieldKind {
   kBool,    // 1 unsigned bit, factor 1, offset 0
   kEnum,    // integer with VAL_ labels, factor 1, offset 0: a nested enum class
-  kInt,     // integer with integral factor and offset: the smallest integer type that holds it
+  kInt,     // integer with factor 1 and an integral offset: the smallest integer type for it
   kFloat,   // IEEE float (SIG_VALTYPE_ 1), factor 1, offset 0
   kDouble,  // everything else: physical = raw * factor + offset
 };
@@ -27,8 +27,9 @@ struct Enumerator {
 
 struct Field {
   const Signal* signal;
-  std::size_t index;   // in message.signals
-  std::string member;  // "torque_setpoint"
+  std::size_t index;     // in message.signals
+  std::string member;    // "torque_setpoint"
+  std::string constant;  // "kTorqueSetpointSignal": its index as a constant of the struct
   FieldKind kind;
   std::string type;        // C++ type of the member ("double", "std::int16_t", "Mode")
   std::string enum_name;   // kEnum: "Mode"

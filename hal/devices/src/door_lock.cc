@@ -1,16 +1,32 @@
 #include "activedoor/devices/door_lock.h"
 
-#include <cmath>
-#include <string>
-
-#include "signal_lookup.h"
+#include "activedoor/can/door_codec.h"
+#include "codec_binding.h"
 
 namespace activedoor::devices {
 namespace {
 
+namespace door = can::door;
+using Latch = door::DoorLockStatus::LatchState;
+using Request = door::DoorLockCommand::Request;
+
 constexpr const char* kLatchLabels[] = {"Open",      "PreLatch", "MainLatch",
                                         "Releasing", "Cinching", "Fault"};
 constexpr const char* kRequestLabels[] = {"None", "Release", "Cinch", "Lock", "Unlock"};
+
+// The enums of this header are the VAL_ tables of hal/door.dbc, value for value: a renumbered
+// table fails here at build time (and a database loaded at run time fails CheckLayout).
+static_assert(static_cast<int>(Latch::kOpen) == static_cast<int>(LatchPosition::kOpen) &&
+              static_cast<int>(Latch::kPreLatch) == static_cast<int>(LatchPosition::kPreLatch) &&
+              static_cast<int>(Latch::kMainLatch) == static_cast<int>(LatchPosition::kMainLatch) &&
+              static_cast<int>(Latch::kReleasing) == static_cast<int>(LatchPosition::kReleasing) &&
+              static_cast<int>(Latch::kCinching) == static_cast<int>(LatchPosition::kCinching) &&
+              static_cast<int>(Latch::kFault) == static_cast<int>(LatchPosition::kFault));
+static_assert(static_cast<int>(Request::kNone) == static_cast<int>(LockRequestCode::kNone) &&
+              static_cast<int>(Request::kRelease) == static_cast<int>(LockRequestCode::kRelease) &&
+              static_cast<int>(Request::kCinch) == static_cast<int>(LockRequestCode::kCinch) &&
+              static_cast<int>(Request::kLock) == static_cast<int>(LockRequestCode::kLock) &&
+              static_cast<int>(Request::kUnlock) == static_cast<int>(LockRequestCode::kUnlock));
 
 }  // namespace
 
@@ -25,64 +41,49 @@ const char* ToString(LockRequestCode request) {
 }
 
 can::Expected<DoorLockStatusCodec> DoorLockStatusCodec::Create(const can::Database& db) {
-  auto message = detail::FindProtectedMessage(db, "DoorLock_Status");
+  auto message = detail::BindProtectedMessage(db, door::DoorLockStatus::layout());
   if (!message) return can::Error{message.message()};
-  DoorLockStatusCodec c(**message, *(*message)->e2e_data_id);
-  auto s = detail::ResolveSignals(**message, {{"DoorLockSt_LatchState", &c.latch_},
-                                              {"DoorLockSt_Locked", &c.locked_},
-                                              {"DoorLockSt_OuterHandle", &c.outer_},
-                                              {"DoorLockSt_InnerHandle", &c.inner_},
-                                              {"DoorLockSt_Ajar", &c.ajar_}});
-  if (!s) return can::Error{s.message()};
-  if (auto t = detail::CheckValueTable(**message, c.latch_, kLatchLabels); !t) {
-    return can::Error{t.message()};
-  }
-  c.values_.assign((*message)->signals.size(), 0.0);
-  return c;
+  return DoorLockStatusCodec(**message, *(*message)->e2e_data_id);
 }
 
 can::Expected<can::Frame> DoorLockStatusCodec::Encode(const DoorLockStatus& status) {
-  values_[latch_] = static_cast<double>(status.latch);
-  values_[locked_] = status.locked ? 1.0 : 0.0;
-  values_[outer_] = status.outer_handle ? 1.0 : 0.0;
-  values_[inner_] = status.inner_handle ? 1.0 : 0.0;
-  values_[ajar_] = status.ajar ? 1.0 : 0.0;
-  return detail::EncodeProtected(*message_, values_, protector_);
+  door::DoorLockStatus out;
+  out.latch_state = static_cast<Latch>(status.latch);
+  out.locked = status.locked;
+  out.outer_handle = status.outer_handle;
+  out.inner_handle = status.inner_handle;
+  out.ajar = status.ajar;
+  return detail::PackProtected(*message_, out, protector_);
 }
 
 can::Status DoorLockStatusCodec::Decode(const can::Frame& frame, DoorLockStatus& out) {
-  // can::Decode rejects raw values outside the value table, so the cast is in range.
-  if (auto s = can::Decode(*message_, frame, decoded_); !s) return s;
-  const auto& v = decoded_.values;
-  out.latch = static_cast<LatchPosition>(std::lround(v[latch_]));
-  out.locked = v[locked_] != 0.0;
-  out.outer_handle = v[outer_] != 0.0;
-  out.inner_handle = v[inner_] != 0.0;
-  out.ajar = v[ajar_] != 0.0;
+  // Unpack rejects raw values outside the value table, so the cast is in range.
+  door::DoorLockStatus in;
+  if (auto s = detail::UnpackChecked(*message_, frame, in); !s) return s;
+  out.latch = static_cast<LatchPosition>(in.latch_state);
+  out.locked = in.locked;
+  out.outer_handle = in.outer_handle;
+  out.inner_handle = in.inner_handle;
+  out.ajar = in.ajar;
   return {};
 }
 
 can::Expected<DoorLockCommandCodec> DoorLockCommandCodec::Create(const can::Database& db) {
-  auto message = detail::FindProtectedMessage(db, "DoorLock_Command");
+  auto message = detail::BindProtectedMessage(db, door::DoorLockCommand::layout());
   if (!message) return can::Error{message.message()};
-  DoorLockCommandCodec c(**message, *(*message)->e2e_data_id);
-  auto s = detail::ResolveSignals(**message, {{"DoorLockCmd_Request", &c.request_}});
-  if (!s) return can::Error{s.message()};
-  if (auto t = detail::CheckValueTable(**message, c.request_, kRequestLabels); !t) {
-    return can::Error{t.message()};
-  }
-  c.values_.assign((*message)->signals.size(), 0.0);
-  return c;
+  return DoorLockCommandCodec(**message, *(*message)->e2e_data_id);
 }
 
 can::Expected<can::Frame> DoorLockCommandCodec::Encode(LockRequestCode request) {
-  values_[request_] = static_cast<double>(request);
-  return detail::EncodeProtected(*message_, values_, protector_);
+  door::DoorLockCommand out;
+  out.request = static_cast<Request>(request);
+  return detail::PackProtected(*message_, out, protector_);
 }
 
 can::Status DoorLockCommandCodec::Decode(const can::Frame& frame, LockRequestCode& out) {
-  if (auto s = can::Decode(*message_, frame, decoded_); !s) return s;
-  out = static_cast<LockRequestCode>(std::lround(decoded_.values[request_]));
+  door::DoorLockCommand in;
+  if (auto s = detail::UnpackChecked(*message_, frame, in); !s) return s;
+  out = static_cast<LockRequestCode>(in.request);
   return {};
 }
 

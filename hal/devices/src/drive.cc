@@ -1,158 +1,148 @@
 #include "activedoor/devices/drive.h"
 
-#include <cmath>
 #include <string>
 
-#include "signal_lookup.h"
+#include "activedoor/can/door_codec.h"
+#include "codec_binding.h"
 
 namespace activedoor::devices {
 namespace {
 
-constexpr double kTorqueMode = 3.0;  // VAL_ DriveNCmd_Mode 3 "Torque"
+namespace door = can::door;
 
 can::Status CheckJoint(int joint) {
   if (joint == 1 || joint == 2) return {};
   return can::Error{"drive joint must be 1 or 2, got " + std::to_string(joint)};
 }
 
-std::string Prefix(int joint, const char* kind) {
-  return "Drive" + std::to_string(joint) + kind + "_";
+// Drive1_* and Drive2_* share one layout; the generated structs differ only in the name, so
+// one template serves both joints.
+template <class Command>
+can::Expected<can::Frame> EncodeCommand(const can::Message& message, const DriveCommand& in,
+                                        can::E2eProtector& protector) {
+  Command out;
+  out.enable = in.enable;
+  out.brake_release = in.brake_release;
+  out.fault_reset = in.fault_reset;
+  out.mode = Command::Mode::kTorque;
+  out.torque_setpoint = in.torque;
+  return detail::PackProtected(message, out, protector);
 }
 
-// Resolves `names` into `indices` (same order); the first missing one is the error.
-template <std::size_t N>
-can::Status Resolve(const can::Message& message, const std::string& prefix,
-                    const char* const (&names)[N], std::size_t* const (&indices)[N]) {
-  for (std::size_t i = 0; i < N; ++i) {
-    auto index = detail::FindSignal(message, prefix + names[i]);
-    if (!index) return can::Error{index.message()};
-    *indices[i] = *index;
+template <class Command>
+can::Status DecodeCommand(const can::Message& message, const can::Frame& frame, DriveCommand& out) {
+  Command in;
+  if (auto s = detail::UnpackChecked(message, frame, in); !s) return s;
+  if (in.mode != Command::Mode::kTorque) {
+    return can::Error{can::Where(message) + ": " + message.name + " with mode " +
+                      std::to_string(static_cast<int>(in.mode)) + ", expected torque (3)"};
   }
+  out.enable = in.enable;
+  out.brake_release = in.brake_release;
+  out.fault_reset = in.fault_reset;
+  out.torque = in.torque_setpoint;
   return {};
 }
 
-can::Expected<std::uint16_t> DataId(const can::Message& message) {
-  if (!message.e2e_data_id) {
-    return can::Error{can::Where(message) + ": message " + message.name +
-                      " is not E2E-protected (no E2EDataId)"};
-  }
-  if (auto layout = can::ValidateE2eLayout(message); !layout) return can::Error{layout.message()};
-  return *message.e2e_data_id;
+template <class Feedback>
+can::Status DecodeFeedback(const can::Message& message, const can::Frame& frame,
+                           DriveFeedback& out) {
+  Feedback in;
+  if (auto s = detail::UnpackChecked(message, frame, in); !s) return s;
+  out.enabled = in.enabled;
+  out.brake_released = in.brake_released;
+  out.fault = in.fault;
+  out.ready = in.ready;
+  out.encoder_count = in.encoder_count;
+  out.motor_current = in.motor_current;
+  out.actuator_force = in.actuator_force;
+  out.motor_speed = in.motor_speed;
+  out.temperature = in.temperature;
+  out.fault_code = static_cast<std::uint32_t>(in.fault_code);
+  return {};
 }
 
-constexpr const char* kCommandSignals[] = {"Enable", "BrakeRelease", "FaultReset", "Mode",
-                                           "TorqueSetpoint"};
-constexpr const char* kFeedbackSignals[] = {
-    "Enabled",      "BrakeReleased", "Fault",      "Ready",       "EncoderCount",
-    "MotorCurrent", "ActuatorForce", "MotorSpeed", "Temperature", "FaultCode"};
+template <class Feedback>
+can::Expected<can::Frame> EncodeFeedback(const can::Message& message, const DriveFeedback& in,
+                                         can::E2eProtector& protector) {
+  Feedback out;
+  out.enabled = in.enabled;
+  out.brake_released = in.brake_released;
+  out.fault = in.fault;
+  out.ready = in.ready;
+  out.encoder_count = in.encoder_count;
+  out.motor_current = in.motor_current;
+  out.actuator_force = in.actuator_force;
+  std::underlying_type_t<typename Feedback::FaultCode> fault_code = 0;
+  for (can::Status s :
+       {detail::ToMember(message, Feedback::kMotorSpeedSignal, in.motor_speed, out.motor_speed),
+        detail::ToMember(message, Feedback::kTemperatureSignal, in.temperature, out.temperature),
+        detail::ToMember(message, Feedback::kFaultCodeSignal, static_cast<double>(in.fault_code),
+                         fault_code)}) {
+    if (!s) return can::Error{s.message()};
+  }
+  out.fault_code = static_cast<typename Feedback::FaultCode>(fault_code);
+  return detail::PackProtected(message, out, protector);
+}
+
+template <class Joint1, class Joint2>
+const can::MessageLayout& LayoutOf(int joint) {
+  return joint == 1 ? Joint1::layout() : Joint2::layout();
+}
 
 }  // namespace
 
 can::Expected<DriveCommandEncoder> DriveCommandEncoder::Create(const can::Database& db, int joint) {
   if (auto s = CheckJoint(joint); !s) return can::Error{s.message()};
-  auto message = detail::FindMessage(db, "Drive" + std::to_string(joint) + "_Command");
+  auto message =
+      detail::BindProtectedMessage(db, LayoutOf<door::Drive1Command, door::Drive2Command>(joint));
   if (!message) return can::Error{message.message()};
-  auto data_id = DataId(**message);
-  if (!data_id) return can::Error{data_id.message()};
-  DriveCommandEncoder e(**message, *data_id);
-  auto s = Resolve(**message, Prefix(joint, "Cmd"), kCommandSignals,
-                   {&e.enable_, &e.brake_release_, &e.fault_reset_, &e.mode_, &e.torque_});
-  if (!s) return can::Error{s.message()};
-  e.values_.assign((*message)->signals.size(), 0.0);
-  return e;
+  return DriveCommandEncoder(**message, *(*message)->e2e_data_id, joint);
 }
 
 can::Expected<can::Frame> DriveCommandEncoder::Encode(const DriveCommand& command) {
-  values_[enable_] = command.enable ? 1.0 : 0.0;
-  values_[brake_release_] = command.brake_release ? 1.0 : 0.0;
-  values_[fault_reset_] = command.fault_reset ? 1.0 : 0.0;
-  values_[mode_] = kTorqueMode;
-  values_[torque_] = command.torque;
-  return detail::EncodeProtected(*message_, values_, protector_);
+  return joint_ == 1 ? EncodeCommand<door::Drive1Command>(*message_, command, protector_)
+                     : EncodeCommand<door::Drive2Command>(*message_, command, protector_);
 }
 
 can::Expected<DriveCommandDecoder> DriveCommandDecoder::Create(const can::Database& db, int joint) {
   if (auto s = CheckJoint(joint); !s) return can::Error{s.message()};
-  auto message = detail::FindMessage(db, "Drive" + std::to_string(joint) + "_Command");
+  auto message = detail::BindMessage(db, LayoutOf<door::Drive1Command, door::Drive2Command>(joint));
   if (!message) return can::Error{message.message()};
-  DriveCommandDecoder d(**message);
-  auto s = Resolve(**message, Prefix(joint, "Cmd"), kCommandSignals,
-                   {&d.enable_, &d.brake_release_, &d.fault_reset_, &d.mode_, &d.torque_});
-  if (!s) return can::Error{s.message()};
-  return d;
+  return DriveCommandDecoder(**message, joint);
 }
 
 can::Status DriveCommandDecoder::Decode(const can::Frame& frame, DriveCommand& out) {
-  if (auto s = can::Decode(*message_, frame, decoded_); !s) return s;
-  const auto& v = decoded_.values;
-  if (v[mode_] != kTorqueMode || !decoded_.present[torque_]) {
-    return can::Error{can::Where(*message_) + ": " + message_->name + " with mode " +
-                      std::to_string(static_cast<int>(v[mode_])) + ", expected torque (3)"};
-  }
-  out.enable = v[enable_] != 0.0;
-  out.brake_release = v[brake_release_] != 0.0;
-  out.fault_reset = v[fault_reset_] != 0.0;
-  out.torque = v[torque_];
-  return {};
+  return joint_ == 1 ? DecodeCommand<door::Drive1Command>(*message_, frame, out)
+                     : DecodeCommand<door::Drive2Command>(*message_, frame, out);
 }
 
 can::Expected<DriveFeedbackDecoder> DriveFeedbackDecoder::Create(const can::Database& db,
                                                                  int joint) {
   if (auto s = CheckJoint(joint); !s) return can::Error{s.message()};
-  auto message = detail::FindMessage(db, "Drive" + std::to_string(joint) + "_Feedback");
+  auto message =
+      detail::BindMessage(db, LayoutOf<door::Drive1Feedback, door::Drive2Feedback>(joint));
   if (!message) return can::Error{message.message()};
-  DriveFeedbackDecoder d(**message);
-  auto s = Resolve(**message, Prefix(joint, "Fb"), kFeedbackSignals,
-                   {&d.enabled_, &d.brake_released_, &d.fault_, &d.ready_, &d.encoder_, &d.current_,
-                    &d.force_, &d.speed_, &d.temperature_, &d.fault_code_});
-  if (!s) return can::Error{s.message()};
-  return d;
+  return DriveFeedbackDecoder(**message, joint);
 }
 
 can::Status DriveFeedbackDecoder::Decode(const can::Frame& frame, DriveFeedback& out) {
-  if (auto s = can::Decode(*message_, frame, decoded_); !s) return s;
-  const auto& v = decoded_.values;
-  out.enabled = v[enabled_] != 0.0;
-  out.brake_released = v[brake_released_] != 0.0;
-  out.fault = v[fault_] != 0.0;
-  out.ready = v[ready_] != 0.0;
-  out.encoder_count = static_cast<std::int32_t>(v[encoder_]);
-  out.motor_current = v[current_];
-  out.actuator_force = v[force_];
-  out.motor_speed = v[speed_];
-  out.temperature = v[temperature_];
-  out.fault_code = static_cast<std::uint32_t>(v[fault_code_]);
-  return {};
+  return joint_ == 1 ? DecodeFeedback<door::Drive1Feedback>(*message_, frame, out)
+                     : DecodeFeedback<door::Drive2Feedback>(*message_, frame, out);
 }
 
 can::Expected<DriveFeedbackEncoder> DriveFeedbackEncoder::Create(const can::Database& db,
                                                                  int joint) {
   if (auto s = CheckJoint(joint); !s) return can::Error{s.message()};
-  auto message = detail::FindMessage(db, "Drive" + std::to_string(joint) + "_Feedback");
+  auto message =
+      detail::BindProtectedMessage(db, LayoutOf<door::Drive1Feedback, door::Drive2Feedback>(joint));
   if (!message) return can::Error{message.message()};
-  auto data_id = DataId(**message);
-  if (!data_id) return can::Error{data_id.message()};
-  DriveFeedbackEncoder e(**message, *data_id);
-  auto s = Resolve(**message, Prefix(joint, "Fb"), kFeedbackSignals,
-                   {&e.enabled_, &e.brake_released_, &e.fault_, &e.ready_, &e.encoder_, &e.current_,
-                    &e.force_, &e.speed_, &e.temperature_, &e.fault_code_});
-  if (!s) return can::Error{s.message()};
-  e.values_.assign((*message)->signals.size(), 0.0);
-  return e;
+  return DriveFeedbackEncoder(**message, *(*message)->e2e_data_id, joint);
 }
 
 can::Expected<can::Frame> DriveFeedbackEncoder::Encode(const DriveFeedback& feedback) {
-  values_[enabled_] = feedback.enabled ? 1.0 : 0.0;
-  values_[brake_released_] = feedback.brake_released ? 1.0 : 0.0;
-  values_[fault_] = feedback.fault ? 1.0 : 0.0;
-  values_[ready_] = feedback.ready ? 1.0 : 0.0;
-  values_[encoder_] = feedback.encoder_count;
-  values_[current_] = feedback.motor_current;
-  values_[force_] = feedback.actuator_force;
-  values_[speed_] = feedback.motor_speed;
-  values_[temperature_] = feedback.temperature;
-  values_[fault_code_] = feedback.fault_code;
-  return detail::EncodeProtected(*message_, values_, protector_);
+  return joint_ == 1 ? EncodeFeedback<door::Drive1Feedback>(*message_, feedback, protector_)
+                     : EncodeFeedback<door::Drive2Feedback>(*message_, feedback, protector_);
 }
 
 }  // namespace activedoor::devices

@@ -1,14 +1,23 @@
 #include "activedoor/devices/remote_control.h"
 
-#include <cmath>
-#include <string>
-
-#include "signal_lookup.h"
+#include "activedoor/can/door_codec.h"
+#include "codec_binding.h"
 
 namespace activedoor::devices {
 namespace {
 
+namespace door = can::door;
+using Source = door::RemoteControlButtons::Source;
+
 constexpr const char* kSourceLabels[] = {"None", "RemoteKey", "InteriorButton", "ExteriorButton"};
+
+// ButtonSource is the VAL_ table of Buttons_Source in hal/door.dbc, value for value.
+static_assert(static_cast<int>(Source::kNone) == static_cast<int>(ButtonSource::kNone) &&
+              static_cast<int>(Source::kRemoteKey) == static_cast<int>(ButtonSource::kRemoteKey) &&
+              static_cast<int>(Source::kInteriorButton) ==
+                  static_cast<int>(ButtonSource::kInteriorButton) &&
+              static_cast<int>(Source::kExteriorButton) ==
+                  static_cast<int>(ButtonSource::kExteriorButton));
 
 }  // namespace
 
@@ -18,43 +27,32 @@ const char* ToString(ButtonSource source) {
 }
 
 can::Expected<RemoteButtonsCodec> RemoteButtonsCodec::Create(const can::Database& db) {
-  auto message = detail::FindProtectedMessage(db, "RemoteControl_Buttons");
+  auto message = detail::BindProtectedMessage(db, door::RemoteControlButtons::layout());
   if (!message) return can::Error{message.message()};
-  RemoteButtonsCodec c(**message, *(*message)->e2e_data_id);
-  auto s = detail::ResolveSignals(**message, {{"Buttons_AutoOpen", &c.auto_open_},
-                                              {"Buttons_AutoClose", &c.auto_close_},
-                                              {"Buttons_PushOpen", &c.push_open_},
-                                              {"Buttons_PushClose", &c.push_close_},
-                                              {"Buttons_Emergency", &c.emergency_},
-                                              {"Buttons_Source", &c.source_}});
-  if (!s) return can::Error{s.message()};
-  if (auto t = detail::CheckValueTable(**message, c.source_, kSourceLabels); !t) {
-    return can::Error{t.message()};
-  }
-  c.values_.assign((*message)->signals.size(), 0.0);
-  return c;
+  return RemoteButtonsCodec(**message, *(*message)->e2e_data_id);
 }
 
 can::Expected<can::Frame> RemoteButtonsCodec::Encode(const RemoteButtons& b) {
-  values_[auto_open_] = b.auto_open ? 1.0 : 0.0;
-  values_[auto_close_] = b.auto_close ? 1.0 : 0.0;
-  values_[push_open_] = b.push_open ? 1.0 : 0.0;
-  values_[push_close_] = b.push_close ? 1.0 : 0.0;
-  values_[emergency_] = b.emergency ? 1.0 : 0.0;
-  values_[source_] = static_cast<double>(b.source);
-  return detail::EncodeProtected(*message_, values_, protector_);
+  door::RemoteControlButtons out;
+  out.auto_open = b.auto_open;
+  out.auto_close = b.auto_close;
+  out.push_open = b.push_open;
+  out.push_close = b.push_close;
+  out.emergency = b.emergency;
+  out.source = static_cast<Source>(b.source);
+  return detail::PackProtected(*message_, out, protector_);
 }
 
 can::Status RemoteButtonsCodec::Decode(const can::Frame& frame, RemoteButtons& out) {
-  // can::Decode rejects raw values outside the value table, so the cast is in range.
-  if (auto s = can::Decode(*message_, frame, decoded_); !s) return s;
-  const auto& v = decoded_.values;
-  out.auto_open = v[auto_open_] != 0.0;
-  out.auto_close = v[auto_close_] != 0.0;
-  out.push_open = v[push_open_] != 0.0;
-  out.push_close = v[push_close_] != 0.0;
-  out.emergency = v[emergency_] != 0.0;
-  out.source = static_cast<ButtonSource>(std::lround(v[source_]));
+  // Unpack rejects raw values outside the value table, so the cast is in range.
+  door::RemoteControlButtons in;
+  if (auto s = detail::UnpackChecked(*message_, frame, in); !s) return s;
+  out.auto_open = in.auto_open;
+  out.auto_close = in.auto_close;
+  out.push_open = in.push_open;
+  out.push_close = in.push_close;
+  out.emergency = in.emergency;
+  out.source = static_cast<ButtonSource>(in.source);
   return {};
 }
 

@@ -1,16 +1,25 @@
 #include "activedoor/devices/ultrasonic.h"
 
 #include <algorithm>
-#include <cmath>
-#include <string>
 
-#include "signal_lookup.h"
+#include "activedoor/can/door_codec.h"
+#include "codec_binding.h"
 
 namespace activedoor::devices {
 namespace {
 
+namespace door = can::door;
+using Status = door::UltrasonicDistance::Status;
+
 constexpr const char* kStatusLabels[] = {"Ok", "Blind", "Degraded", "Fault"};
 constexpr double kMaxEcho = 4.094;  // [m] largest distance that is an echo (raw 4094)
+
+// UltrasonicStatus is the VAL_ table of Ultrasonic_Status in hal/door.dbc, value for value.
+static_assert(static_cast<int>(Status::kOk) == static_cast<int>(UltrasonicStatus::kOk) &&
+              static_cast<int>(Status::kBlind) == static_cast<int>(UltrasonicStatus::kBlind) &&
+              static_cast<int>(Status::kDegraded) ==
+                  static_cast<int>(UltrasonicStatus::kDegraded) &&
+              static_cast<int>(Status::kFault) == static_cast<int>(UltrasonicStatus::kFault));
 
 }  // namespace
 
@@ -20,40 +29,33 @@ const char* ToString(UltrasonicStatus status) {
 }
 
 can::Expected<UltrasonicCodec> UltrasonicCodec::Create(const can::Database& db) {
-  auto message = detail::FindProtectedMessage(db, "Ultrasonic_Distance");
+  auto message = detail::BindProtectedMessage(db, door::UltrasonicDistance::layout());
   if (!message) return can::Error{message.message()};
-  UltrasonicCodec c(**message, *(*message)->e2e_data_id);
-  auto s = detail::ResolveSignals(**message, {{"Ultrasonic_Status", &c.status_},
-                                              {"Ultrasonic_Distance1", &c.distance_[0]},
-                                              {"Ultrasonic_Distance2", &c.distance_[1]},
-                                              {"Ultrasonic_Distance3", &c.distance_[2]},
-                                              {"Ultrasonic_Distance4", &c.distance_[3]}});
-  if (!s) return can::Error{s.message()};
-  if (auto t = detail::CheckValueTable(**message, c.status_, kStatusLabels); !t) {
-    return can::Error{t.message()};
-  }
-  c.values_.assign((*message)->signals.size(), 0.0);
-  return c;
+  return UltrasonicCodec(**message, *(*message)->e2e_data_id);
 }
 
 can::Expected<can::Frame> UltrasonicCodec::Encode(const UltrasonicDistances& d) {
-  values_[status_] = static_cast<double>(d.status);
-  for (std::size_t i = 0; i < kUltrasonicChannels; ++i) {
-    values_[distance_[i]] =
-        d.distance[i] ? std::clamp(*d.distance[i], 0.0, kMaxEcho) : kUltrasonicNoEcho;
-  }
-  return detail::EncodeProtected(*message_, values_, protector_);
+  auto wire = [](const std::optional<double>& distance) {
+    return distance ? std::clamp(*distance, 0.0, kMaxEcho) : kUltrasonicNoEcho;
+  };
+  door::UltrasonicDistance out;
+  out.status = static_cast<Status>(d.status);
+  out.distance1 = wire(d.distance[0]);
+  out.distance2 = wire(d.distance[1]);
+  out.distance3 = wire(d.distance[2]);
+  out.distance4 = wire(d.distance[3]);
+  return detail::PackProtected(*message_, out, protector_);
 }
 
 can::Status UltrasonicCodec::Decode(const can::Frame& frame, UltrasonicDistances& out) {
-  // can::Decode rejects raw values outside the value table, so the cast is in range.
-  if (auto s = can::Decode(*message_, frame, decoded_); !s) return s;
-  const auto& v = decoded_.values;
-  out.status = static_cast<UltrasonicStatus>(std::lround(v[status_]));
-  for (std::size_t i = 0; i < kUltrasonicChannels; ++i) {
-    const double d = v[distance_[i]];
-    out.distance[i] = d > kMaxEcho + 0.0005 ? std::nullopt : std::optional<double>(d);
-  }
+  // Unpack rejects raw values outside the value table, so the cast is in range.
+  door::UltrasonicDistance in;
+  if (auto s = detail::UnpackChecked(*message_, frame, in); !s) return s;
+  auto echo = [](double d) {
+    return d > kMaxEcho + 0.0005 ? std::nullopt : std::optional<double>(d);
+  };
+  out.status = static_cast<UltrasonicStatus>(in.status);
+  out.distance = {echo(in.distance1), echo(in.distance2), echo(in.distance3), echo(in.distance4)};
   return {};
 }
 

@@ -1,7 +1,8 @@
 // The door lock (DoorLock): its status every 20 ms (latch switches, lock state, handles) and
-// the request the hal sends it every 20 ms, typed and packed through the signal database with
-// E2E protection. Both codecs check on Create that the database's value tables (VAL_) carry
-// the meanings the enums below assume, so a renumbered DBC is an error, not a wrong latch.
+// the request the hal sends it every 20 ms, typed and packed by the codecs generated from the
+// signal database, with E2E protection. Both codecs check on Create that the database's value
+// tables (VAL_) carry the meanings the enums below assume, so a renumbered DBC is an error, not a
+// wrong latch.
 #pragma once
 
 #include <cstddef>
@@ -53,9 +54,6 @@ class DoorLockStatusCodec {
       : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t latch_ = 0, locked_ = 0, outer_ = 0, inner_ = 0, ajar_ = 0;
-  std::vector<double> values_;
-  can::DecodedMessage decoded_;
 };
 
 // Codec of DoorLock_Command. `db` must outlive it.
@@ -71,9 +69,6 @@ class DoorLockCommandCodec {
       : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t request_ = 0;
-  std::vector<double> values_;
-  can::DecodedMessage decoded_;
 };
 
 }  // namespace activedoor::devices

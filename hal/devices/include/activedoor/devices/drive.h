@@ -1,6 +1,7 @@
 // The drive ECUs (Drive1/Drive2): the torque command the hal sends every 1 ms and the
-// feedback each drive returns every 1 ms, as typed values packed through the signal database
-// (hal/door.dbc) with E2E protection on the command.
+// feedback each drive returns every 1 ms, as typed values packed by the codecs generated from
+// the signal database (hal/door.dbc) with E2E protection on the command. Create checks that the
+// database given has the layout the codecs were generated from.
 #pragma once
 
 #include <cstdint>
@@ -47,12 +48,11 @@ class DriveCommandEncoder {
   const can::Message& message() const { return *message_; }
 
  private:
-  DriveCommandEncoder(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
+  DriveCommandEncoder(const can::Message& message, std::uint16_t data_id, int joint)
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)), joint_(joint) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t enable_ = 0, brake_release_ = 0, fault_reset_ = 0, mode_ = 0, torque_ = 0;
-  std::vector<double> values_;
+  int joint_;
 };
 
 // Decodes DriveN_Command frames (simulated drive ECUs, tests). No E2E check: see
@@ -65,10 +65,9 @@ class DriveCommandDecoder {
   const can::Message& message() const { return *message_; }
 
  private:
-  explicit DriveCommandDecoder(const can::Message& message) : message_(&message) {}
+  DriveCommandDecoder(const can::Message& message, int joint) : message_(&message), joint_(joint) {}
   const can::Message* message_;
-  std::size_t enable_ = 0, brake_release_ = 0, fault_reset_ = 0, mode_ = 0, torque_ = 0;
-  can::DecodedMessage decoded_;
+  int joint_;
 };
 
 // Decodes DriveN_Feedback frames. No E2E check: see ProtectedReceiver.
@@ -79,11 +78,10 @@ class DriveFeedbackDecoder {
   const can::Message& message() const { return *message_; }
 
  private:
-  explicit DriveFeedbackDecoder(const can::Message& message) : message_(&message) {}
+  DriveFeedbackDecoder(const can::Message& message, int joint)
+      : message_(&message), joint_(joint) {}
   const can::Message* message_;
-  std::size_t enabled_ = 0, brake_released_ = 0, fault_ = 0, ready_ = 0, encoder_ = 0, current_ = 0,
-              force_ = 0, speed_ = 0, temperature_ = 0, fault_code_ = 0;
-  can::DecodedMessage decoded_;
+  int joint_;
 };
 
 // Encodes and protects DriveN_Feedback frames (simulated drive ECUs, tests).
@@ -94,13 +92,11 @@ class DriveFeedbackEncoder {
   const can::Message& message() const { return *message_; }
 
  private:
-  DriveFeedbackEncoder(const can::Message& message, std::uint16_t data_id)
-      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
+  DriveFeedbackEncoder(const can::Message& message, std::uint16_t data_id, int joint)
+      : message_(&message), protector_(can::E2eProtectorFor(message, data_id)), joint_(joint) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t enabled_ = 0, brake_released_ = 0, fault_ = 0, ready_ = 0, encoder_ = 0, current_ = 0,
-              force_ = 0, speed_ = 0, temperature_ = 0, fault_code_ = 0;
-  std::vector<double> values_;
+  int joint_;
 };
 
 }  // namespace activedoor::devices

@@ -42,10 +42,6 @@ class RemoteButtonsCodec {
       : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t auto_open_ = 0, auto_close_ = 0, push_open_ = 0, push_close_ = 0, emergency_ = 0,
-              source_ = 0;
-  std::vector<double> values_;
-  can::DecodedMessage decoded_;
 };
 
 }  // namespace activedoor::devices

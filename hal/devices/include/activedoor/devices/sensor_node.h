@@ -1,5 +1,6 @@
 // The door's sensor node: DoorSensor_Fast (1 ms: hinge angle, accelerometer, touch) and
-// DoorSensor_Slow (100 ms: inclination), typed and packed through the signal database. The
+// DoorSensor_Slow (100 ms: inclination), typed and packed by the codecs generated from the
+// signal database (hal/door.dbc; Create checks the database given has that layout). The
 // encoders (with E2E protection) serve simulated ECUs and tests; the hal decodes, after its
 // ProtectedReceiver released the frame.
 #pragma once
@@ -45,9 +46,6 @@ class SensorNodeFastCodec {
       : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t touch_ = 0, angle_valid_ = 0, accel_valid_ = 0, angle_ = 0, accel_ = 0, age_ = 0;
-  std::vector<double> values_;
-  can::DecodedMessage decoded_;
 };
 
 // Codec of DoorSensor_Slow. `db` must outlive it.
@@ -63,9 +61,6 @@ class SensorNodeSlowCodec {
       : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t valid_ = 0, pitch_ = 0, roll_ = 0, temperature_ = 0;
-  std::vector<double> values_;
-  can::DecodedMessage decoded_;
 };
 
 }  // namespace activedoor::devices

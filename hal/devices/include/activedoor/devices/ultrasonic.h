@@ -56,10 +56,6 @@ class UltrasonicCodec {
       : message_(&message), protector_(can::E2eProtectorFor(message, data_id)) {}
   const can::Message* message_;
   can::E2eProtector protector_;
-  std::size_t status_ = 0;
-  std::array<std::size_t, kUltrasonicChannels> distance_{};
-  std::vector<double> values_;
-  can::DecodedMessage decoded_;
 };
 
 }  // namespace activedoor::devices

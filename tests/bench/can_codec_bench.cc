@@ -1,8 +1,10 @@
-// Per-frame cost of the CAN receive path: Decode (signal database) + E2E check, for the
-// 1 kHz frames DoorSensor_Fast (12 bytes, 8 signals) and Drive1_Feedback (16 bytes, 12
-// signals); the sender side (Encode + Protect) of Drive1_Command; and, as the baseline, a
-// hand-written decoder of Drive1_Feedback with the same E2E check. Each frame is timed on
-// its own with the steady clock; the cost of an empty timed region is printed too.
+// Per-frame cost of the CAN receive path, E2E check + decode, for the 1 kHz frames
+// DoorSensor_Fast (12 bytes, 8 signals) and Drive1_Feedback (16 bytes, 12 signals): by the
+// generic codec of the signal database (Decode), by the codecs generated from it at build time
+// (activedoor/can/door_codec.h, what hal/devices uses) and, as the baseline, by hand-written
+// decoders of the same frames with the same E2E check. Also the sender side (encode +
+// protect) of Drive1_Command, generic and generated. Each frame is timed on its own with the
+// steady clock; the cost of an empty timed region is printed too (it is in every figure).
 //
 //   can_codec_bench [--frames N]
 #include <algorithm>
@@ -16,6 +18,7 @@
 
 #include "activedoor/can/codec.h"
 #include "activedoor/can/dbc_parser.h"
+#include "activedoor/can/door_codec.h"
 #include "activedoor/can/e2e_checker.h"
 #include "activedoor/can/e2e_protector.h"
 
@@ -38,7 +41,7 @@ Stats Summarize(std::vector<double>& ns) {
 }
 
 void Print(const char* label, const Stats& s, const Stats* baseline = nullptr) {
-  std::printf("%-46s median %7.1f ns  p99 %7.1f ns  max %9.1f ns", label, s.median, s.p99, s.max);
+  std::printf("%-48s median %7.1f ns  p99 %7.1f ns  max %9.1f ns", label, s.median, s.p99, s.max);
   if (baseline != nullptr)
     std::printf("  (median x%.2f of hand-written)", s.median / baseline->median);
   std::printf("\n");
@@ -97,6 +100,23 @@ inline Feedback DecodeFeedbackByHand(const Frame& f) {
   out.speed = I16(&f.data[12]);
   out.temperature = f.data[14] - 40.0;
   out.fault_code = f.data[15];
+  return out;
+}
+
+// Hand-written DoorSensor_Fast decoder, same rules.
+struct SensorFast {
+  bool touch, angle_valid, accel_valid;
+  double angle, accel, age;
+};
+
+inline SensorFast DecodeSensorByHand(const Frame& f) {
+  SensorFast out;
+  out.touch = f.data[3] & 0x10;
+  out.angle_valid = f.data[3] & 0x20;
+  out.accel_valid = f.data[3] & 0x40;
+  out.angle = (f.data[4] | (f.data[5] << 8)) * 0.0001 - 0.5;
+  out.accel = I16(&f.data[6]) * 0.0005;
+  out.age = f.data[8] * 10.0;
   return out;
 }
 
@@ -162,14 +182,39 @@ int main(int argc, char** argv) {
   const Stats sensor_stats = receive_path(sensor, sensor_frames);
   const Stats feedback_stats = receive_path(feedback, feedback_frames);
 
-  E2eChecker hand_checker(*E2eConfigFor(feedback));
-  std::int64_t now = 0;
-  const Stats hand = Measure(iterations, [&](int i) {
-    const Frame& f = feedback_frames[static_cast<std::size_t>(i) % n];
-    now += 1'000'000;
-    if (hand_checker.Check({f.data.data(), f.size}, now).released) {
-      g_sink = DecodeFeedbackByHand(f).force;
-    }
+  // The receive path with a given decoder `decode(frame) -> bool accepted`, E2E first.
+  auto measure_path = [&](const Message& message, const std::vector<Frame>& frames, auto&& decode) {
+    E2eChecker checker(*E2eConfigFor(message));
+    std::int64_t now = 0;
+    int rejected = 0;
+    const Stats s = Measure(iterations, [&](int i) {
+      const Frame& f = frames[static_cast<std::size_t>(i) % n];
+      now += 1'000'000;
+      if (checker.Check({f.data.data(), f.size}, now).released && !decode(f)) ++rejected;
+    });
+    if (rejected != 0) std::fprintf(stderr, "unexpected: %d rejected\n", rejected);
+    return s;
+  };
+
+  const Stats hand = measure_path(feedback, feedback_frames, [](const Frame& f) {
+    g_sink = DecodeFeedbackByHand(f).force;
+    return true;
+  });
+  const Stats hand_sensor = measure_path(sensor, sensor_frames, [](const Frame& f) {
+    g_sink = DecodeSensorByHand(f).angle;
+    return true;
+  });
+  door::DoorSensorFast sensor_out;
+  const Stats generated_sensor = measure_path(sensor, sensor_frames, [&](const Frame& f) {
+    const bool ok = static_cast<bool>(door::Unpack(f, sensor_out));
+    g_sink = sensor_out.hinge_angle;
+    return ok;
+  });
+  door::Drive1Feedback feedback_out;
+  const Stats generated_feedback = measure_path(feedback, feedback_frames, [&](const Frame& f) {
+    const bool ok = static_cast<bool>(door::Unpack(f, feedback_out));
+    g_sink = feedback_out.actuator_force;
+    return ok;
   });
 
   E2eProtector protector = E2eProtectorFor(command, *command.e2e_data_id);
@@ -182,10 +227,26 @@ int main(int argc, char** argv) {
     Expected<Frame> frame = Encode(command, values);
     if (frame && protector.Protect(*frame)) g_sink = frame->data[0];
   });
+  E2eProtector generated_protector = E2eProtectorFor(command, *command.e2e_data_id);
+  door::Drive1Command generated_command;
+  generated_command.mode = door::Drive1Command::Mode::kForce;
+  generated_command.enable = true;
+  Frame generated_frame;
+  const Stats generated_send = Measure(iterations, [&](int i) {
+    generated_command.force_setpoint = static_cast<double>(i % 1000) - 500.0;
+    if (door::Pack(generated_command, generated_frame) &&
+        generated_protector.Protect(generated_frame)) {
+      g_sink = generated_frame.data[0];
+    }
+  });
 
+  Print("hand-written decode + E2E, DoorSensor_Fast", hand_sensor);
   Print("hand-written decode + E2E, Drive1_Feedback", hand);
-  Print("E2E check + decode, DoorSensor_Fast (8 B)", sensor_stats);
+  Print("E2E check + decode, DoorSensor_Fast (8 B)", sensor_stats, &hand_sensor);
   Print("E2E check + decode, Drive1_Feedback (16 B)", feedback_stats, &hand);
+  Print("E2E check + generated Unpack, DoorSensor_Fast", generated_sensor, &hand_sensor);
+  Print("E2E check + generated Unpack, Drive1_Feedback", generated_feedback, &hand);
   Print("encode + E2E protect, Drive1_Command (8 B)", send);
+  Print("generated Pack + E2E protect, Drive1_Command", generated_send);
   return 0;
 }

@@ -490,18 +490,8 @@ std::string EmitTestingHeader(const std::vector<MessageModel>&, const EmitOption
        "#pragma once\n\n#include <cstdint>\n#include <span>\n\n#include \""
     << options.header_include << "\"\n\n";
   OpenNamespace(o, options.name_space + "::testing");
-  o << "struct MessageCodec {\n"
-       "  const char* name;\n"
-       "  const "
-    << kCan << "MessageLayout& (*layout)();\n"
-    << "  // Unpack into values[i] / present[i] per signal (sized like the message's signals).\n"
-       "  "
-    << kCan << "CodecResult (*unpack)(const " << kCan
-    << "Frame& frame, std::span<double> values,\n"
-       "                                     std::span<std::uint8_t> present);\n"
-       "  "
-    << kCan << "CodecResult (*pack)(std::span<const double> values, " << kCan
-    << "Frame& frame);\n};\n\n"
+  o << "using MessageCodec = " << kCan
+    << "GeneratedMessage;\n\n"
        "// Every message of the database, in DBC order.\n"
        "std::span<const MessageCodec> Messages();\n\n";
   CloseNamespace(o, options.name_space + "::testing");

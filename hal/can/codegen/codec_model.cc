@@ -21,6 +21,20 @@ std::string Identifier(const std::string& text) {
     if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') out += c;
   }
   if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "v" + out;
+  // A signal called "Double" or "Switch" must not become a keyword.
+  static const std::set<std::string> kKeywords = {
+      "alignas",   "alignof",   "and",       "asm",      "auto",     "bool",     "break",
+      "case",      "catch",     "char",      "class",    "concept",  "const",    "consteval",
+      "constexpr", "constinit", "continue",  "default",  "delete",   "do",       "double",
+      "else",      "enum",      "explicit",  "export",   "extern",   "false",    "float",
+      "for",       "friend",    "goto",      "if",       "inline",   "int",      "long",
+      "mutable",   "namespace", "new",       "noexcept", "not",      "nullptr",  "operator",
+      "or",        "private",   "protected", "public",   "register", "requires", "return",
+      "short",     "signed",    "sizeof",    "static",   "struct",   "switch",   "template",
+      "this",      "throw",     "true",      "try",      "typedef",  "typeid",   "typename",
+      "union",     "unsigned",  "using",     "virtual",  "void",     "volatile", "while",
+      "xor"};
+  if (kKeywords.count(out) != 0) out += "_";
   return out;
 }
 

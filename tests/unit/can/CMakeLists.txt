@@ -20,9 +20,16 @@ add_executable(can_unit_tests
 target_include_directories(can_unit_tests PRIVATE .)
 target_compile_definitions(can_unit_tests PRIVATE
   ACTIVEDOOR_DOOR_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
+  ACTIVEDOOR_CODEGEN_LAYOUTS_DBC="${PROJECT_SOURCE_DIR}/tests/data/codegen_layouts.dbc"
   ACTIVEDOOR_DBC_CORPUS="${PROJECT_SOURCE_DIR}/tests/data/dbc_corpus")
+# Codecs generated from a DBC of layouts door.dbc does not use (64-bit, IEEE double, extended
+# id, a multiplexor without value table, negative labels), held to the generic codec like the
+# door's own (generated_codec_test.cc).
+activedoor_dbc_codec(codegen_layouts_codec DBC ${PROJECT_SOURCE_DIR}/tests/data/codegen_layouts.dbc
+                     NAME tests/data/codegen_layouts.dbc NAMESPACE activedoor::can::codegen_layouts
+                     STEM activedoor/can/codegen_layouts_codec)
 target_link_libraries(can_unit_tests PRIVATE activedoor_can activedoor_door_codec_testing
-                      GTest::gtest_main)
+                      codegen_layouts_codec_testing GTest::gtest_main)
 activedoor_warnings(can_unit_tests)
 gtest_discover_tests(can_unit_tests PROPERTIES LABELS unit)
 

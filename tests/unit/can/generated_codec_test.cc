@@ -1,6 +1,7 @@
-// The codecs generated from hal/door.dbc (activedoor/can/door_codec.h) against the generic
-// codec of the signal database (codec.h), for every message: the same frame bits for the same
-// values, the same values bit for bit from the same frame, and the same frames rejected.
+// The codecs generated from hal/door.dbc (activedoor/can/door_codec.h), and from a DBC of the
+// layouts door.dbc does not use (tests/data/codegen_layouts.dbc), against the generic codec of
+// the signal database (codec.h), for every message: the same frame bits for the same values,
+// the same values bit for bit from the same frame, and the same frames rejected.
 // Any slip of the generator in a start bit, a chunk shift, the byte order, the sign
 // extension, a factor or an offset changes either the packed bytes or a decoded value.
 #include "activedoor/can/generated_codec.h"
@@ -14,14 +15,35 @@
 #include <vector>
 
 #include "activedoor/can/codec.h"
+#include "activedoor/can/codegen_layouts_codec_testing.h"
+#include "activedoor/can/dbc_parser.h"
 #include "activedoor/can/door_codec_testing.h"
 #include "test_support.h"
 
 namespace activedoor::can {
 namespace {
 
-using door::testing::MessageCodec;
-using testing::DoorDatabase;
+using MessageCodec = GeneratedMessage;
+
+const Database& LayoutsDatabase() {
+  static const Database database = [] {
+    Expected<Database> loaded = LoadDbc(ACTIVEDOOR_CODEGEN_LAYOUTS_DBC, {.strict = true});
+    if (!loaded) ADD_FAILURE() << loaded.message();
+    return loaded ? std::move(loaded.value()) : Database();
+  }();
+  return database;
+}
+
+// A database and the codecs generated from it.
+struct Generated {
+  const char* file;
+  const Database& (*database)();
+  std::span<const MessageCodec> (*messages)();
+};
+const Generated kGenerated[] = {
+    {"hal/door.dbc", &testing::DoorDatabase, &door::testing::Messages},
+    {"tests/data/codegen_layouts.dbc", &LayoutsDatabase, &codegen_layouts::testing::Messages},
+};
 
 // Random values on the raw grid of each signal and inside its DBC range, built the way the
 // decoder computes a physical value (raw * factor + offset), labelled signals from their
@@ -30,10 +52,15 @@ std::vector<double> RandomValues(const Message& message, std::mt19937_64& rng) {
   std::vector<double> values(message.signals.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
     const Signal& s = message.signals[i];
-    if (s.value_type == ValueType::kFloat32) {
-      std::uniform_real_distribution<float> u(static_cast<float>(s.minimum),
-                                              static_cast<float>(s.maximum));
-      values[i] = static_cast<double>(u(rng));
+    if (s.value_type != ValueType::kInteger) {
+      // Floats: inside the range and, for float32, a float (so both codecs see the same one).
+      const double limit = s.value_type == ValueType::kFloat32 ? 1e38 : 1e300;
+      std::uniform_real_distribution<double> u(std::max(s.minimum, -limit),
+                                               std::min(s.maximum, limit));
+      values[i] = u(rng);
+      if (s.value_type == ValueType::kFloat32) {
+        values[i] = static_cast<double>(static_cast<float>(values[i]));
+      }
       continue;
     }
     if (!s.value_labels.empty()) {
@@ -41,10 +68,12 @@ std::vector<double> RandomValues(const Message& message, std::mt19937_64& rng) {
       values[i] = static_cast<double>(s.value_labels[pick(rng)].raw) * s.factor + s.offset;
       continue;
     }
-    // Raw values whose physical value lies in [minimum, maximum].
+    // Raw values whose physical value lies in [minimum, maximum] (below 2^62, so that a 64-bit
+    // raw value stays exact on its way through a double).
     const double a = (s.minimum - s.offset) / s.factor, b = (s.maximum - s.offset) / s.factor;
-    const auto lo = static_cast<std::int64_t>(std::ceil(std::min(a, b)));
-    const auto hi = static_cast<std::int64_t>(std::floor(std::max(a, b)));
+    const double bound = std::ldexp(1.0, 62);
+    const auto lo = static_cast<std::int64_t>(std::max(std::ceil(std::min(a, b)), -bound));
+    const auto hi = static_cast<std::int64_t>(std::min(std::floor(std::max(a, b)), bound));
     std::uniform_int_distribution<std::int64_t> raw(lo, hi);
     values[i] = static_cast<double>(raw(rng)) * s.factor + s.offset;
   }
@@ -82,28 +111,35 @@ void ExpectSameDecode(const Message& message, const MessageCodec& codec, const F
   }
 }
 
-class GeneratedCodec : public ::testing::Test {
- protected:
-  const Message& MessageOf(const MessageCodec& codec) {
-    const Message* message = DoorDatabase().FindMessage(codec.name);
-    EXPECT_NE(message, nullptr) << codec.name;
-    return *message;
-  }
-};
-
-TEST_F(GeneratedCodec, CoversEveryMessageOfTheDatabaseWithItsExactLayout) {
-  std::size_t on_bus = 0;
-  for (const Message& m : DoorDatabase().messages()) on_bus += m.independent_signals ? 0 : 1;
-  EXPECT_EQ(door::testing::Messages().size(), on_bus);
-  for (const MessageCodec& codec : door::testing::Messages()) {
-    EXPECT_TRUE(CheckLayout(MessageOf(codec), codec.layout())) << codec.name;
+// Every generated message codec with its message in the database it was generated from.
+template <class Body>
+void ForEachMessage(Body&& body) {
+  for (const Generated& generated : kGenerated) {
+    for (const MessageCodec& codec : generated.messages()) {
+      const Message* message = generated.database().FindMessage(codec.name);
+      ASSERT_NE(message, nullptr) << generated.file << ": " << codec.name;
+      SCOPED_TRACE(std::string(generated.file) + ": " + codec.name);
+      body(*message, codec);
+    }
   }
 }
 
-TEST_F(GeneratedCodec, PacksRandomInRangeValuesToTheSameBitsAsEncode) {
+TEST(GeneratedCodec, CoversEveryMessageOfTheDatabaseWithItsExactLayout) {
+  for (const Generated& generated : kGenerated) {
+    std::size_t on_bus = 0;
+    for (const Message& m : generated.database().messages()) {
+      on_bus += m.independent_signals ? 0 : 1;
+    }
+    EXPECT_EQ(generated.messages().size(), on_bus) << generated.file;
+  }
+  ForEachMessage([](const Message& message, const MessageCodec& codec) {
+    EXPECT_TRUE(CheckLayout(message, codec.layout())) << codec.name;
+  });
+}
+
+TEST(GeneratedCodec, PacksRandomInRangeValuesToTheSameBitsAsEncode) {
   std::mt19937_64 rng(20261221);
-  for (const MessageCodec& codec : door::testing::Messages()) {
-    const Message& message = MessageOf(codec);
+  ForEachMessage([&](const Message& message, const MessageCodec& codec) {
     for (int n = 0; n < 2000; ++n) {
       const std::vector<double> values = RandomValues(message, rng);
       Expected<Frame> expected = Encode(message, values);
@@ -117,17 +153,16 @@ TEST_F(GeneratedCodec, PacksRandomInRangeValuesToTheSameBitsAsEncode) {
       EXPECT_EQ(got.data, expected->data) << "bytes beyond the payload must stay zero";
       ExpectSameDecode(message, codec, *expected, "sample " + std::to_string(n));
     }
-  }
+  });
 }
 
-TEST_F(GeneratedCodec, DecodesAndRejectsRandomPayloadsExactlyLikeDecode) {
+TEST(GeneratedCodec, DecodesAndRejectsRandomPayloadsExactlyLikeDecode) {
   // Random bytes reach the range, label and multiplexor checks of every signal (a random
   // 16-bit hinge angle is out of range two times in three); frames that differ from a valid
   // one in a single byte test the accepted side.
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> byte(0, 255);
-  for (const MessageCodec& codec : door::testing::Messages()) {
-    const Message& message = MessageOf(codec);
+  ForEachMessage([&](const Message& message, const MessageCodec& codec) {
     int accepted = 0;
     for (int n = 0; n < 4000; ++n) {
       Frame frame = *Encode(message, RandomValues(message, rng));
@@ -143,13 +178,12 @@ TEST_F(GeneratedCodec, DecodesAndRejectsRandomPayloadsExactlyLikeDecode) {
       ExpectSameDecode(message, codec, frame, "payload " + std::to_string(n));
     }
     EXPECT_GT(accepted, 0) << codec.name;
-  }
+  });
 }
 
-TEST_F(GeneratedCodec, RejectsEveryWrongLengthIdAndFormatLikeDecode) {
+TEST(GeneratedCodec, RejectsEveryWrongLengthIdAndFormatLikeDecode) {
   std::mt19937_64 rng(11);
-  for (const MessageCodec& codec : door::testing::Messages()) {
-    const Message& message = MessageOf(codec);
+  ForEachMessage([&](const Message& message, const MessageCodec& codec) {
     const Frame good = *Encode(message, RandomValues(message, rng));
     for (int size = 0; size <= kMaxFdSize; ++size) {
       if (size == message.size) continue;
@@ -169,13 +203,12 @@ TEST_F(GeneratedCodec, RejectsEveryWrongLengthIdAndFormatLikeDecode) {
     Frame format = good;
     format.fd = !format.fd;
     ExpectSameDecode(message, codec, format, "other format");
-  }
+  });
 }
 
-TEST_F(GeneratedCodec, RejectsValuesOutsideTheRangeLikeEncode) {
+TEST(GeneratedCodec, RejectsValuesOutsideTheRangeLikeEncode) {
   std::mt19937_64 rng(3);
-  for (const MessageCodec& codec : door::testing::Messages()) {
-    const Message& message = MessageOf(codec);
+  ForEachMessage([&](const Message& message, const MessageCodec& codec) {
     for (std::size_t i = 0; i < message.signals.size(); ++i) {
       const Signal& s = message.signals[i];
       const double span = s.maximum - s.minimum;
@@ -199,7 +232,7 @@ TEST_F(GeneratedCodec, RejectsValuesOutsideTheRangeLikeEncode) {
         }
       }
     }
-  }
+  });
 }
 
 }  // namespace

@@ -63,6 +63,19 @@ struct MessageLayout {
   const char* source;  // "hal/door.dbc:57": where the generator read it
 };
 
+// One generated message codec in the generic codec's terms: one double per signal in DBC
+// order, as Encode and Decode take them (the <codec>_testing library lists every message), so
+// a test can hold both codecs side by side.
+struct GeneratedMessage {
+  const char* name;
+  const MessageLayout& (*layout)();
+  // Unpacks into values[i] / present[i] per signal (sized like the message's signals).
+  CodecResult (*unpack)(const Frame& frame, std::span<double> values,
+                        std::span<std::uint8_t> present);
+  // Packs; a value the struct member cannot hold is kOutOfRange (it is outside the DBC range).
+  CodecResult (*pack)(std::span<const double> values, Frame& frame);
+};
+
 // Ok if `message` (from the database loaded at run time) has exactly the layout the codec was
 // generated from: same id, format, size, and per signal the same name, bits, byte order, sign,
 // type, factor, offset, range, multiplexing and value labels. Otherwise an error naming the

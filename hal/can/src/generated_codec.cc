@@ -1,6 +1,6 @@
 #include "activedoor/can/generated_codec.h"
 
-#include <cstring>
+#include <cstdio>
 #include <string>
 
 #include "activedoor/can/codec.h"
@@ -8,7 +8,11 @@
 namespace activedoor::can {
 namespace {
 
-std::string Text(double value) { return std::to_string(value); }
+std::string Text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", value);
+  return text;
+}
 
 const char* ToText(ByteOrder order) {
   return order == ByteOrder::kLittleEndian ? "Intel (@1)" : "Motorola (@0)";

@@ -9,17 +9,17 @@ namespace activedoor::devices {
 namespace {
 
 namespace door = can::door;
-using Status = door::UltrasonicDistance::Status;
+using WireStatus = door::UltrasonicDistance::Status;
 
 constexpr const char* kStatusLabels[] = {"Ok", "Blind", "Degraded", "Fault"};
 constexpr double kMaxEcho = 4.094;  // [m] largest distance that is an echo (raw 4094)
 
 // UltrasonicStatus is the VAL_ table of Ultrasonic_Status in hal/door.dbc, value for value.
-static_assert(static_cast<int>(Status::kOk) == static_cast<int>(UltrasonicStatus::kOk) &&
-              static_cast<int>(Status::kBlind) == static_cast<int>(UltrasonicStatus::kBlind) &&
-              static_cast<int>(Status::kDegraded) ==
+static_assert(static_cast<int>(WireStatus::kOk) == static_cast<int>(UltrasonicStatus::kOk) &&
+              static_cast<int>(WireStatus::kBlind) == static_cast<int>(UltrasonicStatus::kBlind) &&
+              static_cast<int>(WireStatus::kDegraded) ==
                   static_cast<int>(UltrasonicStatus::kDegraded) &&
-              static_cast<int>(Status::kFault) == static_cast<int>(UltrasonicStatus::kFault));
+              static_cast<int>(WireStatus::kFault) == static_cast<int>(UltrasonicStatus::kFault));
 
 }  // namespace
 
@@ -39,7 +39,7 @@ can::Expected<can::Frame> UltrasonicCodec::Encode(const UltrasonicDistances& d) 
     return distance ? std::clamp(*distance, 0.0, kMaxEcho) : kUltrasonicNoEcho;
   };
   door::UltrasonicDistance out;
-  out.status = static_cast<Status>(d.status);
+  out.status = static_cast<WireStatus>(d.status);
   out.distance1 = wire(d.distance[0]);
   out.distance2 = wire(d.distance[1]);
   out.distance3 = wire(d.distance[2]);

@@ -39,10 +39,10 @@ function(activedoor_dbc_codec name)
   add_dependencies(${name} ${name}_generate)
   target_include_directories(${name} SYSTEM PUBLIC "${gen}")
   target_link_libraries(${name} PUBLIC activedoor_can)
-  target_compile_options(${name} PRIVATE -w)
+  activedoor_warnings(${name})  # unlike fastddsgen's output, ours compiles clean
 
   add_library(${name}_testing STATIC EXCLUDE_FROM_ALL "${gen}/${ARG_STEM}_testing.cc")
   add_dependencies(${name}_testing ${name}_generate)
   target_link_libraries(${name}_testing PUBLIC ${name})
-  target_compile_options(${name}_testing PRIVATE -w)
+  activedoor_warnings(${name}_testing)
 endfunction()

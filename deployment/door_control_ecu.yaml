@@ -1,5 +1,6 @@
-# The door's control stack over DDS: estimation, the mode of operation and the two control
-# laws. Fed by the hal's sensor_frame; its actuator_command goes back through the hal's gate.
+# The door's control stack over DDS: estimation, the collision check, the mode of operation and
+# the two control laws. Fed by the hal's sensor_frame and obstacle_set; its actuator_command
+# goes back through the hal's gate.
 ecu: door_control_ecu
 door: front_left
 binding: fastdds
@@ -8,6 +9,10 @@ qos_profiles: qos_profiles.yaml
 components:
   - name: estimator
     type: door.state_estimation
+  # The door's collision check on the sensed obstacle_set (the hal's ultrasonic array):
+  # collision_state (phi_obs, danger level) and clamping_warning.
+  - name: collision
+    type: perception.collision
   - name: state_machine
     type: door.state_machine
     parameters:

@@ -18,6 +18,10 @@ components:
       can_interface: inproc:door_bus
   - name: estimator
     type: door.state_estimation
+  # The door's collision check on the sensed obstacle_set (the hal's ultrasonic array):
+  # collision_state (phi_obs, danger level) and clamping_warning.
+  - name: collision
+    type: perception.collision
   - name: state_machine
     type: door.state_machine
     parameters:

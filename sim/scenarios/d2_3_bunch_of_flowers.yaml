@@ -10,7 +10,10 @@ door:
   actuator: spindle_actuator.yaml
   geometry: door_geometry_bmw6.yaml
   initial: {angle: 0.0, latched: true}
-simulation: {duration: 8.0, step: 0.001, seed: 3}
+# Ground truth: the blossoms hang 0.6-0.8 m above the ultrasonic array, which sits along the
+# door's lower edge and looks horizontally outward (15 deg half cone); it cannot see them, and
+# on its echoes alone the door's upper part touches the blossoms (-1.1 mm at 0.345 rad).
+simulation: {duration: 8.0, step: 0.001, seed: 3, ground_truth_obstacles: true}
 obstacles:
   - {name: blossom_1, type: sphere, center: [1.45, -1.35, 0.60], radius: 0.12}
   - {name: blossom_2, type: sphere, center: [1.32, -1.30, 0.50], radius: 0.09}

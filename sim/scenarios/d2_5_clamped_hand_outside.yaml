@@ -16,7 +16,10 @@ door:
   actuator: spindle_actuator.yaml
   geometry: door_geometry_bmw6.yaml
   initial: {angle: 0.9, latched: false}
-simulation: {duration: 6.0, step: 0.001, seed: 5}
+# Ground truth: the hand lies in the gap between the closing edge and the B-pillar, behind the
+# ultrasonic array (on the door's outer skin, looking outward); only a sensor that watches the
+# gap would see it.
+simulation: {duration: 6.0, step: 0.001, seed: 5, ground_truth_obstacles: true}
 obstacles:
   - {name: hand, type: box, center: [2.045, -0.84, 0.60], size: [0.05, 0.12, 0.09], stiffness: 10000}
 commands:

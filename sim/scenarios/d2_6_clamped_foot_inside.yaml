@@ -11,7 +11,9 @@ door:
   actuator: spindle_actuator.yaml
   geometry: door_geometry_bmw6.yaml
   initial: {angle: 0.8, latched: false}
-simulation: {duration: 6.0, step: 0.001, seed: 6}
+# Ground truth: the foot rests on the sill inside the car, behind the ultrasonic array (on the
+# door's outer skin, looking outward); only a sensor that watches the gap would see it.
+simulation: {duration: 6.0, step: 0.001, seed: 6, ground_truth_obstacles: true}
 obstacles:
   - {name: foot, type: box, center: [1.42, -0.74, -0.15], size: [0.26, 0.10, 0.12], stiffness: 20000}
 commands:

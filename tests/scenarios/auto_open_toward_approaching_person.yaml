@@ -12,7 +12,9 @@ door:
   params: swing_door_bmw3_like.yaml
   geometry: door_geometry_bmw6.yaml
   initial: {angle: 0.05, latched: false}
-simulation: {duration: 2.2, step: 0.001, seed: 23}
+# Ground truth: on the array's echoes (a range each, placed on the sensor's axis, refreshed
+# every 20 ms) the opening door keeps only 12 mm from the approaching person instead of 30 mm.
+simulation: {duration: 2.2, step: 0.001, seed: 23, ground_truth_obstacles: true}
 obstacles:
   - {name: person, type: cylinder, center: [1.6, -2.2, -0.35], radius: 0.2, height: 1.8, velocity: [0, 0.1, 0]}
 commands:

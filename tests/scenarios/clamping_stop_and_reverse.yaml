@@ -7,7 +7,9 @@ door:
   params: swing_door_bmw3_like.yaml
   geometry: door_geometry_bmw6.yaml
   initial: {angle: 0.6, latched: false}
-simulation: {duration: 5.0, step: 0.001, seed: 18}
+# Ground truth: the hand lies in the gap between the closing edge and the B-pillar, behind the
+# ultrasonic array (on the door's outer skin, looking outward).
+simulation: {duration: 5.0, step: 0.001, seed: 18, ground_truth_obstacles: true}
 obstacles:
   - {name: hand, type: box, center: [2.045, -0.84, 0.60], size: [0.05, 0.12, 0.09], stiffness: 10000}
 commands:

@@ -7,7 +7,11 @@ door:
   params: swing_door_bmw3_like.yaml
   geometry: door_geometry_bmw6.yaml
   initial: {angle: 0.02, latched: false}
-simulation: {duration: 4.0, step: 0.001, seed: 14}
+# Ground truth: the array measures a range only, and the hal places each echo on its sensor's
+# axis. From the nearly closed door the post (0.9 m from the hinge, off every axis) then looks
+# like an obstacle at 0.61 rad instead of 1.07 rad, the door stop brakes the swing early and it
+# peaks at 1.83 rad/s, short of the 1.9 rad/s this scene is about.
+simulation: {duration: 4.0, step: 0.001, seed: 14, ground_truth_obstacles: true}
 obstacles:
   # 0.9 m from the hinge, first contact near 1.1 rad: with the hal's 50 N m the door stops from
   # 2 rad/s in about 0.6 rad, so the post stands that far beyond where the hand lets go.

@@ -42,13 +42,18 @@ std::vector<std::string> ScenarioFiles() {
 
 std::string Stem(const std::string& file) { return std::filesystem::path(file).stem().string(); }
 
-runtime::Expected<ScenarioRun> RunScenario(const std::string& file) {
+// `ground_truth`: the world adds the true obstacles to obstacle_set, which then supersede the
+// ultrasonic echoes (activedoor sim --ground-truth-obstacles) — for tests about something else
+// than sensing.
+runtime::Expected<ScenarioRun> RunScenario(const std::string& file, bool ground_truth = false) {
   runtime::ComponentRegistry registry;
   RegisterAllComponents(registry);
   LockstepRunOptions options;
   options.scenario = file;
-  options.run_dir = std::string(ACTIVEDOOR_SCENARIO_RUNS) + "/" + Stem(file);
+  options.run_dir = std::string(ACTIVEDOOR_SCENARIO_RUNS) + "/" + Stem(file) +
+                    (ground_truth ? "-ground-truth" : "");
   options.record_topics = false;
+  if (ground_truth) options.parameters.emplace_back("world.ground_truth_obstacles", "true");
   return RunScenarioLockstep(options, registry);
 }
 
@@ -140,9 +145,13 @@ double PeakSpeed(const ScenarioRun& run) {
 // speed goes as 1/sqrt(m_rel): ideally 1.53 times faster when light. The hand's finite
 // stiffness and force bandwidth spread the push over the motion and the real inertia is only
 // partly compensated, so less is seen (measured 1.26); 1.15 is well clear of "no effect".
+// On ground truth: both scenes swing towards a post, and on the ultrasonic echoes (a range each,
+// placed on the sensor's axis) the post looks near from the closed door, so the door stop
+// brakes both swings early and caps the light door's speed — which says nothing about the
+// profile. Each scene's own expectations hold on sensing (Scenario.EveryExpectationHolds).
 TEST(UserProfile, SelectedAtRunTimeTheLightDoorSwingsFasterThanTheHeavyOne) {
-  auto light = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/profile_light_swing.yaml");
-  auto heavy = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/profile_heavy_swing.yaml");
+  auto light = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/profile_light_swing.yaml", true);
+  auto heavy = RunScenario(ACTIVEDOOR_SCENARIO_DIR "/profile_heavy_swing.yaml", true);
   ASSERT_TRUE(light) << light.message();
   ASSERT_TRUE(heavy) << heavy.message();
   EXPECT_GT(PeakSpeed(*light), 1.15 * PeakSpeed(*heavy))
@@ -175,9 +184,11 @@ runtime::Expected<ScenarioRun> RunWith(const std::string& file,
   return RunScenarioLockstep(options, registry);
 }
 
-// The lock-step deployment with the state machine's clamping_warning input remapped to a topic
-// nobody publishes: the stack never hears of a body part in the gap (clamping protection off),
-// everything else as deployed. Data only, no code path of the stack changes.
+// The lock-step deployment with the state machine's clamping_warning and collision_state inputs
+// remapped to topics nobody publishes: the stack never hears of a body part in the gap
+// (clamping protection off: the clamping warning, and the collision check's danger level, whose
+// stiff wall also stops a closing door before a body part), everything else as deployed. Data
+// only, no code path of the stack changes.
 // `name` keeps the files of tests that ctest runs in parallel apart.
 std::string DeploymentWithoutClampingProtection(const std::string& name) {
   YAML::Node d = YAML::LoadFile(kSimLockstepDeployment);
@@ -187,6 +198,7 @@ std::string DeploymentWithoutClampingProtection(const std::string& name) {
   for (YAML::Node c : d["components"]) {
     if (c["type"].as<std::string>() != "door.state_machine") continue;
     c["remap"]["clamping_warning"] = "clamping_warning_unplugged";
+    c["remap"]["collision_state"] = "collision_state_unplugged";
     found = true;
   }
   EXPECT_TRUE(found) << kSimLockstepDeployment << ": no door.state_machine";

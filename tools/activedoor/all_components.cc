@@ -1,5 +1,6 @@
 #include "all_components.h"
 
+#include "activedoor/collision/register.h"
 #include "activedoor/demo/register.h"
 #include "activedoor/hal/register.h"
 #include "activedoor/impedance_control/register.h"
@@ -20,6 +21,7 @@ void RegisterAllComponents(runtime::ComponentRegistry& registry) {
   state_machine::RegisterComponents(registry);
   motion_control::RegisterComponents(registry);
   impedance_control::RegisterComponents(registry);
+  collision::RegisterComponents(registry);
 }
 
 }  // namespace activedoor::tools

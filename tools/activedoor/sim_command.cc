@@ -15,7 +15,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: activedoor sim <scenario.yaml> [--out DIR] [--deployment FILE] "
-    "[--set component.parameter=value ...] [--quiet]\n"
+    "[--set component.parameter=value ...] [--ground-truth-obstacles] [--quiet]\n"
     "       activedoor sim <scenario.yaml> --hil [--realtime] [--ecus a.yaml,b.yaml] "
     "[--world w.yaml] [--interface vcan0|inproc:NAME] [--domain N] [--out DIR]\n";
 
@@ -54,6 +54,10 @@ std::optional<LockstepRunOptions> Parse(const std::vector<std::string>& args, bo
         return std::nullopt;
       }
       o.parameters.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (s == "--ground-truth-obstacles") {
+      // Not a sensor: the world adds the true primitives to obstacle_set (source SIMULATION),
+      // to compare the door on sensing with the door on ground truth.
+      o.parameters.emplace_back("world.ground_truth_obstacles", "true");
     } else if (s == "--hil") {
       hil.enabled = true;
     } else if (s == "--realtime") {
@@ -125,7 +129,8 @@ int Report(runtime::Expected<ScenarioRun> run, const std::string& run_dir, std::
 int Hil(const LockstepRunOptions& lockstep, const HilArgs& hil,
         const runtime::ComponentRegistry& registry, std::ostream& out, std::ostream& err) {
   if (!lockstep.parameters.empty() || lockstep.deployment != kSimLockstepDeployment) {
-    err << "activedoor sim: --set and --deployment are for lock-step runs; --hil uses "
+    err << "activedoor sim: --set, --ground-truth-obstacles and --deployment are for lock-step "
+           "runs; --hil uses "
            "deployment/door_*_ecu.yaml\n";
     return 2;
   }

@@ -1,5 +1,6 @@
 #include "activedoor/sim/runner/scenario_world.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,13 +16,12 @@
 namespace activedoor::sim {
 namespace {
 
-// collision_state and clamping_warning go out every kCollisionStatePeriod; a moving obstacle's
-// phi_obs is recomputed every kPhiObsRefresh (expectations.h, whose phi_obs checks rely on them).
-constexpr double kCollisionPeriod = kCollisionStatePeriod;
+// A moving obstacle's true phi_obs is recomputed every kPhiObsRefresh (expectations.h, whose
+// phi_obs checks rely on it).
 constexpr double kMovingObstacleRefresh = kPhiObsRefresh;
-constexpr double kClosing = -0.01;          // [rad/s] below this the door is closing
-constexpr double kPressTime = 0.1;          // [s] a brief press of a remote-key button
-constexpr double kUltrasonicPeriod = 0.02;  // [s] a new measurement per Ultrasonic_Distance
+constexpr double kTrueObstaclesPeriod = 0.02;  // [s] as often as the ultrasonic array reports
+constexpr double kPressTime = 0.1;             // [s] a brief press of a remote-key button
+constexpr double kUltrasonicPeriod = 0.02;     // [s] a new measurement per Ultrasonic_Distance
 
 double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -58,6 +58,8 @@ runtime::Status ScenarioWorld::OnConfigure() {
   door_.emplace(std::move(*door));
 
   phi_obs_ = max_opening_.value();
+  ground_truth_obstacles_ = ground_truth_param_.value() || scenario_->ground_truth_obstacles;
+  next_true_obstacles_t_ = -1e9;
   clearance_.reset();
   trace_.obstacles.clear();
   for (const Obstacle& o : scenario_->obstacles) {
@@ -203,42 +205,62 @@ void ScenarioWorld::InjectFault(FaultKind kind) {
                                                                   : ecus::SensorNodeFault::kBadCrc);
 }
 
-void ScenarioWorld::PublishObstacles(double t, double angle, double velocity) {
-  msg::CollisionState c;
-  msg::ClampingWarning w;
-  w.level(msg::CLAMP_LEVEL_NONE);
-  c.danger_level(msg::DANGER_NONE);
-  c.minimum_distance(rigid_clearance_);
-  c.time_to_collision(-1.0);
-  if (clearance_) {
-    if (clearance_->has_moving_obstacles() && t - last_obstacles_t_ >= kMovingObstacleRefresh) {
-      phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
-      last_obstacles_t_ = t;
+// Ground truth for the judge: phi_obs of the true obstacles (the trace's phi_obs, which the
+// expectations hold the door to). The door's own collision check (perception.collision) sees
+// only what the sensors report.
+void ScenarioWorld::RefreshPhiObs(double t) {
+  if (!clearance_ || !clearance_->has_moving_obstacles()) return;
+  if (t - last_obstacles_t_ < kMovingObstacleRefresh) return;
+  phi_obs_ = clearance_->FirstContact(0.0, max_opening_.value(), collision_margin_.value());
+  last_obstacles_t_ = t;
+}
+
+// --ground-truth-obstacles: the true primitives (moved to time t) as an obstacle_set of source
+// SOURCE_SIMULATION, ids 1001.., for comparisons with sensing and for what the array cannot
+// see. A scenario's cylinder stands on its base centre; the message's is centred.
+void ScenarioWorld::PublishTrueObstacles(double t) {
+  if (t < next_true_obstacles_t_) return;
+  next_true_obstacles_t_ = t + kTrueObstaclesPeriod - 0.5 * scenario_->step;
+  std::vector<msg::Obstacle> out;
+  for (std::size_t i = 0; i < scenario_->obstacles.size(); ++i) {
+    const Obstacle& o = scenario_->obstacles[i];
+    Eigen::Vector3d center = o.center + o.velocity * std::max(t, 0.0);
+    msg::Obstacle m;
+    m.id(static_cast<std::uint32_t>(1001 + i));
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    switch (o.shape) {
+      case ObstacleShape::kBox:
+        m.shape(msg::SHAPE_BOX);
+        m.size().x(o.size.x());
+        m.size().y(o.size.y());
+        m.size().z(o.size.z());
+        q = Eigen::Quaterniond(o.rotation);
+        break;
+      case ObstacleShape::kSphere:
+        m.shape(msg::SHAPE_SPHERE);
+        m.size().x(o.radius);
+        break;
+      case ObstacleShape::kCylinder:
+        m.shape(msg::SHAPE_CYLINDER);
+        m.size().x(o.radius);
+        m.size().z(o.height);
+        center.z() += 0.5 * o.height;
+        break;
     }
-    if (rigid_clearance_ < 0) {
-      c.danger_level(msg::DANGER_COLLISION);
-    } else if (rigid_clearance_ < collision_margin_.value()) {
-      c.danger_level(msg::DANGER_WARNING);
-    }
-    const Clearance body = clearance_->At(angle, /*only_compliant=*/true);
-    if (body.obstacle >= 0 && body.distance < clamping_gap_.value() &&
-        (velocity < kClosing || body.distance < 0.0)) {
-      const Obstacle& o = scenario_->obstacles[static_cast<std::size_t>(body.obstacle)];
-      w.level(body.distance < 0.25 * clamping_gap_.value() ? msg::CLAMP_LEVEL_STOP
-                                                           : msg::CLAMP_LEVEL_WARNING);
-      // Below the sill line a foot, otherwise fingers at the closing edge.
-      w.zone(o.center.z() < 0.0 ? msg::CLAMP_ZONE_SILL_INSIDE
-                                : msg::CLAMP_ZONE_CLOSING_EDGE_OUTSIDE);
-      w.gap(std::max(body.distance, 0.0));
-      w.location().x(o.center.x());
-      w.location().y(o.center.y());
-      w.location().z(o.center.z());
-      w.confidence(1.0F);
-    }
+    m.pose().position().x(center.x());
+    m.pose().position().y(center.y());
+    m.pose().position().z(center.z());
+    m.pose().orientation().w(q.w());
+    m.pose().orientation().x(q.x());
+    m.pose().orientation().y(q.y());
+    m.pose().orientation().z(q.z());
+    m.confidence(1.0F);
+    m.source(msg::SOURCE_SIMULATION);
+    out.push_back(m);
   }
-  c.max_collision_free_position({phi_obs_});
-  (void)collision_.Publish(c);
-  (void)clamping_.Publish(w);
+  msg::ObstacleSet set;
+  set.obstacles(std::move(out));
+  (void)true_obstacles_.Publish(set);
 }
 
 void ScenarioWorld::MeasureUltrasonic(double t, double angle) {
@@ -279,6 +301,7 @@ void ScenarioWorld::Cycle() {
     if (!buttons_sent_) PressButtons(-1.0);  // the remote control's receiver is on from the start
     SetContacts(dt, door.angle, door.velocity);  // obstacles are solid from the first step
     MeasureUltrasonic(t, door.angle);
+    if (ground_truth_obstacles_) PublishTrueObstacles(t);
     ExchangeFrames(now);
     return;
   }
@@ -308,10 +331,8 @@ void ScenarioWorld::Cycle() {
   MeasureUltrasonic(t, door.angle);
   ExchangeFrames(now);  // the plant steps
   MeasureContacts(t, velocity_before);
-  if (t >= next_obstacles_t_) {
-    PublishObstacles(t, door.angle, door.velocity);
-    next_obstacles_t_ = t + kCollisionPeriod - 0.5 * dt;
-  }
+  RefreshPhiObs(t);
+  if (ground_truth_obstacles_) PublishTrueObstacles(t);
   Record(t, simulator_->drive());
 }
 

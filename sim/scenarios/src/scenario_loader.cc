@@ -534,8 +534,9 @@ runtime::Expected<Scenario> Parse(const config::Document& doc, const Parser& p) 
   s.description = Parser::Text(root["description"], false);
   s.source = Parser::Text(root["source"], false);
   const Node sim = root["simulation"];
-  if (sim.ExpectMap({"duration", "step", "seed"})) {
+  if (sim.ExpectMap({"duration", "step", "seed", "ground_truth_obstacles"})) {
     s.duration = Parser::Number(sim["duration"], kDuration, 1.0, true);
+    s.ground_truth_obstacles = sim["ground_truth_obstacles"].Flag().value_or(false);
     s.step = Parser::Number(sim["step"], kStep, 1e-3, false);
     s.seed = static_cast<std::uint64_t>(sim["seed"].Integer(0, kMaxSeed).value_or(1));
   }

@@ -16,14 +16,15 @@ struct ExpectationResult {
   bool passed = false;
 };
 
-// How long after the world changes phi_obs the door may still move on the value before [s]:
-// the chain from an obstacle to the command. The world recomputes a moving obstacle's phi_obs
-// 100 ms after its last refresh (kPhiObsRefresh), at a publication of collision_state, which
-// goes out every 10 ms (kCollisionStatePeriod) — so a refresh may come one period late — and
-// the stack acts on it in its next control cycle (kControlCycle: one estimate, one command per
-// 1 ms step in lock-step; a slower run adds the difference of its step). Static obstacles never
-// change phi_obs, so the delay matters only for moving ones. The values are those of
-// sim.scenario (scenario_world.cc) and of the lock-step deployment.
+// How long after the true phi_obs changes the door may still move on the value before [s]:
+// the chain from an obstacle to the command. The world's ground truth (the trace's phi_obs)
+// refreshes a moving obstacle's phi_obs 100 ms after its last refresh (kPhiObsRefresh); the
+// door's own collision_state (perception.collision, from the sensed obstacle_set) goes out
+// every 10 ms (kCollisionStatePeriod, its `period`), and the stack acts on it in its next
+// control cycle (kControlCycle: one estimate, one command per 1 ms step in lock-step; a slower
+// run adds the difference of its step). Static obstacles never change the true phi_obs, so the
+// delay matters only for moving ones. The values are those of sim.scenario
+// (scenario_world.cc) and of the lock-step deployment.
 inline constexpr double kPhiObsRefresh = 0.100;
 inline constexpr double kCollisionStatePeriod = 0.010;
 inline constexpr double kControlCycle = 0.001;

@@ -1,12 +1,16 @@
 // sim.scenario: the world a scenario describes, around the door's control stack. It owns the
 // simulated door ECUs (DoorEcuSimulator on a CAN bus, as sim.door_ecus) and, around them,
 // what the scenario scripts: the user's hand and touches, the remote control's buttons, the
-// obstacles — as ground truth, standing in for the perception and collision components until
-// they exist: collision_state with phi_obs, clamping_warning for body parts in the closing
-// gap — and injected faults. The scenario's commands are presses of the remote control's
-// buttons (RemoteControl_Buttons on the CAN bus, decoded by the hal); a scenario's user
-// profile goes out on user_command. It records the run (RunTrace) and, on deactivation, checks the
-// scenario's expectations and writes the run folder when `run_dir` is set.
+// obstacles and injected faults. The obstacles reach the door only through its sensors (the
+// ultrasonic array below; perception.collision turns obstacle_set into collision_state and
+// clamping_warning); the world keeps them as ground truth to judge the expectations (the
+// trace's phi_obs and clearances). With `ground_truth_obstacles` (activedoor sim
+// --ground-truth-obstacles, or a scenario's simulation.ground_truth_obstacles) it also
+// publishes the true primitives as obstacle_set, source SOURCE_SIMULATION, every 20 ms. The
+// scenario's commands are presses of the remote control's buttons (RemoteControl_Buttons on the CAN
+// bus, decoded by the hal); a scenario's user profile goes out on user_command. It records the run
+// (RunTrace) and, on deactivation, checks the scenario's expectations and writes the run folder
+// when `run_dir` is set.
 //
 // Obstacles are solid: every step, each obstacle the door can reach within the step becomes a
 // contact of the plant (door_contact.h), its gap linearised about the door's angle — rigid
@@ -34,10 +38,9 @@
 #include "activedoor/devices/remote_control.h"
 #include "activedoor/hal/can_bus_parameters.h"
 #include "activedoor/msg/actuator.h"
-#include "activedoor/msg/clamping_warning.h"
-#include "activedoor/msg/collision_state.h"
 #include "activedoor/msg/door_estimate.h"
 #include "activedoor/msg/door_mode.h"
+#include "activedoor/msg/obstacle_set.h"
 #include "activedoor/msg/user_command.h"
 #include "activedoor/runtime/ports.h"
 #include "activedoor/sim/ecus/door_ecu_simulator.h"
@@ -80,7 +83,8 @@ class ScenarioWorld final : public runtime::Component {
   void ApplyScript(double t);
   void InjectFault(FaultKind kind);
   void PressButtons(double t);
-  void PublishObstacles(double t, double angle, double velocity);
+  void RefreshPhiObs(double t);
+  void PublishTrueObstacles(double t);
   void ExchangeFrames(std::int64_t now);
   void MeasureUltrasonic(double t, double angle);
   void SetContacts(double dt, double angle, double velocity);
@@ -119,14 +123,12 @@ class ScenarioWorld final : public runtime::Component {
        .min = 0.0,
        .max = 0.5,
        .description = "clearance kept from rigid obstacles when computing phi_obs"}};
-  runtime::Parameter<double> clamping_gap_{
+  runtime::Parameter<bool> ground_truth_param_{
       *this,
-      {.name = "clamping_warning_gap",
-       .unit = "m",
-       .default_value = 0.08,
-       .min = 0.0,
-       .max = 0.5,
-       .description = "a body part closer than this to the closing door raises a warning"}};
+      {.name = "ground_truth_obstacles",
+       .default_value = false,
+       .description = "also publish the true obstacles as obstacle_set (source SIMULATION): "
+                      "for comparisons with sensing, not a sensor"}};
   runtime::Parameter<double> start_delay_{
       *this,
       {.name = "start_delay",
@@ -173,8 +175,7 @@ class ScenarioWorld final : public runtime::Component {
        .description = "contact force of a scripted touch (no torque)"}};
 
   runtime::Output<msg::UserCommand> user_command_{*this, "user_command", "command"};
-  runtime::Output<msg::CollisionState> collision_{*this, "collision_state", "control"};
-  runtime::Output<msg::ClampingWarning> clamping_{*this, "clamping_warning", "control"};
+  runtime::Output<msg::ObstacleSet> true_obstacles_{*this, "obstacle_set", "control"};
   runtime::Input<msg::DoorMode> door_mode_{*this, "door_mode", "state",
                                            [this](const msg::DoorMode& m) { OnMode(m); }};
   runtime::Input<msg::DoorEstimate> estimate_{*this, "door_estimate", "control"};
@@ -206,7 +207,8 @@ class ScenarioWorld final : public runtime::Component {
   double touch_until_ = -1.0;
   double phi_obs_ = 0.0;
   double last_obstacles_t_ = -1.0;
-  double next_obstacles_t_ = 0.0;
+  double next_true_obstacles_t_ = -1e9;
+  bool ground_truth_obstacles_ = false;
   double next_ultrasonic_t_ = -1e9;
   std::vector<ObstacleGap> contact_gaps_;  // of each contact given to the plant this step
   std::vector<double> obstacle_forces_;    // [N] per obstacle, this step

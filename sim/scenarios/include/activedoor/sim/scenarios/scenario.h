@@ -126,6 +126,9 @@ struct Scenario {
   double duration = 0.0;  // [s]
   double step = 1e-3;     // [s]
   std::uint64_t seed = 1;
+  // The world also publishes the true obstacles as obstacle_set (source SIMULATION): for a scene
+  // whose obstacles the door's sensors cannot see; the scenario says why in a comment.
+  bool ground_truth_obstacles = false;
   std::vector<Obstacle> obstacles;
   std::vector<UserAction> user;
   std::vector<Command> commands;

@@ -134,7 +134,7 @@ runtime::Status CollisionComponent::OnConfigure() {
 runtime::Status CollisionComponent::OnActivate() {
   sources_->Clear();
   checker_->SetObstacles({});
-  last_check_ns_.reset();
+  last_check_slot_.reset();
   stale_reported_ = false;
   return {};
 }
@@ -156,9 +156,12 @@ void CollisionComponent::OnObstacles(const msg::ObstacleSet& set) {
 void CollisionComponent::OnEstimate(const msg::DoorEstimate& estimate) {
   const auto stamp = static_cast<std::int64_t>(estimate.header().stamp_ns());
   const auto period_ns = static_cast<std::int64_t>(std::llround(period_ * 1e9));
-  // Half an estimate period of slack, so a 10 ms period is not missed by a 1 ms stamp jitter.
-  if (last_check_ns_ && stamp - *last_check_ns_ < period_ns - 500'000) return;
-  last_check_ns_ = stamp;
+  // One check in each period of the estimate clock, on a grid from time 0 rather than from the
+  // first estimate: a run whose estimates arrive a transport hop later checks at the same
+  // instants, and a stamp's jitter can neither skip nor double a check.
+  const std::int64_t slot = stamp / period_ns;
+  if (last_check_slot_ && slot == *last_check_slot_) return;
+  last_check_slot_ = slot;
 
   if (sources_->Expire(Now().count())) checker_->SetObstacles(sources_->merged());
   const bool known = sources_->known();

@@ -113,7 +113,7 @@ class CollisionComponent final : public runtime::Component {
 
   std::optional<SwingDoorCollision> checker_;
   std::optional<ObstacleSources> sources_;
-  std::optional<std::int64_t> last_check_ns_;
+  std::optional<std::int64_t> last_check_slot_;  // stamp / period of the last check
   bool stale_reported_ = false;
   msg::CollisionState state_out_;
   msg::ClampingWarning clamping_out_;

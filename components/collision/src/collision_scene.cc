@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 namespace activedoor::collision {
 namespace {
@@ -76,17 +77,109 @@ struct CollisionScene::Impl {
     return object;
   }
 
+  // A link that is a right prism (two parallel caps, every other face parallel to their normal
+  // `axis`, as ExtrudedHull and the body boxes are): the hull is its cross-section times the
+  // interval [lo, hi] of axis . x, so a point's nearest point splits into the nearest point of
+  // the cross-section (a 2-D polygon, through the side faces the point is outside of) and the
+  // clamp of axis . x to the interval.
+  struct Prism {
+    Eigen::Vector3d axis;
+    double lo, hi;
+    std::vector<int> sides;  // indices into link_faces
+    // Per side face: the ends of its edge in the cross-section (axis . x = 0).
+    std::vector<Eigen::Vector3d> edge_a, edge_b;
+  };
+  std::vector<std::optional<Prism>> link_prism;
+
+  static std::optional<Prism> FindPrism(const std::vector<Face>& faces,
+                                        const std::vector<Eigen::Vector3d>& v) {
+    constexpr double kParallel = 1e-9;
+    for (std::size_t a = 0; a < faces.size(); ++a)
+      for (std::size_t b = a + 1; b < faces.size(); ++b) {
+        if (faces[a].normal.dot(faces[b].normal) > -1.0 + kParallel) continue;
+        Prism p{faces[a].normal, -faces[b].offset, faces[a].offset, {}, {}, {}};
+        bool ok = true;
+        for (std::size_t i = 0; i < faces.size() && ok; ++i) {
+          if (i == a || i == b) continue;
+          ok = std::abs(faces[i].normal.dot(p.axis)) < kParallel;
+          // The side's edge: its corners projected onto the cross-section, the two extremes
+          // along the edge direction.
+          const Eigen::Vector3d along = p.axis.cross(faces[i].normal);
+          double lo = kInf, hi = -kInf;
+          Eigen::Vector3d ea, eb;
+          for (int c : faces[i].corners) {
+            const Eigen::Vector3d q = v[static_cast<std::size_t>(c)] -
+                                      p.axis.dot(v[static_cast<std::size_t>(c)]) * p.axis;
+            const double t = along.dot(q);
+            if (t < lo) lo = t, ea = q;
+            if (t > hi) hi = t, eb = q;
+          }
+          p.sides.push_back(static_cast<int>(i));
+          p.edge_a.push_back(ea);
+          p.edge_b.push_back(eb);
+        }
+        if (ok) return p;
+      }
+    return std::nullopt;
+  }
+
+  // The nearest point of a prism link to an outside point `c` (link frame); false when `c` lies
+  // inside or on the hull (the caller then takes the deepest face).
+  static bool PrismNearest(const Prism& p, const std::vector<Face>& faces, const Eigen::Vector3d& c,
+                           Eigen::Vector3d& nearest, double& distance) {
+    const double t = p.axis.dot(c);
+    const Eigen::Vector3d q = c - t * p.axis;
+    const double t_clamped = std::clamp(t, p.lo, p.hi);
+    double best = kInf;
+    Eigen::Vector3d in_section = q;
+    for (std::size_t i = 0; i < p.sides.size(); ++i) {
+      const Face& f = faces[static_cast<std::size_t>(p.sides[i])];
+      if (f.normal.dot(c) - f.offset <= 0.0) continue;
+      // Outside this side: the nearest point of the section lies on one such side's edge.
+      const Eigen::Vector3d ab = p.edge_b[i] - p.edge_a[i];
+      const double s = std::clamp((q - p.edge_a[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const Eigen::Vector3d e = p.edge_a[i] + s * ab;
+      const double d = (q - e).squaredNorm();
+      if (d < best) best = d, in_section = e;
+    }
+    if (best == kInf && t == t_clamped) return false;  // inside the section and the interval
+    nearest = in_section + t_clamped * p.axis;
+    distance = (c - nearest).norm();
+    return distance > 0.0;
+  }
+
   // A sphere against a link in closed form: the centre's nearest point on the hull lies on a
   // face whose plane the centre is outside of (in the face, or on one of its edges); inside
   // the hull it lies on the nearest face plane. Exact, and ~20x cheaper than GJK on 64 vertices.
   Proximity SpherePair(int link, const Eigen::Isometry3d& pose, int index) const {
+    return SpherePairAt(
+        link, pose, pose.inverse() * obstacles[static_cast<std::size_t>(index)].position, index);
+  }
+  // The same with the sphere's centre `c` already in the link frame.
+  Proximity SpherePairAt(int link, const Eigen::Isometry3d& pose, const Eigen::Vector3d& c,
+                         int index) const {
     const Obstacle& o = obstacles[static_cast<std::size_t>(index)];
     const double radius = o.size.x() + inflation;
+    const std::vector<Face>& faces = link_faces[static_cast<std::size_t>(link)];
+    Proximity out;
+    out.obstacle = index;
+    out.id = o.id;
+    const std::optional<Prism>& prism = link_prism[static_cast<std::size_t>(link)];
+    if (prism) {
+      Eigen::Vector3d nearest;
+      double best = 0.0;
+      if (PrismNearest(*prism, faces, c, nearest, best)) {
+        const Eigen::Vector3d n = (c - nearest) / best;
+        out.distance = best - radius;
+        out.point_door = pose * nearest;
+        out.point_obstacle = pose * (c - radius * n);
+        return out;
+      }
+    }
     const std::vector<Eigen::Vector3d>& v = links[static_cast<std::size_t>(link)].vertices;
-    const Eigen::Vector3d c = pose.inverse() * o.position;
     double best = kInf, deepest = -kInf;
     Eigen::Vector3d nearest = c, deepest_point = c;
-    for (const Face& f : link_faces[static_cast<std::size_t>(link)]) {
+    for (const Face& f : faces) {
       const double s = f.normal.dot(c) - f.offset;
       if (s > deepest) deepest = s, deepest_point = c - s * f.normal;
       if (s <= 0.0) continue;
@@ -113,9 +206,6 @@ struct CollisionScene::Impl {
         if (d < best) best = d, nearest = e;
       }
     }
-    Proximity out;
-    out.obstacle = index;
-    out.id = o.id;
     if (deepest <= 0.0) {  // centre inside the hull: depth = radius + distance to the nearest face
       const Eigen::Vector3d n = (deepest_point - c).normalized();
       out.distance = deepest - radius;
@@ -128,6 +218,13 @@ struct CollisionScene::Impl {
     out.point_door = pose * nearest;
     out.point_obstacle = pose * (c - radius * n);
     return out;
+  }
+
+  // One pair, building the link's FCL object only when the narrow phase needs it.
+  Proximity PairAt(int link, const Eigen::Isometry3d& pose, int index) const {
+    if (obstacles[static_cast<std::size_t>(index)].shape == ObstacleShape::kSphere)
+      return SpherePair(link, pose, index);
+    return Pair(link, pose, LinkObject(link, pose), index);
   }
 
   Proximity Pair(int link, const Eigen::Isometry3d& pose, const fcl::CollisionObjectd& door,
@@ -262,7 +359,7 @@ struct CollisionScene::Impl {
       const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) *
                                    Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
                                    Eigen::Translation3d(-sweep.point) * pose;
-      const Proximity p = Pair(link, at, LinkObject(link, at), index);
+      const Proximity p = PairAt(link, at, index);
       if (p.distance <= clearance) return delta;
       // No hull point travels farther than lever * angle: an obstacle farther than the rest of
       // the range allows is out of reach, without the exact (trigonometric) step.
@@ -302,6 +399,7 @@ CollisionScene::CollisionScene(std::vector<ConvexHull> links, double extra_infla
       planes.push_back(std::move(f));
       at += 1 + n;
     }
+    impl_->link_prism.push_back(Impl::FindPrism(planes, h.vertices));
     impl_->link_faces.push_back(std::move(planes));
     impl_->link_geometry.push_back(std::move(convex));
   }
@@ -354,7 +452,7 @@ void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
 }
 
 Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int obstacle) const {
-  return impl_->Pair(link, pose, impl_->LinkObject(link, pose), obstacle);
+  return impl_->PairAt(link, pose, obstacle);
 }
 
 std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,

@@ -277,14 +277,39 @@ struct CollisionScene::Impl {
     return out.norm() - bounding_radius[static_cast<std::size_t>(index)];
   }
 
-  // [m] The longest lever of the link's hull about the sweep axis.
-  double Lever(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
-    double lever = 0.0;
+  // Where the link's hull lies about a sweep axis: its longest lever and its extent along the
+  // axis. Turning about the axis keeps both, for every hull point.
+  struct Reach {
+    double lever = 0.0;                        // [m]
+    double axial_lo = kInf, axial_hi = -kInf;  // [m] from sweep.point along sweep.axis
+  };
+  Reach ReachOf(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
+    Reach reach;
     for (const Eigen::Vector3d& v : links[static_cast<std::size_t>(link)].vertices) {
       const Eigen::Vector3d r = pose * v - sweep.point;
-      lever = std::max(lever, (r - sweep.axis.dot(r) * sweep.axis).norm());
+      const double a = sweep.axis.dot(r);
+      reach.lever = std::max(reach.lever, (r - a * sweep.axis).norm());
+      reach.axial_lo = std::min(reach.axial_lo, a);
+      reach.axial_hi = std::max(reach.axial_hi, a);
     }
-    return lever;
+    return reach;
+  }
+
+  // [m] The largest lever about the axis of a link point that could come within `clearance` of
+  // obstacle `index`, so that turning by delta brings the link at most lever * delta nearer to
+  // it: such a point ends within clearance of the obstacle's bounding sphere (centre rho from
+  // the axis, radius R), so its lever is at most rho + R + clearance; it starts no farther than
+  // its arc, lever * delta, from where it ends. 0 when no turn brings them that close: the
+  // sphere lies beyond the hull's axial extent or its longest lever (both kept by the turn).
+  // kPlaneSlack keeps an obstacle at the very edge of either reachable.
+  double ObstacleLever(const Reach& reach, const RevoluteSweep& sweep, int index,
+                       double clearance) const {
+    const Eigen::Vector3d r = obstacles[static_cast<std::size_t>(index)].position - sweep.point;
+    const double a = sweep.axis.dot(r);
+    const double rho = (r - a * sweep.axis).norm();
+    const double R = bounding_radius[static_cast<std::size_t>(index)] + clearance + kPlaneSlack;
+    if (a - R > reach.axial_hi || a + R < reach.axial_lo || rho - R > reach.lever) return 0.0;
+    return std::min(reach.lever, rho + R);
   }
 
   int IndexOf(const fcl::CollisionObjectd* o) const {
@@ -349,9 +374,10 @@ struct CollisionScene::Impl {
     return first;
   }
 
-  // `lever` [m]: the longest lever of the hull about the axis (0: not known).
+  // `lever` [m]: ObstacleLever of the obstacle (0: out of reach, +inf for any angle).
   double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
-                 double clearance, double limit, double lever = 0.0) const {
+                 double clearance, double limit, double lever) const {
+    if (lever <= 0.0) return kInf;
     const ConvexHull& hull = links[static_cast<std::size_t>(link)];
     std::vector<Eigen::Vector3d> moved(hull.vertices.size());
     double delta = 0.0;
@@ -361,9 +387,10 @@ struct CollisionScene::Impl {
                                    Eigen::Translation3d(-sweep.point) * pose;
       const Proximity p = PairAt(link, at, index);
       if (p.distance <= clearance) return delta;
-      // No hull point travels farther than lever * angle: an obstacle farther than the rest of
-      // the range allows is out of reach, without the exact (trigonometric) step.
-      if (lever > 0.0 && p.distance - clearance > lever * (limit - delta)) return kInf;
+      // No hull point that could reach it travels farther than lever * angle: an obstacle
+      // farther than the rest of the range allows is out of reach, without the exact
+      // (trigonometric) step.
+      if (p.distance - clearance > lever * (limit - delta)) return kInf;
       const Eigen::Vector3d n = (p.point_obstacle - p.point_door) / p.distance;
       for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = at * hull.vertices[i];
       const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
@@ -487,8 +514,9 @@ Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const
 double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
                                       const RevoluteSweep& sweep, int obstacle,
                                       double clearance) const {
+  const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
   return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle,
-                        impl_->Lever(link, pose, sweep));
+                        impl_->ObstacleLever(reach, sweep, obstacle, clearance));
 }
 
 double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
@@ -496,13 +524,17 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
   if (sweep.max_angle <= 0.0 || impl_->objects.empty()) return std::max(sweep.max_angle, 0.0);
   // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
   // lies more than clearance + lever * best from the door's box cannot stop the door before
-  // `best`: the tree walk prunes it, and the walk goes nearest box first.
-  const double lever = impl_->Lever(link, pose, sweep);
+  // `best`: the tree walk prunes it, and the walk goes nearest box first. Each candidate then
+  // gets its own, smaller lever (ObstacleLever) before the advancement.
+  const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
+  const double lever = reach.lever;
   double best = sweep.max_angle;
   impl_->Walk(link, pose, [&](int index, double bound, const fcl::CollisionObjectd&, double& dist) {
     dist = clearance + lever * best + 1e-9;
     if (bound > dist) return false;
-    best = std::min(best, impl_->Advance(link, pose, sweep, index, clearance, best, lever));
+    const double own = impl_->ObstacleLever(reach, sweep, index, clearance);
+    if (own <= 0.0 || bound > clearance + own * best + 1e-9) return false;
+    best = std::min(best, impl_->Advance(link, pose, sweep, index, clearance, best, own));
     dist = clearance + lever * best + 1e-9;
     return best <= 0.0;
   });

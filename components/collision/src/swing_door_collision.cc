@@ -143,10 +143,25 @@ std::optional<ClampingAlert> SwingDoorCollision::CheckClamping(
   const Eigen::Vector3d omega = -state.velocity * axis_;
   const RevoluteSweep closing{params_.hinge_lower, axis_, -1,
                               std::max(0.0, state.angle - params_.closed_angle)};
-  std::optional<ClampingAlert> worst;
+  // The most urgent alert is that of the nearest object the closing door reaches: the level
+  // only rises as the gap shrinks. So the gaps come first (cheap), then the reach test (an
+  // advancement over the whole closing range) in order of the gap until one passes; a stable
+  // sort keeps the first of equal gaps, as a scan would.
+  struct Candidate {
+    const BodyNeighbour* neighbour;
+    Proximity proximity;
+  };
+  std::vector<Candidate> candidates;
   for (const BodyNeighbour& n : near_body_) {
     const Proximity p = scene_.Between(0, pose, n.obstacle);
-    if (p.distance > c.warning_gap + margin) continue;
+    if (p.distance <= c.warning_gap + margin) candidates.push_back({&n, p});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.proximity.distance < b.proximity.distance;
+  });
+  for (const Candidate& candidate : candidates) {
+    const BodyNeighbour& n = *candidate.neighbour;
+    const Proximity& p = candidate.proximity;
     // Only an object the closing door actually reaches is in the gap.
     if (!std::isfinite(scene_.FreeRotationTo(0, pose, closing, n.obstacle))) continue;
     ClampingAlert alert;
@@ -165,11 +180,9 @@ std::optional<ClampingAlert> SwingDoorCollision::CheckClamping(
     alert.closing_speed = omega.cross(r).dot(TowardsObstacle(p));
     alert.location = p.point_obstacle;
     alert.confidence = o.confidence;
-    if (!worst || alert.level > worst->level ||
-        (alert.level == worst->level && alert.gap < worst->gap))
-      worst = alert;
+    return alert;
   }
-  return worst;
+  return std::nullopt;
 }
 
 }  // namespace activedoor::collision

@@ -523,21 +523,38 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
                                     const RevoluteSweep& sweep, double clearance) const {
   if (sweep.max_angle <= 0.0 || impl_->objects.empty()) return std::max(sweep.max_angle, 0.0);
   // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
-  // lies more than clearance + lever * best from the door's box cannot stop the door before
-  // `best`: the tree walk prunes it, and the walk goes nearest box first. Each candidate then
-  // gets its own, smaller lever (ObstacleLever) before the advancement.
+  // lies more than clearance + lever * max_angle from the door's box cannot stop the door
+  // within the range: the tree walk prunes it. Each candidate then gets its own, smaller lever
+  // (ObstacleLever) and from it a lower bound on the angle that reaches it; advancing in the
+  // order of that bound finds a near stop early, and every candidate whose bound exceeds the
+  // best angle so far is skipped without the narrow phase (the answer, the least stop over the
+  // candidates, does not depend on the order).
   const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
-  const double lever = reach.lever;
-  double best = sweep.max_angle;
+  struct Candidate {
+    double angle_bound;  // [rad]
+    double bound;        // [m] lower bound on the distance
+    double lever;        // [m] ObstacleLever
+    int index;
+  };
+  std::vector<Candidate> candidates;
+  const double reachable = clearance + reach.lever * sweep.max_angle + 1e-9;
   impl_->Walk(link, pose, [&](int index, double bound, const fcl::CollisionObjectd&, double& dist) {
-    dist = clearance + lever * best + 1e-9;
+    dist = reachable;
     if (bound > dist) return false;
     const double own = impl_->ObstacleLever(reach, sweep, index, clearance);
-    if (own <= 0.0 || bound > clearance + own * best + 1e-9) return false;
-    best = std::min(best, impl_->Advance(link, pose, sweep, index, clearance, best, own));
-    dist = clearance + lever * best + 1e-9;
-    return best <= 0.0;
+    if (own <= 0.0 || bound > clearance + own * sweep.max_angle + 1e-9) return false;
+    candidates.push_back({std::max(0.0, bound - clearance) / own, bound, own, index});
+    return false;
   });
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.angle_bound < b.angle_bound || (a.angle_bound == b.angle_bound && a.index < b.index);
+  });
+  double best = sweep.max_angle;
+  for (const Candidate& c : candidates) {
+    if (c.bound > clearance + c.lever * best + 1e-9) continue;
+    best = std::min(best, impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever));
+    if (best <= 0.0) break;
+  }
   return best;
 }
 

@@ -282,11 +282,13 @@ struct CollisionScene::Impl {
   struct Reach {
     double lever = 0.0;                        // [m]
     double axial_lo = kInf, axial_hi = -kInf;  // [m] from sweep.point along sweep.axis
+    std::vector<Eigen::Vector3d> vertices;     // the hull at the start pose, car frame
   };
   Reach ReachOf(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
     Reach reach;
     for (const Eigen::Vector3d& v : links[static_cast<std::size_t>(link)].vertices) {
-      const Eigen::Vector3d r = pose * v - sweep.point;
+      reach.vertices.push_back(pose * v);
+      const Eigen::Vector3d r = reach.vertices.back() - sweep.point;
       const double a = sweep.axis.dot(r);
       reach.lever = std::max(reach.lever, (r - a * sweep.axis).norm());
       reach.axial_lo = std::min(reach.axial_lo, a);
@@ -375,15 +377,17 @@ struct CollisionScene::Impl {
   }
 
   // `lever` [m]: ObstacleLever of the obstacle (0: out of reach, +inf for any angle).
+  // Each step's separating plane (n, k) at the turned pose is turned back by delta onto the
+  // start pose: turns about one axis commute, so the hull turned by delta + t meets the plane
+  // exactly when the start hull turned by t meets the turned-back plane, and the hull's
+  // vertices are turned once per query instead of once per step.
   double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
-                 double clearance, double limit, double lever) const {
+                 double clearance, double limit, double lever, const Reach& reach) const {
     if (lever <= 0.0) return kInf;
-    const ConvexHull& hull = links[static_cast<std::size_t>(link)];
-    std::vector<Eigen::Vector3d> moved(hull.vertices.size());
     double delta = 0.0;
     for (int step = 0; step < kMaxAdvancementSteps; ++step) {
-      const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) *
-                                   Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
+      const Eigen::AngleAxisd turn_back(sweep.direction * delta, sweep.axis);
+      const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) * turn_back.inverse() *
                                    Eigen::Translation3d(-sweep.point) * pose;
       const Proximity p = PairAt(link, at, index);
       if (p.distance <= clearance) return delta;
@@ -392,9 +396,10 @@ struct CollisionScene::Impl {
       // (trigonometric) step.
       if (p.distance - clearance > lever * (limit - delta)) return kInf;
       const Eigen::Vector3d n = (p.point_obstacle - p.point_door) / p.distance;
-      for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = at * hull.vertices[i];
       const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
-      const double turn = FirstCrossing(moved, sweep, n, k, limit - delta);
+      const Eigen::Vector3d n0 = turn_back * n;
+      const double k0 = k - n.dot(sweep.point) + n0.dot(sweep.point);
+      const double turn = FirstCrossing(reach.vertices, sweep, n0, k0, limit - delta);
       if (delta + turn >= limit) return kInf;
       delta += turn;
       if (turn < kMinAdvancement) return delta;
@@ -516,7 +521,7 @@ double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
                                       double clearance) const {
   const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
   return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle,
-                        impl_->ObstacleLever(reach, sweep, obstacle, clearance));
+                        impl_->ObstacleLever(reach, sweep, obstacle, clearance), reach);
 }
 
 double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
@@ -552,7 +557,8 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
   double best = sweep.max_angle;
   for (const Candidate& c : candidates) {
     if (c.bound > clearance + c.lever * best + 1e-9) continue;
-    best = std::min(best, impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever));
+    best =
+        std::min(best, impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever, reach));
     if (best <= 0.0) break;
   }
   return best;

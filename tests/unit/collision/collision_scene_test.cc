@@ -192,5 +192,83 @@ TEST(CollisionScene, AlreadyTouchingGivesNoFreeRotation) {
   EXPECT_EQ(scene.FreeRotation(0, Eigen::Isometry3d::Identity(), Opening(1.0)), 0.0);
 }
 
+// The free rotation skips an obstacle whose bounding sphere, grown by the inflation and the
+// clearance, lies beyond the link's extent along the axis or beyond its longest lever (a turn
+// about the axis keeps both). These put an obstacle just inside each bound, so each is reached
+// only through the inflation and the clearance: a bound that forgot either, or took another
+// link's extent, would let the door turn through it.
+constexpr double kInflation = 0.02, kClearance = 0.03;
+
+TEST(CollisionScene, FreeRotationReachesASphereJustInsideTheAxialExtent) {
+  // A sphere of radius r = 0.05 (0.07 inflated) over the plate's top face z = 1, its centre at
+  // z = 1 + r' + c - eps: the points within c of it reach eps below z = 1, where they form a
+  // disc of radius rho = sqrt((r' + c)^2 - (r' + c - eps)^2) about the centre's foot. That disc
+  // sits R = 0.7 from the hinge at bearing beta = 0.6, so the plate's leading skin meets it as
+  // it meets the pillar of FreeRotationToAPillar: phi = beta - asin(rho / R).
+  const double r = 0.05, grown = r + kInflation + kClearance, eps = 0.005, R = 0.7, beta = 0.6;
+  const double rho = std::sqrt(grown * grown - (grown - eps) * (grown - eps));
+  CollisionScene scene({Plate()}, kInflation);
+  scene.SetObstacles(
+      {test::Sphere(1, {R * std::cos(beta), -R * std::sin(beta), 1.0 + grown - eps}, r)});
+  const double got = scene.FreeRotation(0, Eigen::Isometry3d::Identity(), Opening(1.5), kClearance);
+  ExpectConservative(got, beta - std::asin(rho / R));
+}
+
+TEST(CollisionScene, FreeRotationTakesTheQueriedLinksExtent) {
+  // Two links: the 1 m plate and a 2 m tall one. A sphere (0.07 m inflated) centred at z = 1.5
+  // lies far above the first (1.5 - 0.07 - c > 1) but in the sweep of the second, whose skin
+  // meets it where it meets a pillar of that radius: phi = beta - asin((r' + c) / R).
+  const double r = 0.05, R = 0.7, beta = 0.6;
+  CollisionScene scene({Plate(), Plate(1.0, 2.0)}, kInflation);
+  scene.SetObstacles({test::Sphere(1, {R * std::cos(beta), -R * std::sin(beta), 1.5}, r)});
+  const Eigen::Isometry3d closed = Eigen::Isometry3d::Identity();
+  EXPECT_DOUBLE_EQ(scene.FreeRotation(0, closed, Opening(1.5), kClearance), 1.5);
+  ExpectConservative(scene.FreeRotation(1, closed, Opening(1.5), kClearance),
+                     beta - std::asin((r + kInflation + kClearance) / R));
+  EXPECT_TRUE(std::isinf(scene.FreeRotationTo(0, closed, Opening(1.5), 0, kClearance)));
+  ExpectConservative(scene.FreeRotationTo(1, closed, Opening(1.5), 0, kClearance),
+                     beta - std::asin((r + kInflation + kClearance) / R));
+}
+
+TEST(CollisionScene, FreeRotationReachesASphereJustInsideTheLongestLever) {
+  // The plate's longest lever is its inner tip, |(1, 0.02)| = 1.0002 m. A sphere (0.07 m
+  // inflated) at height 0.5 whose centre lies lever + r' + c - eps from the axis, at bearing
+  // 0.5, comes within c of the tip's circle only by eps. The tip is then the only part that
+  // reaches it; it does before the bearing (where its circle passes nearest the centre), and
+  // past the answer the door is within the clearance.
+  const double r = 0.05, eps = 0.002, beta = 0.5;
+  const double lever = std::hypot(1.0, 0.02);
+  const double centre = lever + r + kInflation + kClearance - eps;
+  CollisionScene scene({Plate()}, kInflation);
+  scene.SetObstacles(
+      {test::Sphere(1, {centre * std::cos(beta), -centre * std::sin(beta), 0.5}, r)});
+  const Eigen::Isometry3d closed = Eigen::Isometry3d::Identity();
+  const double got = scene.FreeRotation(0, closed, Opening(1.5), kClearance);
+  ASSERT_LT(got, beta);
+  EXPECT_GT(got, beta - 0.1);
+  auto turned = [](double phi) {
+    return Eigen::Isometry3d(Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitZ()));
+  };
+  EXPECT_GE(scene.Between(0, turned(got), 0).distance, kClearance - kDistanceTol);
+  // A certified answer falls short by at most 1e-4 rad (ExpectConservative); 2e-4 past it the
+  // door has come within the clearance.
+  EXPECT_LT(scene.Between(0, turned(got + 2e-4), 0).distance, kClearance);
+}
+
+TEST(CollisionScene, FreeRotationFindsTheStopBehindManyObstaclesThatDoNotStopIt) {
+  // Candidates are advanced in the order of their angle bound, not of their distance: a ring of
+  // spheres behind the opening plate (nearer than the pillar, never reached) must not hide the
+  // pillar of FreeRotationToAPillar, nor change its answer.
+  const double R = 0.7, rho = 0.05, beta = 0.6;
+  CollisionScene scene({Plate()});
+  std::vector<Obstacle> set;
+  for (std::uint32_t i = 0; i < 40; ++i)  // on the closing side (y > 0.02), 5 cm behind
+    set.push_back(test::Sphere(i, {0.025 * i, 0.02 + 0.05 + 0.03, 0.5}, 0.03));
+  set.push_back(Cylinder(99, {R * std::cos(beta), -R * std::sin(beta), 0.5}, rho, 2.0));
+  scene.SetObstacles(set);
+  ExpectConservative(scene.FreeRotation(0, Eigen::Isometry3d::Identity(), Opening(1.5)),
+                     beta - std::asin(rho / R));
+}
+
 }  // namespace
 }  // namespace activedoor::collision

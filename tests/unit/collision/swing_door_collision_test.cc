@@ -132,5 +132,28 @@ TEST(SwingDoorCollision, ObjectNextToTheBodyButOutOfTheSweepIsNoClamp) {
   EXPECT_FALSE(door.Check({0.1, -0.5, 0}).clamping.has_value());
 }
 
+TEST(SwingDoorCollision, ClampingSkipsANearerObjectTheClosingDoorNeverReaches) {
+  // The clamping check tests reach in order of the gap and stops at the first reached object;
+  // a nearer object out of reach must not end the search. Next to the body within 0.25 m:
+  // the finger of FingerAtTheBPillarWarnsWhileClosing (gap 0.16597 m at 0.25 rad, reached),
+  // and a 2 cm sphere over the plate's top face (z = 1) at bearing 0.15, radius 0.95, centre
+  // 0.025 m above the face: its centre lies 0.95 sin(0.1) - 0.02 = 0.07484 m off the inner skin
+  // plane, so its gap is hypot(0.07484, 0.025) - 0.02 = 0.0589 m (inside the stop gap), but no
+  // turn lowers it onto the plate. The alert is the finger's warning.
+  SwingDoorCollisionParams params = Params();
+  params.clamping.body_proximity = 0.25;
+  SwingDoorCollision door =
+      std::move(SwingDoorCollision::Create(PlateWithPillar(), params).value());
+  door.SetObstacles({Sphere(7, {0.95 * std::cos(0.15), -0.95 * std::sin(0.15), 1.025}, 0.02),
+                     Sphere(5, {0.95, -0.03, 0.5}, 0.02)});
+  const Eigen::Isometry3d pose = door.DoorPose(0.25);
+  ASSERT_NEAR(door.scene().Between(0, pose, 0).distance, 0.0589, 1e-4);
+  const auto r = door.Check({0.25, -0.5, 0});
+  ASSERT_TRUE(r.clamping.has_value());
+  EXPECT_EQ(r.clamping->obstacle_id, 5u);
+  EXPECT_EQ(r.clamping->level, ClampingLevel::kWarning);
+  EXPECT_NEAR(r.clamping->gap, 0.16597, 1e-4);
+}
+
 }  // namespace
 }  // namespace activedoor::collision

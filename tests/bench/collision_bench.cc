@@ -3,8 +3,11 @@
 // cylinders) plus an irregular bush (spheres) in the door's swing. Scenes are placed at random
 // (seed 1) and each is queried at random door angles and speeds, as the obstacle set changes
 // slowly and the door every cycle. Per query: min / median / p99 / p99.9 / max; then the same
-// queries by a naive loop over every door-obstacle pair with FCL's narrow phase, and the ratio.
-// Prints figures, asserts nothing.
+// queries by naive loops over every door-obstacle pair, and the ratios: distances by FCL's
+// narrow phase alone (fcl::distance per pair, the baseline) and by the library's own pair
+// function (CollisionScene::Between, which has closed forms FCL lacks); phi_obs by the
+// library's advancement per obstacle (FreeRotationTo). Prints figures, asserts nothing.
+#include <fcl/narrowphase/distance.h>
 #include <time.h>
 
 #include <algorithm>
@@ -129,6 +132,52 @@ struct Naive {
   }
 };
 
+// The baseline of the distance query: the door hull against every obstacle by FCL's narrow
+// phase (GJK, FCL's own solver as the library uses for boxes), with nearest points, on FCL
+// objects built once per obstacle set.
+class FclNaive {
+ public:
+  explicit FclNaive(const ConvexHull& hull)
+      : door_(std::make_shared<fcl::Convexd>(
+            std::make_shared<const std::vector<Eigen::Vector3d>>(hull.vertices), hull.face_count,
+            std::make_shared<const std::vector<int>>(hull.faces))) {
+    door_->computeLocalAABB();
+  }
+  void SetObstacles(const std::vector<Obstacle>& obstacles) {
+    objects_.clear();
+    for (const Obstacle& o : obstacles) {
+      std::shared_ptr<fcl::CollisionGeometryd> g;
+      if (o.shape == ObstacleShape::kBox) g = std::make_shared<fcl::Boxd>(o.size);
+      if (o.shape == ObstacleShape::kSphere) g = std::make_shared<fcl::Sphered>(o.size.x());
+      if (o.shape == ObstacleShape::kCylinder)
+        g = std::make_shared<fcl::Cylinderd>(o.size.x(), o.size.z());
+      fcl::Transform3d t = fcl::Transform3d::Identity();
+      t.linear() = o.orientation.normalized().toRotationMatrix();
+      t.translation() = o.position;
+      objects_.push_back(std::make_unique<fcl::CollisionObjectd>(g, t));
+    }
+  }
+  double Distances(const Eigen::Isometry3d& pose) const {
+    fcl::Transform3d t = fcl::Transform3d::Identity();
+    t.linear() = pose.linear();
+    t.translation() = pose.translation();
+    const fcl::CollisionObjectd door(door_, t);
+    fcl::DistanceRequestd request(true);
+    request.gjk_solver_type = fcl::GST_INDEP;
+    double best = 1e9;
+    for (const auto& o : objects_) {
+      fcl::DistanceResultd result;
+      fcl::distance(&door, o.get(), request, result);
+      best = std::min(best, result.min_distance);
+    }
+    return best;
+  }
+
+ private:
+  std::shared_ptr<fcl::Convexd> door_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
+};
+
 // [us] CPU time of this thread: on a shared machine the wall clock also counts the time the
 // thread waited for a core, which says nothing about the algorithm.
 double ThreadCpuUs() {
@@ -143,11 +192,12 @@ struct Samples {
 
 // Times `fn` over `scenes` random scenes of `count` primitives, `per_scene` poses each.
 Samples Run(const std::vector<SwingDoorCollision*>& checkers, int count, int scenes, int per_scene,
-            const std::function<void(const SwingDoorState&)>& fn) {
+            const std::function<void(const SwingDoorState&)>& fn, FclNaive* fcl_naive = nullptr) {
   std::mt19937 rng(1);
   Samples us;
   for (int k = 0; k < scenes; ++k) {
     const auto obstacles = Scene(rng, checkers[0]->params().hinge_lower, count);
+    if (fcl_naive != nullptr) fcl_naive->SetObstacles(obstacles);
     if (checkers.size() == 1) {
       checkers[0]->SetObstacles(obstacles);
     } else {  // split over the checkers, one per thread
@@ -240,8 +290,9 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d axis = (p.hinge_upper - p.hinge_lower).normalized();
   auto measure = [&](const std::string& name, int count, int per, bool wall_only,
                      const std::vector<SwingDoorCollision*>& checkers,
-                     const std::function<void(const SwingDoorState&)>& fn) {
-    Samples s = Run(checkers, count, scenes, per, fn);
+                     const std::function<void(const SwingDoorState&)>& fn,
+                     FclNaive* fcl_naive = nullptr) {
+    Samples s = Run(checkers, count, scenes, per, fn, fcl_naive);
     const int n = static_cast<int>(s.wall_us.size());
     const Figures cpu = Summarize(s.cpu_us), wall = Summarize(s.wall_us);
     if (!wall_only) Print(name, "cpu", n, cpu);
@@ -283,15 +334,23 @@ int main(int argc, char** argv) {
     }
     // The naive loop is slow: a tenth of the poses.
     const int naive_per = std::max(10, per_scene / 10);
+    FclNaive fcl_naive(geometry->hull);
+    const Figures nf = measure(
+        "naive: FCL distance to every obstacle", count, naive_per, false, {&a},
+        [&](const SwingDoorState& s) { sink = sink + fcl_naive.Distances(a.DoorPose(s.angle)); },
+        &fcl_naive);
     const Figures nd =
-        measure("naive: distance to every obstacle", count, naive_per, false, {&a},
+        measure("naive: Between() to every obstacle", count, naive_per, false, {&a},
                 [&](const SwingDoorState& s) { sink = sink + Naive::Distances(a, s); });
     const Figures np =
         measure("naive: phi_obs against every obstacle", count, naive_per, false, {&a},
                 [&](const SwingDoorState& s) { sink = sink + Naive::PhiObs(a, s); });
-    std::printf("%-43s cpu median: distances %.1fx, phi_obs %.1fx; p99.9: %.1fx, %.1fx faster\n",
-                "tree vs naive", nd.median_us / near.median_us, np.median_us / phi.median_us,
-                nd.p999_us / near.p999_us, np.p999_us / phi.p999_us);
+    std::printf(
+        "%-43s cpu median: distances %.1fx (vs Between() %.1fx), phi_obs %.1fx; p99.9: %.1fx "
+        "(%.1fx), %.1fx faster\n",
+        "tree vs naive", nf.median_us / near.median_us, nd.median_us / near.median_us,
+        np.median_us / phi.median_us, nf.p999_us / near.p999_us, nd.p999_us / near.p999_us,
+        np.p999_us / phi.p999_us);
     (void)full;
   }
   return 0;

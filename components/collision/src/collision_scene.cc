@@ -490,15 +490,19 @@ Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int o
 std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,
                                             double radius) const {
   std::vector<Proximity> found;
+  const Eigen::Isometry3d inverse = pose.inverse();
   // Keeping `dist` just above the radius makes the walk visit exactly the candidates within it.
-  impl_->Walk(link, pose,
-              [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
-                dist = radius + 1e-9;
-                if (bound > radius) return false;
-                const Proximity p = impl_->Pair(link, pose, door, index);
-                if (p.distance <= radius) found.push_back(p);
-                return false;
-              });
+  impl_->Walk(
+      link, pose, [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
+        dist = radius + 1e-9;
+        if (bound > radius) return false;
+        const Obstacle& o = impl_->obstacles[static_cast<std::size_t>(index)];
+        const Proximity p = o.shape == ObstacleShape::kSphere
+                                ? impl_->SpherePairAt(link, pose, inverse * o.position, index)
+                                : impl_->Pair(link, pose, door, index);
+        if (p.distance <= radius) found.push_back(p);
+        return false;
+      });
   return found;
 }
 
@@ -551,15 +555,19 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
     candidates.push_back({std::max(0.0, bound - clearance) / own, bound, own, index});
     return false;
   });
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return a.angle_bound < b.angle_bound || (a.angle_bound == b.angle_bound && a.index < b.index);
-  });
+  // A heap rather than a sort: the advancement usually stops after the first few candidates,
+  // once the next bound exceeds the best stop (and then so do all after it).
+  const auto later = [](const Candidate& a, const Candidate& b) {
+    return a.angle_bound > b.angle_bound || (a.angle_bound == b.angle_bound && a.index > b.index);
+  };
+  std::make_heap(candidates.begin(), candidates.end(), later);
   double best = sweep.max_angle;
-  for (const Candidate& c : candidates) {
-    if (c.bound > clearance + c.lever * best + 1e-9) continue;
+  for (auto end = candidates.end(); end != candidates.begin() && best > 0.0; --end) {
+    std::pop_heap(candidates.begin(), end, later);
+    const Candidate& c = *(end - 1);
+    if (c.angle_bound > best) break;
     best =
         std::min(best, impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever, reach));
-    if (best <= 0.0) break;
   }
   return best;
 }

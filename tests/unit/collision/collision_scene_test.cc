@@ -132,6 +132,37 @@ TEST(CollisionScene, SphereClosedFormAgreesWithGjk) {
   EXPECT_GT(outside, 50);  // most centres lie outside the door (94 of 100 for this seed)
 }
 
+TEST(CollisionScene, SphereClosedFormAgreesWithGjkOnAHullThatIsNoPrism) {
+  // Prisms (the door, the body boxes) take the cross-section's closed form; any other hull the
+  // face-by-face one. A square pyramid (base [0,1]^2 at z = 0, apex (0.5, 0.5, 1)) against the
+  // same comparison as SphereClosedFormAgreesWithGjk (seed 5).
+  ConvexHull pyramid;
+  pyramid.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}};
+  pyramid.faces = {4, 0, 3, 2, 1, 3, 0, 1, 4, 3, 1, 2, 4, 3, 2, 3, 4, 3, 3, 0, 4};
+  pyramid.face_count = 5;
+  CollisionScene scene({pyramid});
+  std::vector<Obstacle> set;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.8, 1.8);
+  for (std::uint32_t i = 0; i < 200; i += 2) {
+    const Eigen::Vector3d c(u(rng), u(rng), u(rng));
+    set.push_back(test::Sphere(i, c, 0.05));
+    set.push_back(Box(i + 1, c, Eigen::Vector3d::Constant(1e-6)));
+  }
+  scene.SetObstacles(set);
+  const Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  int outside = 0;
+  for (int i = 0; i < 200; i += 2) {
+    const Proximity point = scene.Between(0, pose, i + 1);
+    if (point.distance <= 1e-4) continue;
+    ++outside;
+    const Proximity sphere = scene.Between(0, pose, i);
+    EXPECT_NEAR(sphere.distance, point.distance - 0.05, 2e-6) << "sphere " << i;
+    EXPECT_LT((sphere.point_door - point.point_door).norm(), 1e-4) << "sphere " << i;
+  }
+  EXPECT_GT(outside, 50);
+}
+
 // The plate turns about the z axis through the origin; opening (direction +1) by phi takes a
 // door point (x, y) to (x cos phi + y sin phi, -x sin phi + y cos phi).
 RevoluteSweep Opening(double max_angle, int direction = 1) {

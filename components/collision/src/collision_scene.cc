@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 namespace activedoor::collision {
 namespace {
@@ -76,17 +77,109 @@ struct CollisionScene::Impl {
     return object;
   }
 
+  // A link that is a right prism (two parallel caps, every other face parallel to their normal
+  // `axis`, as ExtrudedHull and the body boxes are): the hull is its cross-section times the
+  // interval [lo, hi] of axis . x, so a point's nearest point splits into the nearest point of
+  // the cross-section (a 2-D polygon, through the side faces the point is outside of) and the
+  // clamp of axis . x to the interval.
+  struct Prism {
+    Eigen::Vector3d axis;
+    double lo, hi;
+    std::vector<int> sides;  // indices into link_faces
+    // Per side face: the ends of its edge in the cross-section (axis . x = 0).
+    std::vector<Eigen::Vector3d> edge_a, edge_b;
+  };
+  std::vector<std::optional<Prism>> link_prism;
+
+  static std::optional<Prism> FindPrism(const std::vector<Face>& faces,
+                                        const std::vector<Eigen::Vector3d>& v) {
+    constexpr double kParallel = 1e-9;
+    for (std::size_t a = 0; a < faces.size(); ++a)
+      for (std::size_t b = a + 1; b < faces.size(); ++b) {
+        if (faces[a].normal.dot(faces[b].normal) > -1.0 + kParallel) continue;
+        Prism p{faces[a].normal, -faces[b].offset, faces[a].offset, {}, {}, {}};
+        bool ok = true;
+        for (std::size_t i = 0; i < faces.size() && ok; ++i) {
+          if (i == a || i == b) continue;
+          ok = std::abs(faces[i].normal.dot(p.axis)) < kParallel;
+          // The side's edge: its corners projected onto the cross-section, the two extremes
+          // along the edge direction.
+          const Eigen::Vector3d along = p.axis.cross(faces[i].normal);
+          double lo = kInf, hi = -kInf;
+          Eigen::Vector3d ea, eb;
+          for (int c : faces[i].corners) {
+            const Eigen::Vector3d q = v[static_cast<std::size_t>(c)] -
+                                      p.axis.dot(v[static_cast<std::size_t>(c)]) * p.axis;
+            const double t = along.dot(q);
+            if (t < lo) lo = t, ea = q;
+            if (t > hi) hi = t, eb = q;
+          }
+          p.sides.push_back(static_cast<int>(i));
+          p.edge_a.push_back(ea);
+          p.edge_b.push_back(eb);
+        }
+        if (ok) return p;
+      }
+    return std::nullopt;
+  }
+
+  // The nearest point of a prism link to an outside point `c` (link frame); false when `c` lies
+  // inside or on the hull (the caller then takes the deepest face).
+  static bool PrismNearest(const Prism& p, const std::vector<Face>& faces, const Eigen::Vector3d& c,
+                           Eigen::Vector3d& nearest, double& distance) {
+    const double t = p.axis.dot(c);
+    const Eigen::Vector3d q = c - t * p.axis;
+    const double t_clamped = std::clamp(t, p.lo, p.hi);
+    double best = kInf;
+    Eigen::Vector3d in_section = q;
+    for (std::size_t i = 0; i < p.sides.size(); ++i) {
+      const Face& f = faces[static_cast<std::size_t>(p.sides[i])];
+      if (f.normal.dot(c) - f.offset <= 0.0) continue;
+      // Outside this side: the nearest point of the section lies on one such side's edge.
+      const Eigen::Vector3d ab = p.edge_b[i] - p.edge_a[i];
+      const double s = std::clamp((q - p.edge_a[i]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const Eigen::Vector3d e = p.edge_a[i] + s * ab;
+      const double d = (q - e).squaredNorm();
+      if (d < best) best = d, in_section = e;
+    }
+    if (best == kInf && t == t_clamped) return false;  // inside the section and the interval
+    nearest = in_section + t_clamped * p.axis;
+    distance = (c - nearest).norm();
+    return distance > 0.0;
+  }
+
   // A sphere against a link in closed form: the centre's nearest point on the hull lies on a
   // face whose plane the centre is outside of (in the face, or on one of its edges); inside
   // the hull it lies on the nearest face plane. Exact, and ~20x cheaper than GJK on 64 vertices.
   Proximity SpherePair(int link, const Eigen::Isometry3d& pose, int index) const {
+    return SpherePairAt(
+        link, pose, pose.inverse() * obstacles[static_cast<std::size_t>(index)].position, index);
+  }
+  // The same with the sphere's centre `c` already in the link frame.
+  Proximity SpherePairAt(int link, const Eigen::Isometry3d& pose, const Eigen::Vector3d& c,
+                         int index) const {
     const Obstacle& o = obstacles[static_cast<std::size_t>(index)];
     const double radius = o.size.x() + inflation;
+    const std::vector<Face>& faces = link_faces[static_cast<std::size_t>(link)];
+    Proximity out;
+    out.obstacle = index;
+    out.id = o.id;
+    const std::optional<Prism>& prism = link_prism[static_cast<std::size_t>(link)];
+    if (prism) {
+      Eigen::Vector3d nearest;
+      double best = 0.0;
+      if (PrismNearest(*prism, faces, c, nearest, best)) {
+        const Eigen::Vector3d n = (c - nearest) / best;
+        out.distance = best - radius;
+        out.point_door = pose * nearest;
+        out.point_obstacle = pose * (c - radius * n);
+        return out;
+      }
+    }
     const std::vector<Eigen::Vector3d>& v = links[static_cast<std::size_t>(link)].vertices;
-    const Eigen::Vector3d c = pose.inverse() * o.position;
     double best = kInf, deepest = -kInf;
     Eigen::Vector3d nearest = c, deepest_point = c;
-    for (const Face& f : link_faces[static_cast<std::size_t>(link)]) {
+    for (const Face& f : faces) {
       const double s = f.normal.dot(c) - f.offset;
       if (s > deepest) deepest = s, deepest_point = c - s * f.normal;
       if (s <= 0.0) continue;
@@ -113,9 +206,6 @@ struct CollisionScene::Impl {
         if (d < best) best = d, nearest = e;
       }
     }
-    Proximity out;
-    out.obstacle = index;
-    out.id = o.id;
     if (deepest <= 0.0) {  // centre inside the hull: depth = radius + distance to the nearest face
       const Eigen::Vector3d n = (deepest_point - c).normalized();
       out.distance = deepest - radius;
@@ -128,6 +218,13 @@ struct CollisionScene::Impl {
     out.point_door = pose * nearest;
     out.point_obstacle = pose * (c - radius * n);
     return out;
+  }
+
+  // One pair, building the link's FCL object only when the narrow phase needs it.
+  Proximity PairAt(int link, const Eigen::Isometry3d& pose, int index) const {
+    if (obstacles[static_cast<std::size_t>(index)].shape == ObstacleShape::kSphere)
+      return SpherePair(link, pose, index);
+    return Pair(link, pose, LinkObject(link, pose), index);
   }
 
   Proximity Pair(int link, const Eigen::Isometry3d& pose, const fcl::CollisionObjectd& door,
@@ -180,14 +277,41 @@ struct CollisionScene::Impl {
     return out.norm() - bounding_radius[static_cast<std::size_t>(index)];
   }
 
-  // [m] The longest lever of the link's hull about the sweep axis.
-  double Lever(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
-    double lever = 0.0;
+  // Where the link's hull lies about a sweep axis: its longest lever and its extent along the
+  // axis. Turning about the axis keeps both, for every hull point.
+  struct Reach {
+    double lever = 0.0;                        // [m]
+    double axial_lo = kInf, axial_hi = -kInf;  // [m] from sweep.point along sweep.axis
+    std::vector<Eigen::Vector3d> vertices;     // the hull at the start pose, car frame
+  };
+  Reach ReachOf(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
+    Reach reach;
     for (const Eigen::Vector3d& v : links[static_cast<std::size_t>(link)].vertices) {
-      const Eigen::Vector3d r = pose * v - sweep.point;
-      lever = std::max(lever, (r - sweep.axis.dot(r) * sweep.axis).norm());
+      reach.vertices.push_back(pose * v);
+      const Eigen::Vector3d r = reach.vertices.back() - sweep.point;
+      const double a = sweep.axis.dot(r);
+      reach.lever = std::max(reach.lever, (r - a * sweep.axis).norm());
+      reach.axial_lo = std::min(reach.axial_lo, a);
+      reach.axial_hi = std::max(reach.axial_hi, a);
     }
-    return lever;
+    return reach;
+  }
+
+  // [m] The largest lever about the axis of a link point that could come within `clearance` of
+  // obstacle `index`, so that turning by delta brings the link at most lever * delta nearer to
+  // it: such a point ends within clearance of the obstacle's bounding sphere (centre rho from
+  // the axis, radius R), so its lever is at most rho + R + clearance; it starts no farther than
+  // its arc, lever * delta, from where it ends. 0 when no turn brings them that close: the
+  // sphere lies beyond the hull's axial extent or its longest lever (both kept by the turn).
+  // kPlaneSlack keeps an obstacle at the very edge of either reachable.
+  double ObstacleLever(const Reach& reach, const RevoluteSweep& sweep, int index,
+                       double clearance) const {
+    const Eigen::Vector3d r = obstacles[static_cast<std::size_t>(index)].position - sweep.point;
+    const double a = sweep.axis.dot(r);
+    const double rho = (r - a * sweep.axis).norm();
+    const double R = bounding_radius[static_cast<std::size_t>(index)] + clearance + kPlaneSlack;
+    if (a - R > reach.axial_hi || a + R < reach.axial_lo || rho - R > reach.lever) return 0.0;
+    return std::min(reach.lever, rho + R);
   }
 
   int IndexOf(const fcl::CollisionObjectd* o) const {
@@ -252,25 +376,30 @@ struct CollisionScene::Impl {
     return first;
   }
 
-  // `lever` [m]: the longest lever of the hull about the axis (0: not known).
+  // `lever` [m]: ObstacleLever of the obstacle (0: out of reach, +inf for any angle).
+  // Each step's separating plane (n, k) at the turned pose is turned back by delta onto the
+  // start pose: turns about one axis commute, so the hull turned by delta + t meets the plane
+  // exactly when the start hull turned by t meets the turned-back plane, and the hull's
+  // vertices are turned once per query instead of once per step.
   double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
-                 double clearance, double limit, double lever = 0.0) const {
-    const ConvexHull& hull = links[static_cast<std::size_t>(link)];
-    std::vector<Eigen::Vector3d> moved(hull.vertices.size());
+                 double clearance, double limit, double lever, const Reach& reach) const {
+    if (lever <= 0.0) return kInf;
     double delta = 0.0;
     for (int step = 0; step < kMaxAdvancementSteps; ++step) {
-      const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) *
-                                   Eigen::AngleAxisd(-sweep.direction * delta, sweep.axis) *
+      const Eigen::AngleAxisd turn_back(sweep.direction * delta, sweep.axis);
+      const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) * turn_back.inverse() *
                                    Eigen::Translation3d(-sweep.point) * pose;
-      const Proximity p = Pair(link, at, LinkObject(link, at), index);
+      const Proximity p = PairAt(link, at, index);
       if (p.distance <= clearance) return delta;
-      // No hull point travels farther than lever * angle: an obstacle farther than the rest of
-      // the range allows is out of reach, without the exact (trigonometric) step.
-      if (lever > 0.0 && p.distance - clearance > lever * (limit - delta)) return kInf;
+      // No hull point that could reach it travels farther than lever * angle: an obstacle
+      // farther than the rest of the range allows is out of reach, without the exact
+      // (trigonometric) step.
+      if (p.distance - clearance > lever * (limit - delta)) return kInf;
       const Eigen::Vector3d n = (p.point_obstacle - p.point_door) / p.distance;
-      for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = at * hull.vertices[i];
       const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
-      const double turn = FirstCrossing(moved, sweep, n, k, limit - delta);
+      const Eigen::Vector3d n0 = turn_back * n;
+      const double k0 = k - n.dot(sweep.point) + n0.dot(sweep.point);
+      const double turn = FirstCrossing(reach.vertices, sweep, n0, k0, limit - delta);
       if (delta + turn >= limit) return kInf;
       delta += turn;
       if (turn < kMinAdvancement) return delta;
@@ -302,6 +431,7 @@ CollisionScene::CollisionScene(std::vector<ConvexHull> links, double extra_infla
       planes.push_back(std::move(f));
       at += 1 + n;
     }
+    impl_->link_prism.push_back(Impl::FindPrism(planes, h.vertices));
     impl_->link_faces.push_back(std::move(planes));
     impl_->link_geometry.push_back(std::move(convex));
   }
@@ -354,21 +484,25 @@ void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
 }
 
 Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int obstacle) const {
-  return impl_->Pair(link, pose, impl_->LinkObject(link, pose), obstacle);
+  return impl_->PairAt(link, pose, obstacle);
 }
 
 std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,
                                             double radius) const {
   std::vector<Proximity> found;
+  const Eigen::Isometry3d inverse = pose.inverse();
   // Keeping `dist` just above the radius makes the walk visit exactly the candidates within it.
-  impl_->Walk(link, pose,
-              [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
-                dist = radius + 1e-9;
-                if (bound > radius) return false;
-                const Proximity p = impl_->Pair(link, pose, door, index);
-                if (p.distance <= radius) found.push_back(p);
-                return false;
-              });
+  impl_->Walk(
+      link, pose, [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
+        dist = radius + 1e-9;
+        if (bound > radius) return false;
+        const Obstacle& o = impl_->obstacles[static_cast<std::size_t>(index)];
+        const Proximity p = o.shape == ObstacleShape::kSphere
+                                ? impl_->SpherePairAt(link, pose, inverse * o.position, index)
+                                : impl_->Pair(link, pose, door, index);
+        if (p.distance <= radius) found.push_back(p);
+        return false;
+      });
   return found;
 }
 
@@ -389,25 +523,52 @@ Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const
 double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
                                       const RevoluteSweep& sweep, int obstacle,
                                       double clearance) const {
+  const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
   return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle,
-                        impl_->Lever(link, pose, sweep));
+                        impl_->ObstacleLever(reach, sweep, obstacle, clearance), reach);
 }
 
 double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
                                     const RevoluteSweep& sweep, double clearance) const {
   if (sweep.max_angle <= 0.0 || impl_->objects.empty()) return std::max(sweep.max_angle, 0.0);
   // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
-  // lies more than clearance + lever * best from the door's box cannot stop the door before
-  // `best`: the tree walk prunes it, and the walk goes nearest box first.
-  const double lever = impl_->Lever(link, pose, sweep);
-  double best = sweep.max_angle;
+  // lies more than clearance + lever * max_angle from the door's box cannot stop the door
+  // within the range: the tree walk prunes it. Each candidate then gets its own, smaller lever
+  // (ObstacleLever) and from it a lower bound on the angle that reaches it; advancing in the
+  // order of that bound finds a near stop early, and every candidate whose bound exceeds the
+  // best angle so far is skipped without the narrow phase (the answer, the least stop over the
+  // candidates, does not depend on the order).
+  const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
+  struct Candidate {
+    double angle_bound;  // [rad]
+    double bound;        // [m] lower bound on the distance
+    double lever;        // [m] ObstacleLever
+    int index;
+  };
+  std::vector<Candidate> candidates;
+  const double reachable = clearance + reach.lever * sweep.max_angle + 1e-9;
   impl_->Walk(link, pose, [&](int index, double bound, const fcl::CollisionObjectd&, double& dist) {
-    dist = clearance + lever * best + 1e-9;
+    dist = reachable;
     if (bound > dist) return false;
-    best = std::min(best, impl_->Advance(link, pose, sweep, index, clearance, best, lever));
-    dist = clearance + lever * best + 1e-9;
-    return best <= 0.0;
+    const double own = impl_->ObstacleLever(reach, sweep, index, clearance);
+    if (own <= 0.0 || bound > clearance + own * sweep.max_angle + 1e-9) return false;
+    candidates.push_back({std::max(0.0, bound - clearance) / own, bound, own, index});
+    return false;
   });
+  // A heap rather than a sort: the advancement usually stops after the first few candidates,
+  // once the next bound exceeds the best stop (and then so do all after it).
+  const auto later = [](const Candidate& a, const Candidate& b) {
+    return a.angle_bound > b.angle_bound || (a.angle_bound == b.angle_bound && a.index > b.index);
+  };
+  std::make_heap(candidates.begin(), candidates.end(), later);
+  double best = sweep.max_angle;
+  for (auto end = candidates.end(); end != candidates.begin() && best > 0.0; --end) {
+    std::pop_heap(candidates.begin(), end, later);
+    const Candidate& c = *(end - 1);
+    if (c.angle_bound > best) break;
+    best =
+        std::min(best, impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever, reach));
+  }
   return best;
 }
 

@@ -3,8 +3,6 @@
 add_library(activedoor_hal STATIC
   src/button_events.cc
   src/can_bus_parameters.cc
-  src/command_path_latch.cc
-  src/command_selector.cc
   src/door_hal.cc
   src/latency_histogram.cc
   src/reject_log.cc
@@ -12,7 +10,8 @@ add_library(activedoor_hal STATIC
   src/register.cc
 )
 target_include_directories(activedoor_hal PUBLIC include)
-target_link_libraries(activedoor_hal PUBLIC activedoor_runtime activedoor_devices activedoor_can)
+target_link_libraries(activedoor_hal PUBLIC activedoor_runtime activedoor_devices activedoor_gate
+                      activedoor_can)
 target_compile_definitions(activedoor_hal PRIVATE
   ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc")
 activedoor_warnings(activedoor_hal)

@@ -1,11 +1,10 @@
 # activedoor_devices: typed codecs of the door's CAN devices (drive, sensor node, door lock, remote control buttons, ultrasonic array) on top
-# of activedoor_can, and the safety gate. Plain C++: no middleware.
+# of activedoor_can. Plain C++: no middleware.
 add_library(activedoor_devices STATIC
   src/door_lock.cc
   src/drive.cc
   src/protected_receiver.cc
   src/remote_control.cc
-  src/safety_gate.cc
   src/sensor_node.cc
   src/ultrasonic.cc
   src/ultrasonic_array.cc

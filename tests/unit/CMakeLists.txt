@@ -15,6 +15,7 @@ gtest_discover_tests(runtime_unit_tests PROPERTIES LABELS unit)
 add_subdirectory(can)
 add_subdirectory(sim)
 add_subdirectory(devices)
+add_subdirectory(gate)
 add_subdirectory(hal)
 add_subdirectory(sim_ecus)
 add_subdirectory(door_model)
@@ -29,7 +30,7 @@ add_subdirectory(collision)
 # Everything the sanitizer preset builds and runs.
 add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_tests can_fuzz_tests
                   can_command_tests
-                  can_bus_load devices_unit_tests hal_unit_tests sim_ecus_unit_tests
+                  can_bus_load devices_unit_tests gate_unit_tests hal_unit_tests sim_ecus_unit_tests
                   door_model_unit_tests state_estimation_unit_tests state_machine_unit_tests
                   motion_control_unit_tests impedance_control_unit_tests sim_runner_unit_tests
                   config_unit_tests collision_unit_tests)

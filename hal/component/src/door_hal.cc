@@ -23,49 +23,6 @@ constexpr std::int64_t kMinEventGapNs = 5'000'000;  // event-triggered frames, a
 constexpr double kRpmToRadPerS = 2.0 * std::numbers::pi / 60.0;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-constexpr std::pair<const char*, msg::DoorModeState> kModeNames[] = {
-    {"READY", msg::MODE_READY},
-    {"AUTO_OPEN", msg::MODE_AUTO_OPEN},
-    {"AUTO_CLOSE", msg::MODE_AUTO_CLOSE},
-    {"AUTO_PUSH_OPEN", msg::MODE_AUTO_PUSH_OPEN},
-    {"AUTO_PUSH_CLOSE", msg::MODE_AUTO_PUSH_CLOSE},
-    {"PUSH_STOP", msg::MODE_PUSH_STOP},
-    {"REGULAR_STOP", msg::MODE_REGULAR_STOP},
-    {"EMERGENCY_STOP", msg::MODE_EMERGENCY_STOP},
-    {"HAND_MODE", msg::MODE_HAND_MODE},
-    {"SAFE_STATE", msg::MODE_SAFE_STATE},
-};
-
-runtime::Expected<std::uint32_t> ParseModes(const std::string& text) {
-  std::uint32_t mask = 0;
-  std::stringstream in(text);
-  std::string token;
-  while (std::getline(in, token, ',')) {
-    const auto first = token.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    token = token.substr(first, token.find_last_not_of(" \t") - first + 1);
-    bool found = false;
-    for (const auto& [name, mode] : kModeNames) {
-      if (token == name) {
-        mask |= 1u << static_cast<unsigned>(mode);
-        found = true;
-      }
-    }
-    if (!found) {
-      return runtime::Error{"parameter allowed_modes: unknown door mode '" + token +
-                            "' (expected READY, AUTO_OPEN, ..., HAND_MODE, SAFE_STATE)"};
-    }
-  }
-  return mask;
-}
-
-const char* ModeName(msg::DoorModeState state) {
-  for (const auto& [name, mode] : kModeNames) {
-    if (mode == state) return name;
-  }
-  return "?";
-}
-
 std::string FormatMs(double ms) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", ms);
@@ -116,28 +73,6 @@ devices::LockRequestCode ToLockRequest(msg::LockRequest request) {
   return devices::LockRequestCode::kNone;
 }
 
-msg::GateDecision ToDecision(devices::GateReason reason) {
-  switch (reason) {
-    case devices::GateReason::kPassed:
-    case devices::GateReason::kBrake:
-    case devices::GateReason::kDisabled:
-      return msg::GATE_PASSED;
-    case devices::GateReason::kSaturated:
-      return msg::GATE_SATURATED;
-    case devices::GateReason::kRateLimited:
-      return msg::GATE_RATE_LIMITED;
-    case devices::GateReason::kBlockedMode:
-      return msg::GATE_BLOCKED_MODE;
-    case devices::GateReason::kBlockedStale:
-      return msg::GATE_BLOCKED_STALE_INPUT;
-    case devices::GateReason::kBlockedSensor:
-      return msg::GATE_BLOCKED_E2E;
-    case devices::GateReason::kBlockedFault:
-      return msg::GATE_BLOCKED_FAULT;
-  }
-  return msg::GATE_BLOCKED_FAULT;
-}
-
 }  // namespace
 
 DoorHal::DoorHal(runtime::ComponentContext context) : Component(std::move(context)) {
@@ -167,9 +102,8 @@ runtime::Status DoorHal::OnConfigure() {
   ultrasonic_rx_.reset();
   ultrasonic_geometry_.reset();
 
-  auto modes = ParseModes(allowed_modes_.value());
+  auto modes = gate::ParseAllowedModes(allowed_modes_.value());
   if (!modes) return modes.status();
-  allowed_modes_mask_ = *modes;
 
   auto db = can_bus_.LoadDatabase();
   if (!db) return db.status();
@@ -212,16 +146,16 @@ runtime::Status DoorHal::OnConfigure() {
   if (auto p = ConfigurePeripherals(); !p) return p;
   if (auto u = ConfigureUltrasonic(); !u) return u;
 
-  devices::SafetyGateConfig gate_config;
-  gate_config.joints = joints;
-  gate_config.torque_limit = torque_limit_;
-  gate_config.rate_limit = rate_limit_;
-  gate_config.command_timeout_ns = static_cast<std::int64_t>(command_timeout_ms_ * 1e6);
-  gate_config.allowed_modes = allowed_modes_mask_;
-  auto gate = devices::SafetyGate::Create(gate_config);
+  auto gate = gate::ActuatorGate::Create(
+      {.gate = {.joints = joints,
+                .torque_limit = torque_limit_,
+                .rate_limit = rate_limit_,
+                .command_timeout_ns = static_cast<std::int64_t>(command_timeout_ms_ * 1e6),
+                .allowed_modes = *modes},
+       .door_mode_timeout_ns = static_cast<std::int64_t>(door_mode_timeout_ms_ * 1e6),
+       .recovery_ns = static_cast<std::int64_t>(command_recovery_time_ms_ * 1e6)});
   if (!gate) return gate.status();
   gate_.emplace(*gate);
-  command_path_ = CommandPathLatch(static_cast<std::int64_t>(command_recovery_time_ms_ * 1e6));
 
   auto bus = can_bus_.OpenBus();
   if (!bus) return bus.status();
@@ -288,8 +222,7 @@ runtime::Status DoorHal::ConfigureUltrasonic() {
 
 runtime::Status DoorHal::OnActivate() {
   activated_ns_ = Now().count();
-  commands_.Clear();  // nothing from before this activation may reach the drives
-  command_path_.Reset();
+  gate_->Reset();  // nothing from before this activation may reach the drives
   door_mode_writer_lost_ = false;
   buttons_ = {};
   lock_request_sent_.reset();
@@ -299,7 +232,7 @@ runtime::Status DoorHal::OnActivate() {
 
 void DoorHal::OnCommand(const msg::ActuatorCommand& command) {
   const std::int64_t now = Now().count();
-  commands_.Store(command, now);
+  gate_->Store(command, now);
   if (command.input_stamp_ns() > 0) {
     command_age_.Add(now - static_cast<std::int64_t>(command.input_stamp_ns()));
   }
@@ -307,10 +240,10 @@ void DoorHal::OnCommand(const msg::ActuatorCommand& command) {
 
 runtime::Status DoorHal::OnDeactivate() {
   logger().Info("command age at the gate (sensor frame to command): " + command_age_.Summary());
-  devices::GateOutput safe;  // zero torque, output stage off, brake engaged
-  safe.reason = devices::GateReason::kBlockedStale;
+  gate::GateOutput safe;  // zero torque, output stage off, brake engaged
+  safe.reason = gate::GateReason::kBlockedStale;
   SendCommands(safe);
-  gate_.emplace(gate_->config());  // the next activation ramps up from zero
+  gate_->RestartRamp();  // the next activation ramps up from zero
   return {};
 }
 
@@ -364,25 +297,29 @@ void DoorHal::Cycle() {
     }
   }
 
-  devices::GateInput in;
-  in.now_ns = now;
-  in.sensors_valid = sensors_valid;
-  in.drive_fault = drive_fault;
-  UpdateCommandPath(now, in);
-  const devices::GateOutput out = gate_->Step(in);
-  if (devices::IsBlocked(out.reason)) ++gate_rejections_;
+  const gate::ActuatorGate::Output gated =
+      gate_->Step({.now_ns = now,
+                   .door_mode = door_mode_.latest(),
+                   .door_mode_received_ns = door_mode_.received_at().count(),
+                   .door_mode_writer_lost = door_mode_writer_lost_,
+                   .sensors_valid = sensors_valid,
+                   .drive_fault = drive_fault});
+  if (gated.command_stale)
+    ReportFault(kFaultCommandStale, *gated.command_stale);
+  else
+    ClearFault(kFaultCommandStale);
+  if (gated.source_lost)
+    ReportFault(kFaultCommandSourceLost, *gated.source_lost);
+  else
+    ClearFault(kFaultCommandSourceLost);
+  const gate::GateOutput& out = gated.drives;
   SendCommands(out);
   SendLockCommand(now);
 
   const std::size_t n = drives_.size();
   auto& st = status_sample_;
-  const bool gate_fault = devices::IsBlocked(out.reason) &&
-                          out.reason != devices::GateReason::kBlockedStale &&
-                          out.reason != devices::GateReason::kBlockedMode;
-  st.state(gate_fault || command_path_.latched() ? msg::ACTUATOR_STATE_FAULT
-           : out.enable                          ? msg::ACTUATOR_STATE_ACTIVE
-                                                 : msg::ACTUATOR_STATE_STANDBY);
-  st.gate_decision(ToDecision(out.reason));
+  st.state(gated.state);
+  st.gate_decision(gate::ToDecision(out.reason));
   st.applied_torque(std::vector<double>(out.torque.begin(), out.torque.begin() + n));
   std::vector<double> current(n), speed(n), temperature(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -393,66 +330,9 @@ void DoorHal::Cycle() {
   st.measured_current(current);
   st.motor_speed(speed);
   st.temperature(temperature);
-  st.gate_rejections(gate_rejections_);
+  st.gate_rejections(gate_->rejections());
   st.drive_fault_code(fault_code);
   (void)status_.Publish(st);
-}
-
-void DoorHal::UpdateCommandPath(std::int64_t now_ns, devices::GateInput& in) {
-  const msg::DoorMode* mode = door_mode_.latest();
-  const std::int64_t mode_timeout_ns = static_cast<std::int64_t>(door_mode_timeout_ms_ * 1e6);
-  const bool mode_stale = mode && now_ns - door_mode_.received_at().count() > mode_timeout_ns;
-  const bool mode_lost = mode && (mode_stale || door_mode_writer_lost_);
-  const bool mode_fresh = mode && !mode_lost;
-  const msg::ControlLaw law = mode_fresh ? mode->active_law() : msg::LAW_NONE;
-  const std::int64_t timeout_ns = static_cast<std::int64_t>(command_timeout_ms_ * 1e6);
-  const CommandSelector::Selection selection = commands_.Select(law, now_ns, timeout_ns);
-  const bool own = selection.command != nullptr && !selection.wrong_source;
-  command_path_.Step(
-      {.now_ns = now_ns,
-       .door_mode_lost = mode_lost,
-       .door_mode_fresh = mode_fresh,
-       .law = law,
-       .command_fresh = own && selection.age_ns <= timeout_ns,
-       .command_stale = own && selection.age_ns > timeout_ns && !selection.awaiting_answer});
-
-  if (command_path_.command_stale()) {
-    ReportFault(kFaultCommandStale, "actuator_command older than " + FormatMs(command_timeout_ms_) +
-                                        " ms: zero torque, brake engaged");
-  } else {
-    ClearFault(kFaultCommandStale);
-  }
-  if (command_path_.source_lost()) {
-    // Fixed text while the loss lasts (no ages), so health is not republished every cycle.
-    const std::optional<std::int64_t> newest = commands_.NewestAge(now_ns);
-    std::string why = !mode_lost   ? "door_mode back, awaiting recovery"
-                      : mode_stale ? "no door_mode for " + FormatMs(door_mode_timeout_ms_) + " ms"
-                                   : "the door_mode writer is gone";
-    if (mode_lost) {
-      why += std::string(" (last ") + ModeName(mode->state()) + ")";
-      why += newest && *newest <= timeout_ns ? ", actuator_command still fresh"
-                                             : ", actuator_command stale";
-    }
-    ReportFault(kFaultCommandSourceLost,
-                "command source lost: " + why + ": SAFE_STATE, no torque, brake");
-  } else {
-    ClearFault(kFaultCommandSourceLost);
-  }
-
-  if (mode) {
-    in.have_door_mode = true;
-    in.door_mode = static_cast<std::uint32_t>(mode_fresh ? mode->state() : msg::MODE_SAFE_STATE);
-  }
-  if (command_path_.latched()) return;  // the gate sees no command: kBlockedStale
-  if (const msg::ActuatorCommand* cmd = selection.command) {
-    in.command_age_ns = selection.age_ns;
-    in.source_selected = !selection.wrong_source;
-    in.mode = cmd->mode() == msg::ACTUATOR_MODE_TORQUE  ? devices::RequestedMode::kTorque
-              : cmd->mode() == msg::ACTUATOR_MODE_BRAKE ? devices::RequestedMode::kBrake
-                                                        : devices::RequestedMode::kDisabled;
-    in.torque = cmd->torque();
-    in.torque_limit = cmd->torque_limit();
-  }
 }
 
 void DoorHal::Drain(std::int64_t now_ns) {
@@ -709,10 +589,7 @@ void DoorHal::ReleaseHeldButtons() {
 
 void DoorHal::SendLockCommand(std::int64_t now_ns) {
   if (!bus_off_.may_transmit()) return;
-  const msg::DoorMode* mode = door_mode_.latest();
-  // A latched command path is the safe state: the lock is neither released nor cinched.
-  const msg::LockRequest request =
-      mode && !command_path_.latched() ? mode->lock_request() : msg::LOCK_REQUEST_NONE;
+  const msg::LockRequest request = gate_->LockRequest(door_mode_.latest());
   const auto& m = lock_command_codec_->message();
   const std::int64_t period_ns = m.cycle_time_ms.value_or(20) * 1'000'000;
   const std::int64_t since = now_ns - lock_command_sent_ns_;
@@ -825,7 +702,7 @@ void DoorHal::PublishSensorFrame(std::int64_t now_ns) {
   (void)sensor_frame_.Publish(frame_);
 }
 
-void DoorHal::SendCommands(const devices::GateOutput& out) {
+void DoorHal::SendCommands(const gate::GateOutput& out) {
   if (!bus_off_.may_transmit()) return;  // bus-off: the drives time out into safe torque off
   for (std::size_t i = 0; i < drives_.size(); ++i) {
     devices::DriveCommand command;

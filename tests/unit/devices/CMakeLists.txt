@@ -1,9 +1,8 @@
-# hal/devices unit tests: codecs of the door's CAN devices and the safety gate. No bus needed.
+# hal/devices unit tests: codecs of the door's CAN devices. No bus needed.
 add_executable(devices_unit_tests
   door_lock_test.cc
   drive_test.cc
   protected_receiver_test.cc
-  safety_gate_test.cc
   sensor_node_test.cc
   ultrasonic_test.cc
 )

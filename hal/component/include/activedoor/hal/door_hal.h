@@ -87,13 +87,11 @@
 #include "activedoor/devices/drive.h"
 #include "activedoor/devices/protected_receiver.h"
 #include "activedoor/devices/remote_control.h"
-#include "activedoor/devices/safety_gate.h"
 #include "activedoor/devices/sensor_node.h"
 #include "activedoor/devices/ultrasonic.h"
 #include "activedoor/devices/ultrasonic_array.h"
+#include "activedoor/gate/actuator_gate.h"
 #include "activedoor/hal/can_bus_parameters.h"
-#include "activedoor/hal/command_path_latch.h"
-#include "activedoor/hal/command_selector.h"
 #include "activedoor/hal/latency_histogram.h"
 #include "activedoor/hal/reject_log.h"
 #include "activedoor/msg/actuator.h"
@@ -167,15 +165,13 @@ class DoorHal final : public runtime::Component {
   // The released frame decoded: its signals are valid again, a decode fault clears.
   void Decoded(Watch& watch);
   void PublishSensorFrame(std::int64_t now_ns);
-  void SendCommands(const devices::GateOutput& out);
+  void SendCommands(const gate::GateOutput& out);
   void SendLockCommand(std::int64_t now_ns);
   void OnButtons(const devices::RemoteButtons& buttons);
   void ReleaseHeldButtons();
   void OnUltrasonic(const can::Frame& frame, std::int64_t now_ns);
   void PublishObstacles(const devices::UltrasonicDistances* distances, std::int64_t now_ns);
   void WatchUltrasonic(std::int64_t now_ns);
-  // The door mode the drives obey this cycle, the command to gate, and faults 8 and 13.
-  void UpdateCommandPath(std::int64_t now_ns, devices::GateInput& in);
   runtime::Status ConfigurePeripherals();
   runtime::Status ConfigureUltrasonic();
 
@@ -346,9 +342,7 @@ class DoorHal final : public runtime::Component {
   std::optional<devices::SensorNodeSlowCodec> slow_codec_;
   std::optional<devices::ProtectedReceiver> fast_rx_;
   std::optional<devices::ProtectedReceiver> slow_rx_;
-  std::optional<devices::SafetyGate> gate_;
-  CommandSelector commands_;
-  CommandPathLatch command_path_;
+  std::optional<gate::ActuatorGate> gate_;
   can::BusOffPolicy bus_off_;
   bool error_passive_ = false;  // the controller reported error-passive, not yet active again
   bool door_mode_writer_lost_ = false;  // since the last door_mode sample
@@ -375,12 +369,10 @@ class DoorHal final : public runtime::Component {
   Watch fast_watch_{.code = kFaultSensorFast};
   Watch slow_watch_{.code = kFaultSensorSlow};
   std::int64_t activated_ns_ = 0;
-  std::uint32_t allowed_modes_mask_ = 0;
   devices::SensorNodeFast fast_;
   devices::SensorNodeSlow slow_;
   msg::SensorFrame frame_;
   msg::ActuatorStatus status_sample_;
-  std::uint32_t gate_rejections_ = 0;
 };
 
 }  // namespace activedoor::hal

@@ -1,6 +1,6 @@
-#include "activedoor/hal/command_path_latch.h"
+#include "activedoor/gate/command_path_latch.h"
 
-namespace activedoor::hal {
+namespace activedoor::gate {
 
 void CommandPathLatch::Step(const Input& in) {
   source_lost_ = source_lost_ || in.door_mode_lost;
@@ -21,4 +21,4 @@ void CommandPathLatch::Step(const Input& in) {
   if (in.now_ns - *fresh_since_ns_ >= recovery_ns_) Reset();  // rule b
 }
 
-}  // namespace activedoor::hal
+}  // namespace activedoor::gate

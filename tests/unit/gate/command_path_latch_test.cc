@@ -1,9 +1,9 @@
 // CommandPathLatch on its own: what latches, and the two ways out.
-#include "activedoor/hal/command_path_latch.h"
+#include "activedoor/gate/command_path_latch.h"
 
 #include <gtest/gtest.h>
 
-namespace activedoor::hal {
+namespace activedoor::gate {
 namespace {
 
 using Input = CommandPathLatch::Input;
@@ -85,4 +85,4 @@ TEST(CommandPathLatch, ResetForgetsTheLatchButKeepsTheRecoveryTime) {
 }
 
 }  // namespace
-}  // namespace activedoor::hal
+}  // namespace activedoor::gate

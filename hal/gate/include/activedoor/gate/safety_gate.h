@@ -22,7 +22,7 @@
 
 #include "activedoor/can/status.h"
 
-namespace activedoor::devices {
+namespace activedoor::gate {
 
 inline constexpr std::size_t kMaxGateJoints = 8;
 
@@ -92,4 +92,4 @@ class SafetyGate {
   std::optional<std::int64_t> last_now_ns_;
 };
 
-}  // namespace activedoor::devices
+}  // namespace activedoor::gate

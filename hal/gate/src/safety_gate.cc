@@ -1,10 +1,10 @@
-#include "activedoor/devices/safety_gate.h"
+#include "activedoor/gate/safety_gate.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-namespace activedoor::devices {
+namespace activedoor::gate {
 
 const char* ToString(GateReason reason) {
   switch (reason) {
@@ -115,4 +115,4 @@ GateOutput SafetyGate::Step(const GateInput& in) {
   return out;
 }
 
-}  // namespace activedoor::devices
+}  // namespace activedoor::gate

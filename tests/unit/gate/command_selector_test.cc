@@ -1,9 +1,9 @@
 // CommandSelector on its own: which source each law selects and what the gate then sees.
-#include "activedoor/hal/command_selector.h"
+#include "activedoor/gate/command_selector.h"
 
 #include <gtest/gtest.h>
 
-namespace activedoor::hal {
+namespace activedoor::gate {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -94,4 +94,4 @@ TEST(CommandSelector, NothingHeldOrOnlyStaleOthersSelectsNothing) {
 }
 
 }  // namespace
-}  // namespace activedoor::hal
+}  // namespace activedoor::gate

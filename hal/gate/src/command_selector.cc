@@ -1,6 +1,6 @@
-#include "activedoor/hal/command_selector.h"
+#include "activedoor/gate/command_selector.h"
 
-namespace activedoor::hal {
+namespace activedoor::gate {
 
 std::optional<msg::CommandSource> CommandSelector::SourceFor(msg::ControlLaw law) {
   switch (law) {
@@ -57,4 +57,4 @@ std::optional<std::int64_t> CommandSelector::NewestAge(std::int64_t now_ns) cons
   return newest;
 }
 
-}  // namespace activedoor::hal
+}  // namespace activedoor::gate

@@ -19,7 +19,7 @@
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 
-namespace activedoor::hal {
+namespace activedoor::gate {
 
 class CommandSelector {
  public:
@@ -63,4 +63,4 @@ class CommandSelector {
   std::int64_t law_since_ns_ = 0;
 };
 
-}  // namespace activedoor::hal
+}  // namespace activedoor::gate

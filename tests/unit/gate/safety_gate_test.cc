@@ -1,11 +1,11 @@
 // The safety gate: one test per rule; each fails when its rule is removed from Step().
-#include "activedoor/devices/safety_gate.h"
+#include "activedoor/gate/safety_gate.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-namespace activedoor::devices {
+namespace activedoor::gate {
 namespace {
 
 constexpr std::uint32_t kAllowedMode = 1;  // e.g. AUTO_OPEN
@@ -237,4 +237,4 @@ TEST(SafetyGate, InvalidConfigIsAnErrorNamingTheField) {
 }
 
 }  // namespace
-}  // namespace activedoor::devices
+}  // namespace activedoor::gate

@@ -28,7 +28,7 @@
 
 #include "activedoor/msg/door_mode.h"
 
-namespace activedoor::hal {
+namespace activedoor::gate {
 
 class CommandPathLatch {
  public:
@@ -57,4 +57,4 @@ class CommandPathLatch {
   std::optional<std::int64_t> fresh_since_ns_;  // start of the current run of fresh commands
 };
 
-}  // namespace activedoor::hal
+}  // namespace activedoor::gate

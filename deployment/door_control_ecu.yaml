@@ -1,5 +1,6 @@
-# The door's control stack over DDS: estimation, the mode of operation and the two control
-# laws. Fed by the hal's sensor_frame; its actuator_command goes back through the hal's gate.
+# The door's control stack over DDS: estimation, the mode of operation, the two control laws
+# and obstacle detection. Fed by the hal's sensor_frame and ultrasonic_ranges; its
+# actuator_command goes back through the hal's gate.
 ecu: door_control_ecu
 door: front_left
 binding: fastdds
@@ -18,3 +19,5 @@ components:
     type: door.motion_control
   - name: impedance_control
     type: door.impedance_control
+  - name: obstacle_detection
+    type: perception.obstacle_detection

@@ -1,7 +1,8 @@
 # The whole 1-DOF door in one process on a simulated clock, for `activedoor sim <scenario>`:
 # the scenario's world (simulated door ECUs, user, buttons, obstacles) on an in-process CAN
-# bus with the hal, and the door's control stack over the lock-step transport. `activedoor
-# sim` sets the world's `scenario` and `run_dir` parameters.
+# bus with the hal, and the door's control stack (with obstacle detection on the hal's
+# ultrasonic ranges) over the lock-step transport. `activedoor sim` sets the world's
+# `scenario` and `run_dir` parameters.
 ecu: sim_1dof
 door: front_left
 binding: lockstep
@@ -28,3 +29,5 @@ components:
     type: door.motion_control
   - name: impedance_control
     type: door.impedance_control
+  - name: obstacle_detection
+    type: perception.obstacle_detection

@@ -9,6 +9,7 @@ activedoor_idl_libraries(activedoor_msgs
   FILES
     common.idl
     sensor_frame.idl
+    ultrasonic_ranges.idl
     door_estimate.idl
     door_mode.idl
     user_command.idl

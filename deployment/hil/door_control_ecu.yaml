@@ -29,3 +29,9 @@ components:
       # gate ramps to 50 N m in 25 ms (12.5 ms on average): 42.5 ms, against 15 ms at 1 kHz;
       # and a world step inside the UML guest is now and then 10-20 ms late.
       stop_brake_dead_time: 0.06
+  - name: obstacle_detection
+    type: perception.obstacle_detection
+    parameters:
+      # The hal's sensor_frame comes every 10 ms here, a few ms late now and then in the guest:
+      # 5 periods before the door angle counts as unknown.
+      angle_timeout: 50

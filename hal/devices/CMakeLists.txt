@@ -7,7 +7,6 @@ add_library(activedoor_devices STATIC
   src/remote_control.cc
   src/sensor_node.cc
   src/ultrasonic.cc
-  src/ultrasonic_array.cc
   src/signal_lookup.cc
 )
 target_include_directories(activedoor_devices PUBLIC include PRIVATE src)

@@ -13,7 +13,7 @@ target_include_directories(activedoor_sim_runner PUBLIC include)
 target_link_libraries(activedoor_sim_runner
   PUBLIC activedoor_runtime activedoor_sim_ecus activedoor_sim_scenarios activedoor_sim_user
          activedoor_hal
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE activedoor_obstacle_detection opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(activedoor_sim_runner PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(activedoor_sim_runner PRIVATE
   ACTIVEDOOR_DEFAULT_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")

@@ -23,6 +23,7 @@ add_subdirectory(state_estimation)
 add_subdirectory(state_machine)
 add_subdirectory(motion_control)
 add_subdirectory(impedance_control)
+add_subdirectory(obstacle_detection)
 add_subdirectory(sim_runner)
 add_subdirectory(config)
 add_subdirectory(collision)
@@ -32,5 +33,6 @@ add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_
                   can_command_tests
                   can_bus_load devices_unit_tests gate_unit_tests hal_unit_tests sim_ecus_unit_tests
                   door_model_unit_tests state_estimation_unit_tests state_machine_unit_tests
-                  motion_control_unit_tests impedance_control_unit_tests sim_runner_unit_tests
+                  motion_control_unit_tests impedance_control_unit_tests
+                  obstacle_detection_unit_tests sim_runner_unit_tests
                   config_unit_tests collision_unit_tests)

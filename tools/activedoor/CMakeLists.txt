@@ -19,7 +19,8 @@ target_include_directories(activedoor_all_components PUBLIC .)
 target_link_libraries(activedoor_all_components PUBLIC activedoor_runtime
   PRIVATE activedoor_demo activedoor_hal activedoor_sim_ecus activedoor_sim_runner
           activedoor_state_estimation_component activedoor_state_machine_component
-          activedoor_motion_control_component activedoor_impedance_control_component)
+          activedoor_motion_control_component activedoor_impedance_control_component
+          activedoor_obstacle_detection_component)
 activedoor_warnings(activedoor_all_components)
 
 # `activedoor can ...` (dump, send, check): a library of its own for its tests.

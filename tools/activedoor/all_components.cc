@@ -4,6 +4,7 @@
 #include "activedoor/hal/register.h"
 #include "activedoor/impedance_control/register.h"
 #include "activedoor/motion_control/register.h"
+#include "activedoor/obstacle_detection/register.h"
 #include "activedoor/sim/ecus/register.h"
 #include "activedoor/sim/runner/register.h"
 #include "activedoor/state_estimation/register.h"
@@ -20,6 +21,7 @@ void RegisterAllComponents(runtime::ComponentRegistry& registry) {
   state_machine::RegisterComponents(registry);
   motion_control::RegisterComponents(registry);
   impedance_control::RegisterComponents(registry);
+  obstacle_detection::RegisterComponents(registry);
 }
 
 }  // namespace activedoor::tools

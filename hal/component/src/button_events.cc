@@ -38,4 +38,18 @@ std::vector<ButtonEvent> ButtonEvents(const devices::RemoteButtons& before,
   return events;
 }
 
+std::vector<ButtonEvent> ButtonTracker::Update(const devices::RemoteButtons& now) {
+  if (now == last_) return {};
+  std::vector<ButtonEvent> events = ButtonEvents(last_, now);
+  last_ = now;
+  return events;
+}
+
+std::vector<ButtonEvent> ButtonTracker::ReleaseHeld() {
+  devices::RemoteButtons released = last_;
+  released.auto_open = released.auto_close = released.push_open = released.push_close =
+      released.emergency = false;
+  return Update(released);
+}
+
 }  // namespace activedoor::hal

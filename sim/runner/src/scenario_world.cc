@@ -6,7 +6,7 @@
 #include <limits>
 #include <utility>
 
-#include "activedoor/devices/ultrasonic_array.h"
+#include "activedoor/obstacle_detection/ultrasonic_array.h"
 #include "activedoor/sim/door_pose.h"
 #include "activedoor/sim/ecus/bus_exchange.h"
 #include "activedoor/sim/runner/run_report.h"
@@ -247,7 +247,7 @@ void ScenarioWorld::MeasureUltrasonic(double t, double angle) {
   const DoorPose pose = SwingDoorPose(*door_, angle);
   devices::UltrasonicDistances d;
   for (std::size_t i = 0; i < devices::kUltrasonicChannels; ++i) {
-    const auto& p = devices::kDefaultUltrasonicMounts[i].position;
+    const auto& p = obstacle_detection::kDefaultUltrasonicMounts[i].position;
     const Eigen::Vector3d mount = pose.ToCar(Eigen::Vector3d(p[0], p[1], p[2]));
     double nearest = std::numeric_limits<double>::infinity();
     for (Obstacle o : scenario_->obstacles) {

@@ -241,25 +241,9 @@ TEST(DoorHal, DeclaresItsPortsAndIsRegistered) {
   HalWorld h;
   std::vector<std::string> topics;
   for (const auto* p : h.hal.ports()) topics.push_back(p->declared_topic());
-  EXPECT_EQ(topics, (std::vector<std::string>{"actuator_command", "door_mode", "sensor_frame",
-                                              "actuator_status", "user_command", "obstacle_set"}));
-}
-
-TEST(DoorHal, MalformedUltrasonicMountsAreAConfigureErrorNamingTheParameter) {
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"ultrasonic_mounts", "0 0 0"},
-           {"ultrasonic_axes", "0 -1 0 0 -1 0 0 -1 0 0 -1 q"},
-           {"hinge_axis", "1 1 1 1 1 1"}}) {
-    LockstepWorld w;
-    can::InProcessBus bus;
-    ScopedInProcessBus registration{"hal_mounts", bus};
-    auto hal = std::make_unique<DoorHal>(w.executor.MakeContext("hal", "front_left", {}, 1));
-    runtime::Status s =
-        w.executor.Add(std::move(hal), {{"can_interface", "inproc:hal_mounts"}, {key, value}});
-    ASSERT_FALSE(s) << key;
-    EXPECT_NE(s.message().find(key == "hinge_axis" ? "hinge" : key), std::string::npos)
-        << s.message();
-  }
+  EXPECT_EQ(topics,
+            (std::vector<std::string>{"actuator_command", "door_mode", "sensor_frame",
+                                      "actuator_status", "user_command", "ultrasonic_ranges"}));
 }
 
 TEST(DoorHal, UnknownInProcessBusIsAConfigureErrorNamingIt) {

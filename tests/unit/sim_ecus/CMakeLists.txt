@@ -10,7 +10,7 @@ add_executable(sim_ecus_unit_tests
 )
 target_include_directories(sim_ecus_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sim_ecus_unit_tests PRIVATE activedoor_sim_ecus activedoor_hal
-                      GTest::gtest_main)
+                      activedoor_obstacle_detection_component GTest::gtest_main)
 target_compile_definitions(sim_ecus_unit_tests PRIVATE
   ACTIVEDOOR_DEFAULT_DBC="${PROJECT_SOURCE_DIR}/hal/door.dbc"
   ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")

@@ -1,6 +1,7 @@
 // The ultrasonic array end to end in lock-step: the simulated array (DoorEcuSimulator) sends
-// known distances on the in-process CAN bus, hal.door_hal turns them into obstacle_set spheres
-// in the car frame at the door angle it measures. Checks the spheres against the sim's own door
+// known distances on the in-process CAN bus, hal.door_hal publishes them as ultrasonic_ranges
+// and perception.obstacle_detection turns them into obstacle_set spheres in the car frame at
+// the door angle the hal measures. Checks the spheres against the sim's own door
 // pose (SwingDoorPose) at two door angles, and that a lost or blind array faults without
 // blocking the drives.
 #include <gtest/gtest.h>
@@ -9,13 +10,13 @@
 #include <optional>
 
 #include "activedoor/can/in_process_bus.h"
-#include "activedoor/devices/ultrasonic_array.h"
 #include "activedoor/hal/door_hal.h"
 #include "activedoor/hal/in_process_buses.h"
 #include "activedoor/msg/actuator.h"
 #include "activedoor/msg/door_mode.h"
 #include "activedoor/msg/health.h"
 #include "activedoor/msg/obstacle_set.h"
+#include "activedoor/obstacle_detection/obstacle_detection.h"
 #include "activedoor/sim/door_pose.h"
 #include "activedoor/sim/ecus/door_ecus.h"
 #include "test_components.h"
@@ -63,6 +64,7 @@ struct World {
   LockstepWorld w;
   DoorEcus& ecus;
   hal::DoorHal& hal;
+  obstacle_detection::ObstacleDetection& detection;
   HalDriver& controller;
   Probe& probe;
 
@@ -71,6 +73,7 @@ struct World {
                                       {"initial_angle", std::to_string(initial_angle)},
                                       {"seed", "3"}})),
         hal(w.Add<hal::DoorHal>("hal", {{"can_interface", "inproc:ultrasonic_test"}})),
+        detection(w.Add<obstacle_detection::ObstacleDetection>("obstacle_detection")),
         controller(w.Add<HalDriver>("controller")),
         probe(w.Add<Probe>("probe")) {}
 
@@ -100,14 +103,14 @@ TEST(Ultrasonic, EchoIsASphereOnTheSensorAxisInTheCarFrameAtTwoDoorAngles) {
     // Ground truth: the simulator's door at its true angle, the shared default mounts.
     const SwingDoorPlant& plant = world.ecus.simulator()->plant();
     const DoorPose pose = SwingDoorPose(plant.model().params(), plant.state().angle);
-    const auto defaults = devices::UltrasonicArrayGeometry::Defaults();
+    const auto defaults = obstacle_detection::UltrasonicArrayGeometry::Defaults();
     for (std::uint32_t id : {1u, 3u, 4u}) {
       SCOPED_TRACE("channel " + std::to_string(id));
       const msg::Obstacle* o = Find(set, id);
       ASSERT_NE(o, nullptr);
       EXPECT_EQ(o->shape(), msg::SHAPE_SPHERE);
       EXPECT_EQ(o->source(), msg::SOURCE_ULTRASONIC);
-      const auto& m = devices::kDefaultUltrasonicMounts[id - 1];
+      const auto& m = obstacle_detection::kDefaultUltrasonicMounts[id - 1];
       const double dist = *d.distance[id - 1];
       const Eigen::Vector3d door_point(m.position[0] + dist * m.axis[0],
                                        m.position[1] + dist * m.axis[1],

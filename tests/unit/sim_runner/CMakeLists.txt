@@ -6,7 +6,7 @@ add_executable(sim_runner_unit_tests contact_expectations_test.cc door_clearance
                ultrasonic_world_test.cc)
 target_include_directories(sim_runner_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sim_runner_unit_tests PRIVATE activedoor_sim_runner activedoor_hal
-                      GTest::gtest_main)
+                      activedoor_obstacle_detection_component GTest::gtest_main)
 target_compile_definitions(sim_runner_unit_tests PRIVATE
   ACTIVEDOOR_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params"
   ACTIVEDOOR_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/tests/scenarios")

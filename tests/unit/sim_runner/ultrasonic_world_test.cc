@@ -1,7 +1,8 @@
 // sim.scenario's ultrasonic array with hal.door_hal in lock-step: the pillar scene of
 // tests/scenarios/auto_open_pillar.yaml with the door standing just short of the lamppost.
-// The world measures the distances from ground truth, the hal turns them into obstacle_set
-// spheres; the nearest one must lie on the lamppost's surface within a few cm.
+// The world measures the distances from ground truth, the hal publishes them and obstacle
+// detection turns them into obstacle_set spheres; the nearest one must lie on the lamppost's
+// surface within a few cm.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "activedoor/hal/door_hal.h"
 #include "activedoor/hal/in_process_buses.h"
 #include "activedoor/msg/obstacle_set.h"
+#include "activedoor/obstacle_detection/obstacle_detection.h"
 #include "activedoor/sim/door_geometry.h"
 #include "activedoor/sim/runner/door_clearance.h"
 #include "activedoor/sim/runner/scenario_world.h"
@@ -68,6 +70,7 @@ TEST(UltrasonicWorld, NearestSphereLiesOnTheLamppostWhenTheDoorStandsNextToIt) {
                                  {"params_dir", ACTIVEDOOR_PARAMS_DIR},
                                  {"can_interface", "inproc:ultrasonic_world"}});
   w.Add<hal::DoorHal>("hal", {{"can_interface", "inproc:ultrasonic_world"}});
+  w.Add<obstacle_detection::ObstacleDetection>("obstacle_detection");
   Probe& probe = w.Add<Probe>("probe");
   ASSERT_TRUE(w.executor.ActivateAll());
   w.loop.RunFor(300ms);

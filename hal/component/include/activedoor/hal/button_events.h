@@ -29,4 +29,16 @@ std::vector<ButtonEvent> ButtonEvents(const devices::RemoteButtons& before,
 
 msg::UserInput InputOf(devices::ButtonSource source);
 
+// The buttons as last published (all released at first), and the events of each change.
+class ButtonTracker {
+ public:
+  std::vector<ButtonEvent> Update(const devices::RemoteButtons& now);
+  // A remote control that went silent must not keep a push-open/close motion going: every
+  // button released (the source kept).
+  std::vector<ButtonEvent> ReleaseHeld();
+
+ private:
+  devices::RemoteButtons last_;
+};
+
 }  // namespace activedoor::hal

@@ -14,8 +14,9 @@
 // their stiffness. The trace records every obstacle's gap and force and each contact's start.
 //
 // The ultrasonic array (Ultrasonic_Distance, via the simulator, every 20 ms from the first
-// cycle): each channel's distance is the Euclidean distance from its mount point (the hal's
-// default mounts, devices/ultrasonic_array.h, placed with SwingDoorPose at the true angle) to
+// cycle): each channel's distance is the Euclidean distance from its mount point (obstacle
+// detection's default mounts, obstacle_detection/ultrasonic_array.h, placed with SwingDoorPose
+// at the true angle) to
 // the nearest rigid obstacle surface (SignedDistance, obstacles moved to time t). That stands
 // in for "the nearest echo within the sensor's cone": it ignores the cone (an obstacle beside
 // or behind the sensor echoes too) and the body boxes. Beyond 4.0 m, inside an obstacle below

@@ -1,4 +1,4 @@
-#include "activedoor/devices/ultrasonic_array.h"
+#include "activedoor/obstacle_detection/ultrasonic_array.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace activedoor::devices {
+namespace activedoor::obstacle_detection {
 namespace {
 
 double Norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
@@ -15,29 +15,29 @@ Vec3 Scaled(const Vec3& v, double s) { return {v[0] * s, v[1] * s, v[2] * s}; }
 
 }  // namespace
 
-can::Expected<UltrasonicArrayGeometry> UltrasonicArrayGeometry::Create(
+runtime::Expected<UltrasonicArrayGeometry> UltrasonicArrayGeometry::Create(
     std::span<const UltrasonicMount, kUltrasonicChannels> mounts, const Vec3& hinge_lower,
     const Vec3& hinge_upper, const UltrasonicCone& cone) {
   UltrasonicArrayGeometry g;
   for (std::size_t i = 0; i < kUltrasonicChannels; ++i) {
     const double n = Norm(mounts[i].axis);
     if (!(n > 1e-9)) {
-      return can::Error{"ultrasonic channel " + std::to_string(i + 1) + ": zero axis"};
+      return runtime::Error{"ultrasonic channel " + std::to_string(i + 1) + ": zero axis"};
     }
     g.mounts_[i] = {mounts[i].position, Scaled(mounts[i].axis, 1.0 / n)};
   }
   const Vec3 axis{hinge_upper[0] - hinge_lower[0], hinge_upper[1] - hinge_lower[1],
                   hinge_upper[2] - hinge_lower[2]};
   const double n = Norm(axis);
-  if (!(n > 1e-6)) return can::Error{"hinge axis: the lower and upper hinge points coincide"};
+  if (!(n > 1e-6)) return runtime::Error{"hinge axis: the lower and upper hinge points coincide"};
   g.hinge_lower_ = hinge_lower;
   g.hinge_axis_ = Scaled(axis, 1.0 / n);
   if (!(cone.half_angle > 0.0 && cone.half_angle < 1.5)) {
-    return can::Error{"ultrasonic cone half angle " + std::to_string(cone.half_angle) +
-                      " rad: expected in (0, 1.5)"};
+    return runtime::Error{"ultrasonic cone half angle " + std::to_string(cone.half_angle) +
+                          " rad: expected in (0, 1.5)"};
   }
   if (!(cone.min_radius >= 0.0 && cone.max_radius >= cone.min_radius)) {
-    return can::Error{"ultrasonic radius bounds: expected 0 <= min_radius <= max_radius"};
+    return runtime::Error{"ultrasonic radius bounds: expected 0 <= min_radius <= max_radius"};
   }
   g.cone_ = cone;
   return g;
@@ -77,8 +77,8 @@ double UltrasonicArrayGeometry::Radius(double distance) const {
   return std::clamp(distance * std::tan(cone_.half_angle), cone_.min_radius, cone_.max_radius);
 }
 
-can::Expected<std::vector<double>> ParseNumbers(const std::string& text, std::size_t count,
-                                                const std::string& what) {
+runtime::Expected<std::vector<double>> ParseNumbers(const std::string& text, std::size_t count,
+                                                    const std::string& what) {
   std::string spaced = text;
   std::replace(spaced.begin(), spaced.end(), ',', ' ');
   std::istringstream in(spaced);
@@ -88,13 +88,13 @@ can::Expected<std::vector<double>> ParseNumbers(const std::string& text, std::si
     char* end = nullptr;
     const double v = std::strtod(token.c_str(), &end);
     if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) {
-      return can::Error{what + ": '" + token + "' is not a number (in '" + text + "')"};
+      return runtime::Error{what + ": '" + token + "' is not a number (in '" + text + "')"};
     }
     out.push_back(v);
   }
   if (out.size() != count) {
-    return can::Error{what + ": " + std::to_string(out.size()) + " numbers in '" + text +
-                      "', expected " + std::to_string(count)};
+    return runtime::Error{what + ": " + std::to_string(out.size()) + " numbers in '" + text +
+                          "', expected " + std::to_string(count)};
   }
   return out;
 }
@@ -138,4 +138,4 @@ std::string DefaultHingeAxisText() {
   return FormatNumbers(v);
 }
 
-}  // namespace activedoor::devices
+}  // namespace activedoor::obstacle_detection

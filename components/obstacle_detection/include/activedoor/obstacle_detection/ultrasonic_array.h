@@ -1,7 +1,7 @@
 // Where the ultrasonic array's echoes are: the sensors' mount points and axes in the door frame,
-// the hinge axis in the car frame, and the model of a sensor's uncertainty. Shared by the hal
-// (which turns distances into obstacles) and the simulator (which computes the distances), so
-// both use the same mounts.
+// the hinge axis in the car frame, and the model of a sensor's uncertainty. Shared by obstacle
+// detection (which turns distances into obstacles) and the simulator (which computes the
+// distances), so both use the same mounts.
 //
 // Frames (sim/models door_pose.h): the car frame of thesis Tab. B.1 (x rearward, y right, z up);
 // the door frame has its origin at the lower hinge point and the car's axes while the door is
@@ -26,12 +26,14 @@
 #include <string>
 #include <vector>
 
-#include "activedoor/can/status.h"
-#include "activedoor/devices/ultrasonic.h"
+#include "activedoor/runtime/result.h"
 
-namespace activedoor::devices {
+namespace activedoor::obstacle_detection {
 
 using Vec3 = std::array<double, 3>;
+
+// Ultrasonic_Distance carries four echoes along the door's lower edge.
+inline constexpr std::size_t kUltrasonicChannels = 4;
 
 struct UltrasonicMount {
   Vec3 position;  // [m] door frame
@@ -56,7 +58,7 @@ struct UltrasonicCone {
 class UltrasonicArrayGeometry {
  public:
   // Errors: a zero axis, hinge points that coincide, a cone out of range (names which).
-  static can::Expected<UltrasonicArrayGeometry> Create(
+  static runtime::Expected<UltrasonicArrayGeometry> Create(
       std::span<const UltrasonicMount, kUltrasonicChannels> mounts, const Vec3& hinge_lower,
       const Vec3& hinge_upper, const UltrasonicCone& cone);
   static UltrasonicArrayGeometry Defaults();
@@ -81,8 +83,8 @@ class UltrasonicArrayGeometry {
 };
 
 // `count` whitespace- or comma-separated numbers of `text`; the error names `what`.
-can::Expected<std::vector<double>> ParseNumbers(const std::string& text, std::size_t count,
-                                                const std::string& what);
+runtime::Expected<std::vector<double>> ParseNumbers(const std::string& text, std::size_t count,
+                                                    const std::string& what);
 // The numbers as "a b c ...", shortest round-tripping form.
 std::string FormatNumbers(std::span<const double> numbers);
 // The default mounts as 12 numbers (x y z per channel) and their axes likewise.
@@ -91,4 +93,4 @@ std::string DefaultUltrasonicAxesText();
 // lower x y z, upper x y z.
 std::string DefaultHingeAxisText();
 
-}  // namespace activedoor::devices
+}  // namespace activedoor::obstacle_detection

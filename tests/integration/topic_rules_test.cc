@@ -8,6 +8,7 @@
 
 #include "activedoor/msg/field_text.h"
 #include "activedoor/msg/introspection.h"
+#include "activedoor/msg/ultrasonic_ranges.h"
 #include "topic_discovery_rules.h"
 #include "topic_fields.h"
 
@@ -136,6 +137,20 @@ TEST(ApplyFields, ListsOfStructsAndNestedSequencesFollowTheirBounds) {
   EXPECT_EQ(path.sample.waypoints()[1], (std::vector<double>{0.3}));
   EXPECT_EQ(path.Apply({"waypoints[0][8]=1"}).message(),
             "field 'waypoints[0][8]' = '1': index 8 is beyond the IDL bound 8 (0..7)");
+}
+
+TEST(ApplyFields, UltrasonicRangesTakeTheStatusEnumAndTheirEchoesAsAListOfStructs) {
+  Typed<msg::UltrasonicRanges> r;
+  const auto s =
+      r.Apply({"{valid: true, status: ULTRASONIC_DEGRADED, "
+               "echoes: [{in_range: true, distance: 0.5}, {in_range: false}]}"});
+  ASSERT_TRUE(s) << s.message();
+  EXPECT_TRUE(r.sample.valid());
+  EXPECT_EQ(r.sample.status(), msg::ULTRASONIC_DEGRADED);
+  ASSERT_EQ(r.sample.echoes().size(), 2u);
+  EXPECT_TRUE(r.sample.echoes()[0].in_range());
+  EXPECT_EQ(r.sample.echoes()[0].distance(), 0.5);
+  EXPECT_FALSE(r.sample.echoes()[1].in_range());
 }
 
 // Every bad word is one line naming the field, the value and why; the sample keeps the value

@@ -47,26 +47,23 @@ runtime::Status DoorHal::AddChannels(Setup& s) {
   using namespace devices;
   const can::Database& db = *s.database;
   const int slow = devices_.slow_timeout_cycles();
-  const std::string safe_state = "; drives in safe state";
-  auto fast = AddChannel<SensorNodeFast>(s.channels, SensorNodeFastCodec::Create(db),
-                                         {.fault_code = kFaultSensorFast,
-                                          .effect = safe_state,
-                                          .timeout_ns = devices_.sensor_timeout_ns()});
-  if (!fast) return fast.status();
-  auto inclination = AddChannel<SensorNodeSlow>(s.channels, SensorNodeSlowCodec::Create(db),
-                                                {.fault_code = kFaultSensorSlow,
-                                                 .effect = "; inclination marked invalid",
-                                                 .timeout_cycles = slow});
-  if (!inclination) return inclination.status();
-  auto lock = AddChannel<DoorLockStatus>(s.channels, DoorLockStatusCodec::Create(db),
-                                         {.fault_code = kFaultDoorLock,
-                                          .required = devices_.door_lock(),
-                                          .effect = "; latch state unknown",
-                                          .timeout_cycles = slow},
-                                         {.invalid = {.latch = LatchPosition::kFault}});
-  if (!lock) return lock.status();
-  auto buttons = AddChannel<RemoteButtons>(
-      s.channels, RemoteButtonsCodec::Create(db),
+  ChannelTable& table = s.channels;
+  s.fast = table.Add<SensorNodeFast>(SensorNodeFastCodec::Create(db),
+                                     {.fault_code = kFaultSensorFast,
+                                      .effect = "; drives in safe state",
+                                      .timeout_ns = devices_.sensor_timeout_ns()});
+  s.slow = table.Add<SensorNodeSlow>(SensorNodeSlowCodec::Create(db),
+                                     {.fault_code = kFaultSensorSlow,
+                                      .effect = "; inclination marked invalid",
+                                      .timeout_cycles = slow});
+  s.lock = table.Add<DoorLockStatus>(DoorLockStatusCodec::Create(db),
+                                     {.fault_code = kFaultDoorLock,
+                                      .required = devices_.door_lock(),
+                                      .effect = "; latch state unknown",
+                                      .timeout_cycles = slow},
+                                     {.invalid = {.latch = LatchPosition::kFault}});
+  table.Add<RemoteButtons>(
+      RemoteButtonsCodec::Create(db),
       {.fault_code = kFaultButtons,
        .required = false,
        .effect = "; held buttons released",
@@ -78,10 +75,9 @@ runtime::Status DoorHal::AddChannels(Setup& s) {
            [this](const auto& channel, std::int64_t now) {
              if (!channel.valid(now)) PublishButtons(session_.buttons.ReleaseHeld());
            }});
-  if (!buttons) return buttons.status();
   if (devices_.ultrasonic()) {
-    auto ultrasonic = AddChannel<UltrasonicDistances>(
-        s.channels, UltrasonicCodec::Create(db),
+    s.ultrasonic = table.Add<UltrasonicDistances>(
+        UltrasonicCodec::Create(db),
         {.fault_code = kFaultUltrasonic,
          .required = false,
          .effect = "; ultrasonic_ranges invalid",
@@ -98,24 +94,19 @@ runtime::Status DoorHal::AddChannels(Setup& s) {
                  PublishRanges(nullptr, now);
                }
              }});
-    if (!ultrasonic) return ultrasonic.status();
-    s.ultrasonic = *ultrasonic;
   }
   for (int j = 1; j <= devices_.joints(); ++j) {
     const std::size_t i = s.drives.size();
-    auto drive =
-        DriveChannel::Add(s.channels, db, j, j == 1 ? kFaultDrive1Feedback : kFaultDrive2Feedback,
-                          j == 1 ? kFaultDrive1 : kFaultDrive2, devices_.sensor_timeout_ns(),
-                          {.cycle = [this, i](const auto&, std::int64_t now) {
-                            setup_.drives[i].Check(now, *this);
-                          }});
-    if (!drive) return drive.status();
-    s.drives.push_back(std::move(*drive));
+    auto drive = DriveChannel::Add(table, db, j,
+                                   j == 1 ? std::pair{kFaultDrive1Feedback, kFaultDrive1}
+                                          : std::pair{kFaultDrive2Feedback, kFaultDrive2},
+                                   devices_.sensor_timeout_ns(),
+                                   {.cycle = [this, i](const auto&, std::int64_t now) {
+                                     setup_.drives[i].Check(now, *this);
+                                   }});
+    if (drive) s.drives.push_back(std::move(*drive));
   }
-  s.fast = *fast;
-  s.slow = *inclination;
-  s.lock = *lock;
-  return {};
+  return table.status();
 }
 
 runtime::Status DoorHal::OnActivate() {
@@ -145,61 +136,37 @@ void DoorHal::Cycle() {
   Setup& s = setup_;
   const std::int64_t now = Now().count();
   s.bus->Drain(now, kMaxFramesPerCycle, *this, [&](const can::Frame& frame) {
-    for (auto& channel : s.channels) {
-      if (channel->Matches(frame)) return channel->Receive(frame, now, *this);
-    }
+    if (DeviceChannel* channel = s.channels.Find(frame)) channel->Receive(frame, now, *this);
   });
   s.bus->Watch(now, *this);
   for (auto& channel : s.channels) channel->Watch(now, session_.activated_ns, *this);
-  PublishSensorFrame(now);
+  const DrivesState drives = Summarize(s.drives, now);
+  FillSensorFrame({.fast = s.fast->value(),
+                   .fast_usable = s.fast->usable(now),
+                   .slow = s.slow->value(),
+                   .slow_usable = s.slow->usable(now),
+                   .lock = s.lock->value(),
+                   .lock_usable = s.lock->usable(now),
+                   .drives = drives.feedback,
+                   .drives_usable = drives.usable},
+                  frame_);
+  (void)sensor_frame_.Publish(frame_);
   for (const std::string& line : reject_log_.Flush(now)) logger().Warn(line);
 
-  bool sensors_valid = s.fast->valid(now) && s.fast->value().angle_valid;
-  bool drive_fault = false;
-  std::uint32_t drive_fault_code = 0;  // the first drive's that reports one
-  std::vector<devices::DriveFeedback> feedback;
-  for (const DriveChannel& d : s.drives) {
-    sensors_valid = sensors_valid && d.feedback->valid(now);
-    drive_fault = drive_fault || d.faulted;
-    if (drive_fault_code == 0) drive_fault_code = d.reported_code;
-    feedback.push_back(d.feedback->value());
-  }
-  const gate::ActuatorGate::Output gated =
-      s.gate->Step({.now_ns = now,
-                    .door_mode = door_mode_.latest(),
-                    .door_mode_received_ns = door_mode_.received_at().count(),
-                    .door_mode_writer_lost = session_.door_mode_writer_lost,
-                    .sensors_valid = sensors_valid,
-                    .drive_fault = drive_fault});
-  if (gated.command_stale)
-    ReportFault(kFaultCommandStale, *gated.command_stale);
-  else
-    ClearFault(kFaultCommandStale);
-  if (gated.source_lost)
-    ReportFault(kFaultCommandSourceLost, *gated.source_lost);
-  else
-    ClearFault(kFaultCommandSourceLost);
+  const gate::ActuatorGate::Output gated = s.gate->Step(
+      {.now_ns = now,
+       .door_mode = door_mode_.latest(),
+       .door_mode_received_ns = door_mode_.received_at().count(),
+       .door_mode_writer_lost = session_.door_mode_writer_lost,
+       .sensors_valid = s.fast->valid(now) && s.fast->value().angle_valid && drives.valid,
+       .drive_fault = drives.faulted});
+  Set(kFaultCommandStale, gated.command_stale);
+  Set(kFaultCommandSourceLost, gated.source_lost);
   SendCommands(gated.drives);
   SendLockCommand(now);
-  FillActuatorStatus(gated, feedback, s.gate->rejections(), drive_fault_code, status_sample_);
+  FillActuatorStatus(gated, drives.feedback, s.gate->rejections(), drives.fault_code,
+                     status_sample_);
   (void)status_.Publish(status_sample_);
-}
-
-void DoorHal::PublishSensorFrame(std::int64_t now_ns) {
-  const Setup& s = setup_;
-  SensorValues v{.fast = s.fast->value(),
-                 .fast_usable = s.fast->usable(now_ns),
-                 .slow = s.slow->value(),
-                 .slow_usable = s.slow->usable(now_ns),
-                 .lock = s.lock->value(),
-                 .lock_usable = s.lock->usable(now_ns),
-                 .drives_usable = !s.drives.empty()};
-  for (const DriveChannel& d : s.drives) {
-    v.drives.push_back(d.feedback->value());
-    v.drives_usable = v.drives_usable && d.feedback->usable(now_ns);
-  }
-  FillSensorFrame(v, frame_);
-  (void)sensor_frame_.Publish(frame_);
 }
 
 void DoorHal::SendCommands(const gate::GateOutput& out) {

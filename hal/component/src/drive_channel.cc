@@ -2,19 +2,23 @@
 
 namespace activedoor::hal {
 
-can::Expected<DriveChannel> DriveChannel::Add(ChannelTable& table, const can::Database& db,
-                                              int joint, std::uint32_t feedback_fault,
-                                              std::uint32_t drive_fault, std::int64_t timeout_ns,
+std::optional<DriveChannel> DriveChannel::Add(ChannelTable& table, const can::Database& db,
+                                              int joint,
+                                              std::pair<std::uint32_t, std::uint32_t> faults,
+                                              std::int64_t timeout_ns,
                                               Feedback::Handlers handlers) {
   auto encoder = devices::DriveCommandEncoder::Create(db, joint);
-  if (!encoder) return can::Error{encoder.message()};
-  auto feedback = AddChannel<devices::DriveFeedback>(
-      table, devices::DriveFeedbackDecoder::Create(db, joint),
-      {.fault_code = feedback_fault, .effect = "; drives in safe state", .timeout_ns = timeout_ns},
+  if (!encoder) {
+    table.Fail(encoder.message());
+    return std::nullopt;
+  }
+  Feedback* feedback = table.Add<devices::DriveFeedback>(
+      devices::DriveFeedbackDecoder::Create(db, joint),
+      {.fault_code = faults.first, .effect = "; drives in safe state", .timeout_ns = timeout_ns},
       std::move(handlers));
-  if (!feedback) return can::Error{feedback.message()};
+  if (feedback == nullptr) return std::nullopt;
   return DriveChannel{
-      .encoder = std::move(*encoder), .feedback = *feedback, .fault_code = drive_fault};
+      .encoder = std::move(*encoder), .feedback = feedback, .fault_code = faults.second};
 }
 
 void DriveChannel::Check(std::int64_t now_ns, HealthSink& health) {
@@ -37,6 +41,18 @@ void DriveChannel::Check(std::int64_t now_ns, HealthSink& health) {
   } else if (valid) {
     health.Clear(fault_code);
   }
+}
+
+DrivesState Summarize(const std::vector<DriveChannel>& drives, std::int64_t now_ns) {
+  DrivesState s{.usable = !drives.empty()};
+  for (const DriveChannel& d : drives) {
+    s.feedback.push_back(d.feedback->value());
+    s.valid = s.valid && d.feedback->valid(now_ns);
+    s.usable = s.usable && d.feedback->usable(now_ns);
+    s.faulted = s.faulted || d.faulted;
+    if (s.fault_code == 0) s.fault_code = d.reported_code;
+  }
+  return s;
 }
 
 }  // namespace activedoor::hal

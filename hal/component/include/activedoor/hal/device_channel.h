@@ -150,20 +150,42 @@ can::Expected<std::unique_ptr<CodecChannel<Codec, Value>>> CodecChannel<Codec, V
       new CodecChannel(std::move(*codec), std::move(*rx), std::move(spec), std::move(handlers)));
 }
 
-// The table of a device component: every received message's channel.
-using ChannelTable = std::vector<std::unique_ptr<DeviceChannel>>;
+// The table of a device component: every received message's channel, in the order they are
+// watched.
+class ChannelTable {
+ public:
+  // Adds a channel of `codec`'s message (Value: what the codec decodes into). When it cannot
+  // be made: nullptr, and status() keeps the (first) error.
+  template <class Value, class Codec>
+  CodecChannel<Codec, Value>* Add(can::Expected<Codec> codec, ChannelSpec spec,
+                                  typename CodecChannel<Codec, Value>::Handlers handlers = {}) {
+    auto channel =
+        CodecChannel<Codec, Value>::Create(std::move(codec), std::move(spec), std::move(handlers));
+    if (!channel) {
+      if (status_) status_ = can::Error{channel.message()};
+      return nullptr;
+    }
+    channels_.push_back(std::move(*channel));
+    return static_cast<CodecChannel<Codec, Value>*>(channels_.back().get());
+  }
+  // Ok, or the first error of Add (or Fail).
+  const can::Status& status() const { return status_; }
+  void Fail(const std::string& error) {
+    if (status_) status_ = can::Error{error};
+  }
+  // The channel of `frame`'s id, nullptr if none.
+  DeviceChannel* Find(const can::Frame& frame) {
+    for (auto& c : channels_) {
+      if (c->Matches(frame)) return c.get();
+    }
+    return nullptr;
+  }
+  auto begin() { return channels_.begin(); }
+  auto end() { return channels_.end(); }
 
-// Adds a channel of `codec`'s message to `table` (Value: what the codec decodes into).
-template <class Value, class Codec>
-can::Expected<CodecChannel<Codec, Value>*> AddChannel(
-    ChannelTable& table, can::Expected<Codec> codec, ChannelSpec spec,
-    typename CodecChannel<Codec, Value>::Handlers handlers = {}) {
-  auto channel =
-      CodecChannel<Codec, Value>::Create(std::move(codec), std::move(spec), std::move(handlers));
-  if (!channel) return can::Error{channel.message()};
-  CodecChannel<Codec, Value>* added = channel->get();
-  table.push_back(std::move(*channel));
-  return added;
-}
+ private:
+  std::vector<std::unique_ptr<DeviceChannel>> channels_;
+  can::Status status_;
+};
 
 }  // namespace activedoor::hal

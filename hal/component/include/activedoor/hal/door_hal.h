@@ -1,36 +1,31 @@
 // hal.door_hal: bridges the door's CAN devices to the topics and is the last safety gate before
-// the drives. Every control period (1 ms by default) it drains the bus without blocking and
-// hands each frame to the device channel of its id (device_channel.h: shape, E2E check,
-// decoding, freshness, fault); then it publishes sensor_frame, runs the actuator gate
-// (hal/gate: door_mode's active law selects whose actuator_command may pass; mode, freshness,
-// saturation, rate limit), sends DriveN_Command for every joint and publishes actuator_status.
-// On deactivate it sends zero torque with the brake engaged.
+// the drives. Every control period (1 ms by default) it drains the bus without blocking, hands
+// each frame to the device channel of its id (device_channel.h: shape, E2E check, decoding,
+// freshness, fault), publishes sensor_frame, runs the actuator gate (hal/gate), sends
+// DriveN_Command for every joint and publishes actuator_status. On deactivate it sends zero
+// torque with the brake engaged.
 //
-// The channel table (OnConfigure), each row's fault while it is invalid, and what it feeds:
+// The channel table (AddChannels), each row's fault while it is invalid, and what it feeds:
 //   DoorSensor_Fast        1  sensor_frame angle, accelerometer, touch; blocks the gate
 //   DoorSensor_Slow        2  sensor_frame inclination
 //   DriveN_Feedback      3/4  encoder, current, speed, force, actuator_status; blocks the gate;
 //                             the drive's own fault is 5/6 (drive_channel.h)
 //   DoorLock_Status        9  latch_state, handle_pulled; required if door_lock, else once valid
-//   RemoteControl_Buttons 10  user_command per button edge (button_events.h); held push buttons
-//                             are released when it stops being valid; optional
+//   RemoteControl_Buttons 10  user_command per button edge (button_events.h), held buttons
+//                             released when it stops being valid; optional
 //   Ultrasonic_Distance   11  ultrasonic_ranges per released frame, invalid ones every 20 ms
-//                             once it was valid and is not; optional; the array reporting
-//                             Blind or Fault is fault 12. (perception.obstacle_detection makes
-//                             obstacle_set of them.)
-// valid_mask: a signal's bit is set while its frame is E2E VALID, fresh, decoded and the node
-// flags it valid. Stale or INVALID DoorSensor_Fast or DriveN_Feedback blocks the gate and faults
-// in the cycle it is detected: silence or corruption of the 1 ms frames gives zero torque, brake
-// and the fault in the 2nd control cycle after the last good frame (sensor_timeout 1.5 ms; the
-// E2E window turns VALID into INVALID on the 2nd bad frame).
-// Other faults: 7 the CAN bus (bus_supervisor.h), 8 command stale, 13 command source lost
-// (door_mode stale or its writer gone; actuator_gate.h).
+//                             once it was valid and is not; optional; Blind or Fault: fault 12
+//                             (perception.obstacle_detection makes obstacle_set of the ranges)
+// Stale or INVALID DoorSensor_Fast or DriveN_Feedback blocks the gate in the cycle it is
+// detected: silence or corruption of the 1 ms frames gives zero torque, brake and the fault in
+// the 2nd control cycle after the last good frame (sensor_timeout 1.5 ms; the E2E window turns
+// VALID into INVALID on the 2nd bad frame). Also: 7 the CAN bus (bus_supervisor.h), 8 command
+// stale and 13 command source lost (actuator_gate.h).
 //
-// Recovery. Faults 1..7 and 9..12 last as long as their cause: they clear with the first valid
-// frame (the state machine's latched SAFE_STATE keeps the door safe meanwhile). Faults 8 and 13
-// latch the command path: the door counts as in SAFE_STATE (no law, zero torque and brake, lock
-// request NONE, actuator_status FAULT, GATE_BLOCKED_STALE_INPUT) until a fresh door_mode without
-// a law, or command_recovery_time of fresh commands of its law.
+// Recovery. Faults 1..7 and 9..12 last as long as their cause (the state machine's latched
+// SAFE_STATE keeps the door safe meanwhile). Faults 8 and 13 latch the command path: the door
+// counts as in SAFE_STATE (zero torque, brake, lock request NONE, actuator_status FAULT) until
+// a fresh door_mode without a law, or command_recovery_time of fresh commands of its law.
 // door_mode's lock_request goes out as DoorLock_Command (lock_command_schedule.h).
 #pragma once
 
@@ -39,7 +34,6 @@
 #include <string>
 #include <vector>
 
-#include "activedoor/can/database.h"
 #include "activedoor/devices/door_lock.h"
 #include "activedoor/devices/remote_control.h"
 #include "activedoor/devices/sensor_node.h"
@@ -117,7 +111,6 @@ class DoorHal final : public runtime::Component, private HealthSink {
   runtime::Status AddChannels(Setup& s);
   void OnCommand(const msg::ActuatorCommand& command);
   void Cycle();
-  void PublishSensorFrame(std::int64_t now_ns);
   void SendCommands(const gate::GateOutput& out);
   void SendLockCommand(std::int64_t now_ns);
   void PublishButtons(const std::vector<ButtonEvent>& events);

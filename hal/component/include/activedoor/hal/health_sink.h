@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "activedoor/hal/reject_log.h"
@@ -18,6 +19,14 @@ class HealthSink {
   virtual void Clear(std::uint32_t code) = 0;
   virtual runtime::Logger& log() = 0;
   virtual RejectLog& rejects() = 0;
+  // Reported with `text` while there is one, else cleared.
+  void Set(std::uint32_t code, const std::optional<std::string>& text) {
+    if (text) {
+      Report(code, *text);
+    } else {
+      Clear(code);
+    }
+  }
 
  protected:
   ~HealthSink() = default;

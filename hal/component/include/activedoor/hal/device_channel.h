@@ -33,7 +33,7 @@ namespace activedoor::hal {
 struct ChannelSpec {
   std::uint32_t fault_code = 0;
   bool required = true;  // false: no fault while it never was valid (optional device)
-  std::string effect;    // appended to the fault text, e.g. "; drives in safe state"
+  std::string effect{};  // appended to the fault text, e.g. "; drives in safe state"
   // Stale after timeout_ns (> 0; at least the message's cycle time, else a configure error
   // naming `timeout_parameter`), or else after timeout_cycles of the message's cycle time.
   std::int64_t timeout_ns = 0;
@@ -97,9 +97,9 @@ class CodecChannel final : public DeviceChannel {
  public:
   struct Handlers {
     Value invalid{};  // the value after an undecodable frame: nothing in it may be used
-    std::function<void(const Value&, std::int64_t)> decoded;  // a frame decoded
-    std::function<void(std::int64_t)> undecodable;
-    std::function<void(const CodecChannel&, std::int64_t)> cycle;  // every cycle, after Watch
+    std::function<void(const Value&, std::int64_t)> decoded{};  // a frame decoded
+    std::function<void(std::int64_t)> undecodable{};
+    std::function<void(const CodecChannel&, std::int64_t)> cycle{};  // every cycle, after Watch
   };
 
   // Errors: the codec's, a receiver that cannot be made, a timeout below the cycle time.

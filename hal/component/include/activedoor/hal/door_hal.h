@@ -100,7 +100,7 @@ class DoorHal final : public runtime::Component, private HealthSink {
   struct Session {
     std::int64_t activated_ns = 0;
     bool door_mode_writer_lost = false;  // since the last door_mode sample
-    ButtonTracker buttons;
+    ButtonTracker buttons{};
     LockCommandSchedule lock_schedule{0, 0};  // timed by OnActivate
     std::int64_t ranges_sent_ns = 0;
   };

@@ -37,11 +37,11 @@ struct DriveChannel {
 
 // The drives together this cycle: what the gate and the topics need of them.
 struct DrivesState {
-  std::vector<devices::DriveFeedback> feedback;  // per joint, the newest values
-  bool valid = true;                             // every feedback E2E VALID and fresh
-  bool usable = false;                           // ... and decoded (false without drives)
-  bool faulted = false;                          // a drive's own fault
-  std::uint32_t fault_code = 0;                  // the first drive's reported code, 0: none
+  std::vector<devices::DriveFeedback> feedback{};  // per joint, the newest values
+  bool valid = true;                               // every feedback E2E VALID and fresh
+  bool usable = false;                             // ... and decoded (false without drives)
+  bool faulted = false;                            // a drive's own fault
+  std::uint32_t fault_code = 0;                    // the first drive's reported code, 0: none
 };
 DrivesState Summarize(const std::vector<DriveChannel>& drives, std::int64_t now_ns);
 

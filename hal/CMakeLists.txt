@@ -5,4 +5,5 @@ add_subdirectory(can)
 activedoor_dbc_codec(activedoor_door_codec DBC door.dbc NAME hal/door.dbc
                      NAMESPACE activedoor::can::door STEM activedoor/can/door_codec)
 add_subdirectory(devices)
+add_subdirectory(gate)
 add_subdirectory(component)

@@ -11,4 +11,5 @@ gtest_discover_tests(runtime_over_fastdds_test PROPERTIES LABELS integration)
 add_test(NAME control_ecu_restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/control_ecu_restart.sh $<TARGET_FILE:activedoor>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/control-ecu-restart 86)
-set_tests_properties(control_ecu_restart PROPERTIES LABELS integration TIMEOUT 900)
+# Real time: alone, so that the suite's other tests do not take the CPU its deadlines need.
+set_tests_properties(control_ecu_restart PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)

@@ -159,9 +159,11 @@ void CollisionComponent::OnEstimate(const msg::DoorEstimate& estimate) {
   // One check in each period of the estimate clock, on a grid from time 0 rather than from the
   // first estimate: a run whose estimates arrive a transport hop later checks at the same
   // instants, and a stamp's jitter can neither skip nor double a check.
-  const std::int64_t slot = stamp / period_ns;
-  if (last_check_slot_ && slot == *last_check_slot_) return;
-  last_check_slot_ = slot;
+  if (period_ns > 0) {
+    const std::int64_t slot = stamp / period_ns;
+    if (last_check_slot_ && slot == *last_check_slot_) return;
+    last_check_slot_ = slot;
+  }
 
   if (sources_->Expire(Now().count())) checker_->SetObstacles(sources_->merged());
   const bool known = sources_->known();

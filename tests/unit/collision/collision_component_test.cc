@@ -245,3 +245,44 @@ TEST(CollisionComponent, AClosingDoorWithoutObstacleDataGetsAClampingWarning) {
 
 }  // namespace
 }  // namespace activedoor::collision
+
+namespace activedoor::collision {
+namespace {
+
+// The stamps of the estimates the component checked, in a lock-step run of `run` with the rig
+// publishing an estimate every 1 ms from t = 1 ms.
+std::vector<std::int64_t> CheckedStamps(const runtime::ParameterMap& params,
+                                        runtime::Duration run) {
+  activedoor::testing::LockstepWorld w;
+  Rig& rig = w.Add<Rig>("rig");
+  w.Add<CollisionComponent>("collision", params);
+  EXPECT_TRUE(w.executor.ActivateAll());
+  w.loop.RunFor(run);
+  std::vector<std::int64_t> stamps;
+  for (const auto& s : rig.states) {
+    stamps.push_back(static_cast<std::int64_t>(s.door_estimate_stamp_ns()));
+  }
+  return stamps;
+}
+
+TEST(CollisionComponent, ChecksOnAGridOfThePeriodFromTimeZeroNotFromTheFirstEstimate) {
+  // The first estimate (1 ms) is checked; after it the first one of each 10 ms period: 10, 20
+  // ... 50 ms, whenever the first estimate came.
+  const std::vector<std::int64_t> stamps = CheckedStamps({}, 55ms);
+  ASSERT_EQ(stamps.size(), 6u);
+  EXPECT_EQ(stamps[0], 1'000'000);
+  for (std::size_t i = 1; i < stamps.size(); ++i) {
+    EXPECT_EQ(stamps[i], static_cast<std::int64_t>(i) * 10'000'000) << "check " << i;
+  }
+}
+
+TEST(CollisionComponent, PeriodZeroChecksEveryEstimate) {
+  const std::vector<std::int64_t> stamps = CheckedStamps({{"period", "0"}}, 20ms);
+  ASSERT_GE(stamps.size(), 19u);  // 20 estimates; the last may still be on its way
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    EXPECT_EQ(stamps[i], static_cast<std::int64_t>(i + 1) * 1'000'000);
+  }
+}
+
+}  // namespace
+}  // namespace activedoor::collision

@@ -62,15 +62,20 @@ constexpr int kWarmupSamples = 200;
 constexpr std::chrono::milliseconds kPublishPeriod{1};  // 1 kHz
 
 // Raw Fast DDS, no runtime: an ActuatorCommand with the "control" QoS (best effort, keep last 1,
-// deadline 20 ms, automatic liveliness with 500 ms lease) over UDPv4 loopback only, or over
-// Fast DDS's shared-memory transport beside UDPv4, as the runtime's default. This process
-// reads; a child started as `<self> --role pub --domain D --samples N [--shm]` writes at 1 kHz.
+// deadline 20 ms, 500 ms liveliness lease) over UDPv4 loopback only, or over Fast DDS's
+// shared-memory transport beside UDPv4, as the runtime's default. Liveliness is automatic, or
+// manual by topic (asserted by every write) as the runtime's binding sets it. This process
+// reads; a child started as `<self> --role pub --domain D --samples N [--shm]
+// [--liveliness manual]` writes at 1 kHz.
+enum class Liveliness { kAutomatic, kManualByTopic };
 LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory = false,
-                               std::vector<double>* latencies_out = nullptr);
+                               std::vector<double>* latencies_out = nullptr,
+                               Liveliness liveliness = Liveliness::kAutomatic);
 // The same through the component runtime (runtime_latency.cc); the child is `--role runtime-pub`.
 LatencyStats MeasureRuntime(int samples, int domain, std::vector<double>* latencies_out = nullptr);
 int RunRuntimePublisher(int samples, int domain);
 // The child's side of MeasureRawFastDds; returns its exit code.
-int RunRawFastDdsPublisher(int samples, int domain, bool shared_memory = false);
+int RunRawFastDdsPublisher(int samples, int domain, bool shared_memory = false,
+                           Liveliness liveliness = Liveliness::kAutomatic);
 
 }  // namespace activedoor::bench

@@ -33,15 +33,19 @@ std::uint64_t SteadyNowNs() {
 
 // The "control" profile of runtime::QosTable::Defaults(), spelled out in Fast DDS terms.
 template <class Qos>
-void ControlQos(Qos& qos) {
+void ControlQos(Qos& qos, Liveliness liveliness) {
   qos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 1;
   qos.deadline().period = eprosima::fastrtps::Duration_t(0, 20'000'000);
-  qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = eprosima::fastrtps::Duration_t(0, 500'000'000);
-  qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(0, 166'000'000);
+  if (liveliness == Liveliness::kManualByTopic) {
+    qos.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+  } else {
+    qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().announcement_period = eprosima::fastrtps::Duration_t(0, 166'000'000);
+  }
 }
 
 // A participant with the benchmark's topic; everything is deleted with it.
@@ -112,7 +116,7 @@ class LatencyListener final : public dds::DataReaderListener {
 }  // namespace
 
 LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory,
-                               std::vector<double>* latencies_out) {
+                               std::vector<double>* latencies_out, Liveliness liveliness) {
   RawParticipant participant(domain, shared_memory);
   if (!participant.ok()) {
     std::fprintf(stderr, "raw fastdds: cannot create participant/topic on domain %d\n", domain);
@@ -121,7 +125,7 @@ LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory,
   LatencyListener listener(samples);
   dds::Subscriber* subscriber = participant.get()->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   dds::DataReaderQos qos = subscriber->get_default_datareader_qos();
-  ControlQos(qos);
+  ControlQos(qos, liveliness);
   dds::DataReader* reader = subscriber->create_datareader(participant.topic(), qos, &listener,
                                                           dds::StatusMask::data_available());
   if (reader == nullptr) {
@@ -130,6 +134,9 @@ LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory,
   }
   std::vector<std::string> args{
       "--role", "pub", "--domain", std::to_string(domain), "--samples", std::to_string(samples)};
+  if (liveliness == Liveliness::kManualByTopic) {
+    args.insert(args.end(), {"--liveliness", "manual"});
+  }
   if (shared_memory) args.push_back("--shm");
   ChildProcess child = ChildProcess::SpawnSelf(args);
   const auto budget =
@@ -145,12 +152,12 @@ LatencyStats MeasureRawFastDds(int samples, int domain, bool shared_memory,
   return Summarize(latencies);
 }
 
-int RunRawFastDdsPublisher(int samples, int domain, bool shared_memory) {
+int RunRawFastDdsPublisher(int samples, int domain, bool shared_memory, Liveliness liveliness) {
   RawParticipant participant(domain, shared_memory);
   if (!participant.ok()) return 1;
   dds::Publisher* publisher = participant.get()->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   dds::DataWriterQos qos = publisher->get_default_datawriter_qos();
-  ControlQos(qos);
+  ControlQos(qos, liveliness);
   dds::DataWriter* writer = publisher->create_datawriter(participant.topic(), qos);
   if (writer == nullptr) return 1;
 

@@ -1,8 +1,8 @@
 // MeasureRuntime: the same sample, rate and QoS as MeasureRawFastDds, but through the component
 // runtime: a publishing component on a real-time executor in a child process, a receiving
 // component in this one, both over the Fast DDS binding with its defaults (shared memory on).
-// The receiver's callback runs on its executor's loop thread, as every component callback
-// does, so the figure includes the hand-over from the Fast DDS thread to the loop.
+// The receiver's callback runs where LoopDeliveryTransport puts it: on the Fast DDS thread when
+// the component is free (the usual case here), else after a hand-over to the loop.
 #include <atomic>
 #include <thread>
 

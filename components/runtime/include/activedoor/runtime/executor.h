@@ -1,7 +1,7 @@
 // Hosts several components in one process on one event loop and one transport, and drives
-// their lifecycle together. Every callback of its components runs on the loop's thread: reader
-// callbacks of a transport that calls its listeners on its own threads (Fast DDS) are posted to
-// the loop (loop_delivery.h).
+// their lifecycle together. Timers run on the loop's thread; reader callbacks of a transport
+// that calls its listeners on its own threads (Fast DDS) run there too, or on the transport's
+// thread where that can take the component's mutex without waiting (loop_delivery.h).
 #pragma once
 
 #include <memory>

@@ -30,8 +30,9 @@
 // intraprocess delivery hands a sample to the readers of the process inside Write, on the
 // writer's thread, with no transport at all. Listeners therefore run on Fast DDS threads and on
 // writer threads, where the writing component may hold its mutex: the transport says so
-// (calls_listeners_on_own_threads), and the executor posts every reader callback to its loop
-// (loop_delivery.h), so that no component lock is ever taken on those threads.
+// (calls_listeners_on_own_threads), and the executor's LoopDeliveryTransport (loop_delivery.h)
+// posts a reader callback to the loop unless the component's lock can be had at once by a thread
+// that holds none, so that no component lock is ever waited for on those threads.
 //
 // Shared memory and a SIGKILLed peer. Fast DDS 2.9 was seen to hang or crash in
 // SharedMemTransport::delete_input_channel, deleting a participant whose peer had been

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 namespace activedoor::hal {
 namespace {
@@ -13,6 +14,17 @@ constexpr std::int64_t kStartupGraceNs = 100'000'000;
 std::string FormatMs(double ms) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", ms);
+  return text;
+}
+
+// `text` with every mention of the database file `path` cut to its file name: a health message
+// holds 127 characters, and a deep path would push the cause out of it (the log keeps the path).
+std::string WithFileNameOnly(std::string text, const std::string& path) {
+  if (path.empty()) return text;
+  const std::string name = std::filesystem::path(path).filename().string();
+  for (auto at = text.find(path); at != std::string::npos; at = text.find(path, at + name.size())) {
+    text.replace(at, path.size(), name);
+  }
   return text;
 }
 
@@ -73,7 +85,7 @@ void DeviceChannel::Rejected(const std::string& cause, const std::string& detail
   if (reject_cause_ == cause) return;  // one health report per run of a cause
   reject_cause_ = cause;
   reject_detail_ = detail;
-  health.Report(spec_.fault_code, key + ": " + detail);
+  health.Report(spec_.fault_code, key + ": " + WithFileNameOnly(detail, message().file));
 }
 
 void DeviceChannel::Watch(std::int64_t now_ns, std::int64_t activated_ns, HealthSink& health) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -532,6 +533,26 @@ TEST(DoorHal, UndecodableDriveFeedbackIsReportedWithItsCauseNotAsFaultCodeZero) 
   EXPECT_NE(faults.find("Drive1_Feedback (0x110): feedback undecodable"), std::string::npos)
       << faults;
   EXPECT_NE(faults.find("raw 200"), std::string::npos) << faults;
+}
+
+// A health message holds 127 characters: a database deep in a file system must not push the
+// cause of a fault out of it (the DBC's location in a fault message is its file name).
+TEST(DoorHal, TheCauseOfAFaultFitsTheHealthMessageWhereverTheDatabaseLies) {
+  const std::string dir = ::testing::TempDir() + std::string(150, 'd') + "/";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "door.dbc";
+  std::filesystem::copy_file(ACTIVEDOOR_DEFAULT_DBC, path,
+                             std::filesystem::copy_options::overwrite_existing);
+  HalWorld h({{"dbc_path", path}});
+  ASSERT_TRUE(h.w.executor.ActivateAll());
+  h.Run(20ms);
+  h.ecu.alter_feedback = [](const can::Message& m, can::Frame& f) {
+    SetRaw(m, "Drive1Fb_FaultCode", 200, f);
+  };
+  h.Run(3ms);
+  const std::string faults = Faults(h.probe.health.back());
+  EXPECT_NE(faults.find("raw 200"), std::string::npos) << faults;
+  EXPECT_EQ(faults.find(dir), std::string::npos) << faults;
 }
 
 TEST(DoorHal, RejectedFramesAreLoggedOncePerCauseAndThenOncePerSecondWithACount) {

@@ -84,8 +84,8 @@ void DeviceChannel::Rejected(const std::string& cause, const std::string& detail
   if (auto line = health.rejects().Note(key, detail, now_ns)) health.log().Warn(*line);
   if (reject_cause_ == cause) return;  // one health report per run of a cause
   reject_cause_ = cause;
-  reject_detail_ = detail;
-  health.Report(spec_.fault_code, key + ": " + WithFileNameOnly(detail, message().file));
+  reject_detail_ = WithFileNameOnly(detail, message().file);
+  health.Report(spec_.fault_code, key + ": " + reject_detail_);
 }
 
 void DeviceChannel::Watch(std::int64_t now_ns, std::int64_t activated_ns, HealthSink& health) {

@@ -62,6 +62,7 @@ class DeviceChannel {
   bool ever_valid() const { return ever_valid_; }
   // The cause of the current run of rejected frames ("" if none) and its first detail.
   const std::string& reject_cause() const { return reject_cause_; }
+  // Why the last frame was rejected, for health messages (the database by its file name).
   const std::string& reject_detail() const { return reject_detail_; }
   const can::Message& message() const { return rx_.message(); }
 

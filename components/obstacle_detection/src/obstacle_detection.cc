@@ -76,15 +76,19 @@ std::optional<double> ObstacleDetection::DoorAngle() const {
   return frame->joint_angle()[0];
 }
 
+// An obstacle set says "this is all there is": an empty one is free space. So none is published
+// for ranges that are invalid, from a blind or faulty array, or without a known door angle; the
+// set's absence lets its readers' freshness limits turn the surroundings into "unknown".
 void ObstacleDetection::OnRanges(const msg::UltrasonicRanges& ranges) {
+  const ArrayStatus status = ToStatus(ranges.status());
+  const std::optional<double> angle = DoorAngle();
+  const bool usable = status == ArrayStatus::kOk || status == ArrayStatus::kDegraded;
+  if (!ranges.valid() || !usable || !angle) return;
+  std::vector<Echo> echoes;
+  for (const auto& e : ranges.echoes()) echoes.push_back({e.in_range(), e.distance()});
   std::vector<msg::Obstacle> obstacles;
-  if (ranges.valid()) {
-    std::vector<Echo> echoes;
-    for (const auto& e : ranges.echoes()) echoes.push_back({e.in_range(), e.distance()});
-    for (const EchoSphere& s :
-         EchoSpheres(*geometry_, echoes, ToStatus(ranges.status()), DoorAngle())) {
-      obstacles.push_back(ToObstacle(s));
-    }
+  for (const EchoSphere& s : EchoSpheres(*geometry_, echoes, status, angle)) {
+    obstacles.push_back(ToObstacle(s));
   }
   sample_.obstacles(std::move(obstacles));
   (void)obstacle_set_.Publish(sample_);

@@ -72,6 +72,14 @@ struct World {
       : detection(w.Add<ObstacleDetection>("obstacle_detection", params)),
         feeder(w.Add<Feeder>("feeder")),
         probe(w.Add<Probe>("probe")) {}
+  // How many sets ranges after 10 ms of sensor frames gave (0 or 1).
+  int SetsAfter(bool valid, msg::UltrasonicArrayStatus status) {
+    const int before = probe.sets;
+    w.loop.RunFor(10ms);
+    feeder.SendRanges(valid, status);
+    w.loop.RunFor(1ms);
+    return probe.sets - before;
+  }
   // Ranges after 10 ms of sensor frames; returns the set they gave.
   const msg::ObstacleSet& RangesGive(bool valid, msg::UltrasonicArrayStatus status) {
     w.loop.RunFor(10ms);
@@ -126,25 +134,28 @@ TEST(ObstacleDetection, ValidRangesAreOneSpherePerEchoAtTheSensorFramesAngle) {
   EXPECT_EQ(o.confidence(), 1.0F);
 }
 
-TEST(ObstacleDetection, InvalidRangesOrABlindArrayGiveAnEmptySet) {
+// An empty obstacle set reads as free space, so what the array cannot vouch for gives none.
+TEST(ObstacleDetection, InvalidRangesOrABlindOrFaultyArrayPublishNoSet) {
   World world;
   ASSERT_TRUE(world.w.executor.ActivateAll());
-  EXPECT_TRUE(world.RangesGive(false, msg::ULTRASONIC_OK).obstacles().empty());
-  EXPECT_TRUE(world.RangesGive(true, msg::ULTRASONIC_BLIND).obstacles().empty());
-  EXPECT_EQ(world.probe.sets, 2) << "every ranges sample is answered, empty or not";
+  EXPECT_EQ(world.SetsAfter(false, msg::ULTRASONIC_OK), 0);
+  EXPECT_EQ(world.SetsAfter(true, msg::ULTRASONIC_BLIND), 0);
+  EXPECT_EQ(world.SetsAfter(true, msg::ULTRASONIC_FAULT), 0);
+  EXPECT_EQ(world.SetsAfter(true, msg::ULTRASONIC_DEGRADED), 1);
+  EXPECT_EQ(world.SetsAfter(true, msg::ULTRASONIC_OK), 1);
 }
 
-TEST(ObstacleDetection, WithoutAValidFreshDoorAngleTheSetIsEmpty) {
+TEST(ObstacleDetection, WithoutAValidFreshDoorAngleNoSetIsPublished) {
   World world;
   ASSERT_TRUE(world.w.executor.ActivateAll());
   world.feeder.angle_valid = false;
-  EXPECT_TRUE(world.RangesGive(true, msg::ULTRASONIC_OK).obstacles().empty());
+  EXPECT_EQ(world.SetsAfter(true, msg::ULTRASONIC_OK), 0);
   world.feeder.angle_valid = true;
   EXPECT_EQ(world.RangesGive(true, msg::ULTRASONIC_OK).obstacles().size(), 3u);
   // The sensor frames stop: 30 ms later the newest is older than angle_timeout (20 ms).
   world.feeder.angle.reset();
   world.w.loop.RunFor(20ms);
-  EXPECT_TRUE(world.RangesGive(true, msg::ULTRASONIC_OK).obstacles().empty());
+  EXPECT_EQ(world.SetsAfter(true, msg::ULTRASONIC_OK), 0);
 }
 
 }  // namespace

@@ -126,7 +126,9 @@ TEST(Ultrasonic, EchoIsASphereOnTheSensorAxisInTheCarFrameAtTwoDoorAngles) {
   }
 }
 
-TEST(Ultrasonic, LostArrayFaultsAndEmptiesTheSetButKeepsTheDrivesEnergised) {
+// A lost array publishes no obstacle set (an empty one would read as free space), so the
+// collision check's freshness limit makes the surroundings unknown.
+TEST(Ultrasonic, LostArrayFaultsAndStopsTheSetButKeepsTheDrivesEnergised) {
   World world(0.35);
   world.controller.torque = 5.0;
   ASSERT_TRUE(world.w.executor.ActivateAll());
@@ -139,11 +141,9 @@ TEST(Ultrasonic, LostArrayFaultsAndEmptiesTheSetButKeepsTheDrivesEnergised) {
   world.sim().PowerOffUltrasonic();
   world.w.loop.RunFor(100ms);  // 3 cycles of 20 ms: stale
   EXPECT_TRUE(world.probe.HasFault(hal::DoorHal::kFaultUltrasonic));
-  ASSERT_TRUE(world.probe.obstacles);
-  EXPECT_TRUE(world.probe.obstacles->obstacles().empty());
   const int sets = world.probe.obstacle_sets;
   world.w.loop.RunFor(100ms);
-  EXPECT_GE(world.probe.obstacle_sets, sets + 4) << "the empty set keeps coming every 20 ms";
+  EXPECT_EQ(world.probe.obstacle_sets, sets) << "no set while the array is lost";
   ASSERT_TRUE(world.probe.status);
   EXPECT_EQ(world.probe.status->gate_decision(), msg::GATE_PASSED);
   EXPECT_TRUE(world.ecus.simulator()->drive().enabled);
@@ -155,15 +155,14 @@ TEST(Ultrasonic, LostArrayFaultsAndEmptiesTheSetButKeepsTheDrivesEnergised) {
   EXPECT_EQ(world.probe.obstacles->obstacles().size(), 4u);
 }
 
-TEST(Ultrasonic, BlindArrayIsAnEmptySetAndItsOwnFaultNotTheGate) {
+TEST(Ultrasonic, BlindArrayGivesNoSetAndItsOwnFaultNotTheGate) {
   World world(0.35);
   world.controller.torque = 5.0;
   ASSERT_TRUE(world.w.executor.ActivateAll());
   world.sim().SetUltrasonicDistances(
       {.distance = {0.5, 0.5, 0.5, 0.5}, .status = devices::UltrasonicStatus::kBlind});
   world.w.loop.RunFor(200ms);
-  ASSERT_TRUE(world.probe.obstacles);
-  EXPECT_TRUE(world.probe.obstacles->obstacles().empty());
+  EXPECT_EQ(world.probe.obstacle_sets, 0) << "a blind array vouches for nothing";
   EXPECT_TRUE(world.probe.HasFault(hal::DoorHal::kFaultUltrasonicStatus));
   EXPECT_FALSE(world.probe.HasFault(hal::DoorHal::kFaultUltrasonic));
   EXPECT_EQ(world.probe.status->gate_decision(), msg::GATE_PASSED);
@@ -171,6 +170,7 @@ TEST(Ultrasonic, BlindArrayIsAnEmptySetAndItsOwnFaultNotTheGate) {
   world.sim().SetUltrasonicDistances(
       {.distance = {0.5, 0.5, 0.5, 0.5}, .status = devices::UltrasonicStatus::kDegraded});
   world.w.loop.RunFor(100ms);
+  ASSERT_TRUE(world.probe.obstacles);
   EXPECT_EQ(world.probe.obstacles->obstacles().size(), 4u) << "degraded still measures";
   EXPECT_EQ(world.probe.obstacles->obstacles()[0].confidence(), 0.5F);
   EXPECT_FALSE(world.probe.HasFault(hal::DoorHal::kFaultUltrasonicStatus));

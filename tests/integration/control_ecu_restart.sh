@@ -7,8 +7,11 @@
 # state FAULT), then starts it again and checks the defined recovery: the new state machine's
 # fresh SAFE_STATE clears the hal's command-path latch, it resets to READY, and the hal passes
 # commands again. Every wait is for a state, with a bound far beyond a loaded host's delays.
-# Whether an automatic motion then completes depends on the host keeping the 20 ms control
-# deadlines in real time, so it is left to the scenario tests on the shared simulated clock.
+# The door runs at the HIL rig's 100 Hz with its freshness limits (deployment/hil): at 1 kHz a
+# host with a busy loop on each core starves the 1.5 ms sensor-frame limit, and the hal then
+# faults before anything is killed. Whether an automatic motion then completes depends on the
+# host keeping the control deadlines in real time, so it is left to the scenario tests on the
+# shared simulated clock.
 set -u
 activedoor=$1 src=$2 out=$3 domain=$4
 rm -rf "$out" && mkdir -p "$out"
@@ -34,14 +37,19 @@ components:
       can_interface: inproc:door_bus
       scenario: $src/tests/integration/data/idle_door.yaml
       run_dir: $out/run
+      step: 0.01
   - name: hal
     type: hal.door_hal
     parameters:
       can_interface: inproc:door_bus
+      control_period: 10000
+      sensor_timeout: 18
+      command_timeout: 50
+      slow_frame_timeout_cycles: 25
 YAML
 
 start_control() {
-  "$activedoor" launch "$src/deployment/door_control_ecu.yaml" --domain "$domain" \
+  "$activedoor" launch "$src/deployment/hil/door_control_ecu.yaml" --domain "$domain" \
     --duration 330 >"$out/control-$1.log" 2>&1 &
   control=$!
   pids+=("$control")

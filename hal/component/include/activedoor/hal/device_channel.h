@@ -60,9 +60,9 @@ class DeviceChannel {
   // valid, and its last released frame decoded: its signals may be used.
   bool usable(std::int64_t now_ns) const { return valid(now_ns) && decoded_; }
   bool ever_valid() const { return ever_valid_; }
-  // The cause of the current run of rejected frames ("" if none) and its first detail.
+  // The cause of the current run of rejected frames ("" if none) and its first detail (which
+  // names the database by its file name, to fit a health message).
   const std::string& reject_cause() const { return reject_cause_; }
-  // Why the last frame was rejected, for health messages (the database by its file name).
   const std::string& reject_detail() const { return reject_detail_; }
   const can::Message& message() const { return rx_.message(); }
 

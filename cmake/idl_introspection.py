@@ -1084,8 +1084,12 @@ def strip_object_ids(directory: str) -> None:
 
 def run_fastddsgen(executable: str, model: idl.Model, files: List[str], include_dirs: List[str],
                    out_dir: str) -> None:
-    with tempfile.TemporaryDirectory(prefix="fastddsgen-") as scratch:
-        command = [executable, "-replace", "-d", scratch]
+    with tempfile.TemporaryDirectory(prefix="fastddsgen-") as scratch, \
+            tempfile.TemporaryDirectory(prefix="fastddsgen-pp-") as preprocessed:
+        # fastddsgen writes each preprocessed IDL under its file name into the temporary
+        # directory, /tmp by default: two builds at once would read each other's (an empty
+        # common.h came of it). A directory of this run's own keeps builds apart.
+        command = [executable, "-replace", "-d", scratch, "-t", preprocessed]
         for d in include_dirs:
             command += ["-I", d]
         run_tool(command + files, "fastddsgen")

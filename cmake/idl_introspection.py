@@ -285,6 +285,9 @@ runtime::TopicType MakeTopicType(std::string_view name) {
       [](const void* sample, std::string* violation) {
         return WithinBounds(*static_cast<const T*>(sample), violation);
       },
+      [](const void* sample) -> std::string_view {
+        return static_cast<const T*>(sample)->header().door().c_str();
+      },
   };
 }
 

@@ -1,5 +1,5 @@
 // The Fast DDS binding through the Transport interface only, and `activedoor topic` against it.
-// Every test uses a domain of its own (61-69, 171-173), so ctest runs them in parallel.
+// Every test uses a domain of its own (61-69, 171-174), so ctest runs them in parallel.
 //
 // The binary doubles as the writer process of the SIGKILL test:
 //   fastdds_transport_test --role=writer <domain> <topic>           (control QoS, 200 ms lease)
@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "activedoor/msg/actuator.h"
 #include "activedoor/msg/testing.h"
 #include "child_process.h"
 #include "topic_command_runner.h"
@@ -167,7 +168,7 @@ class PeriodicWriter {
 };
 
 runtime::TopicSpec Spec(const std::string& topic, QosProfile qos, const std::string& owner) {
-  return {topic, &CommandType(), std::move(qos), owner};
+  return {topic, &CommandType(), std::move(qos), owner, {}};
 }
 
 TEST(FastDdsTransport, WriterToReaderDeliversGeneratedSampleUnchanged) {
@@ -215,7 +216,7 @@ TEST(FastDdsTransport, TopicNameReusedWithAnotherTypeIsAnError) {
   ASSERT_NE(other, nullptr);
   auto first = transport->CreateWriter(Spec("shared_name", ControlQos(), "test/a"));
   ASSERT_TRUE(first) << first.message();
-  auto second = transport->CreateWriter({"shared_name", other, ControlQos(), "test/b"});
+  auto second = transport->CreateWriter({"shared_name", other, ControlQos(), "test/b", {}});
   ASSERT_FALSE(second);
   EXPECT_NE(second.message().find("shared_name"), std::string::npos) << second.message();
   EXPECT_NE(second.message().find("SensorFrame"), std::string::npos) << second.message();
@@ -238,6 +239,38 @@ TEST(FastDdsTransport, DeadlineMissReportedWhenWriterStops) {
   // Writer stopped: the 50 ms deadline lapses within a few periods.
   EXPECT_TRUE(
       listener.WaitFor(1s, [&](auto& l) { return l.deadline_total > misses_while_writing; }));
+}
+
+// DDS watches a deadline per instance, that is per door. A reader of one door counts the misses
+// of its door only: another door falling silent is not its input lost, its own door is.
+TEST(FastDdsTransport, AReaderOfOneDoorCountsTheDeadlineMissesOfThatDoorOnly) {
+  auto pub = MakeTransport(174, "pub");
+  auto sub = MakeTransport(174, "sub");
+  RecordingListener own_door(CommandType());
+  RecordingListener every_door(CommandType());
+  runtime::TopicSpec own_spec = Spec("per_door", ControlQos(), "test/front_left");
+  own_spec.door = "front_left";
+  auto own_reader = sub->CreateReader(own_spec, own_door);
+  auto every_reader = sub->CreateReader(Spec("per_door", ControlQos(), "test/all"), every_door);
+  auto writer = pub->CreateWriter(Spec("per_door", ControlQos(), "test/pub"));
+  ASSERT_TRUE(own_reader && every_reader && writer);
+  msg::ActuatorCommand command;
+  command.header().door("front_right");
+  {
+    PeriodicWriter writing(**writer, &command, 10ms);  // until discovery has matched both
+    ASSERT_TRUE(own_door.WaitFor(10s, [](auto& l) { return l.samples >= 1; }));
+    ASSERT_TRUE(every_door.WaitFor(10s, [](auto& l) { return l.samples >= 1; }));
+  }
+  // front_right falls silent; both readers hold its instance, on one clock, with one deadline.
+  const std::uint32_t every_before = every_door.Locked([](auto& l) { return l.deadline_total; });
+  ASSERT_TRUE(
+      every_door.WaitFor(10s, [&](auto& l) { return l.deadline_total >= every_before + 3; }));
+  EXPECT_GT(own_door.Locked([](auto& l) { return l.samples; }), 0);  // the component judges it
+  EXPECT_EQ(own_door.Locked([](auto& l) { return l.deadline_total; }), 0u);
+
+  command.header().door("front_left");
+  ASSERT_TRUE((*writer)->Write(&command));
+  EXPECT_TRUE(own_door.WaitFor(10s, [](auto& l) { return l.deadline_total >= 1; }));
 }
 
 // A deleted writer unmatches at once: alive drops to 0 within milliseconds. DDS does not count

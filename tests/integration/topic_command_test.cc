@@ -61,7 +61,7 @@ std::unique_ptr<runtime::Transport> MakeTransport(int domain, const std::string&
 }
 
 runtime::TopicSpec Spec(const std::string& topic, QosProfile qos, const std::string& owner) {
-  return {topic, &CommandType(), std::move(qos), owner};
+  return {topic, &CommandType(), std::move(qos), owner, {}};
 }
 
 bool Contains(const std::string& text, const std::string& part) {

@@ -200,6 +200,49 @@ TEST(Lockstep, AnEventCountReachesTheHealthTopicAtOnceWhenItChanges) {
   EXPECT_EQ(counter.event_counts()[0].count, 2u);
 }
 
+TEST(Lockstep, ASampleForAnotherDoorIsIgnoredAndCountedOnTheHealthTopicAtOnce) {
+  LockstepWorld w;
+  auto& listener = w.Add<Listener>("listener");  // serves front_left
+  auto& probe = w.Add<HealthProbe>("probe");
+  w.door = "front_right";
+  w.Add<Talker>("foreign", {{"period_ms", "10"}});
+  ASSERT_TRUE(w.executor.ActivateAll());
+  w.loop.RunFor(1005ms);  // foreign samples at 10, 20, ... 1000 ms; periodic report at 1 s
+  EXPECT_TRUE(listener.received.empty());
+  EXPECT_EQ(listener.input().latest(), nullptr);
+  std::vector<std::pair<std::int64_t, std::uint64_t>> counts;  // (stamp ms, foreign samples)
+  for (const auto& h : probe.seen) {
+    if (h.component_name() != "listener" || h.events().empty()) continue;
+    ASSERT_EQ(h.events()[0].name(), "foreign_door_samples");
+    counts.emplace_back(static_cast<std::int64_t>(h.header().stamp_ns() / 1000000),
+                        h.events()[0].count());
+  }
+  // At once for the first, then with the periodic report (which at 1 s runs before the
+  // sample of 1000 ms is delivered): a foreign writer does not flood the health topic.
+  const std::vector<std::pair<std::int64_t, std::uint64_t>> expected{{10, 1}, {1000, 99}};
+  EXPECT_EQ(counts, expected);
+}
+
+TEST(Lockstep, AnotherDoorsSamplesDoNotHideTheSilenceOfThisDoorsWriter) {
+  runtime::QosTable qos = runtime::QosTable::Defaults();
+  runtime::QosProfile control = *qos.Find("control");
+  control.deadline = 30ms;
+  qos.Set(control);
+  LockstepWorld w(qos);
+  auto& own = w.Add<Talker>("own", {{"period_ms", "10"}});
+  auto& listener = w.Add<Listener>("listener");
+  w.door = "front_right";
+  w.Add<Talker>("foreign", {{"period_ms", "10"}});
+  ASSERT_TRUE(w.executor.ActivateAll());
+  w.loop.RunFor(100ms);
+  EXPECT_EQ(listener.deadline_callbacks, 0);
+  ASSERT_TRUE(own.Deactivate());  // last sample of front_left at t = 100 ms
+  w.loop.RunFor(100ms);           // front_right goes on; front_left misses at 130, 160, 190 ms
+  EXPECT_EQ(listener.deadline_callbacks, 3);
+  ASSERT_EQ(listener.received.size(), 10u);
+  for (const auto& f : listener.received) EXPECT_EQ(f.header().door(), "front_left");
+}
+
 // Runs talker + listener for 2 s and returns every received sample as text with doubles in
 // hexadecimal, so equal text means bit-identical values.
 std::string RunAndRecord(std::uint64_t seed) {

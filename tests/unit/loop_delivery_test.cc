@@ -65,6 +65,7 @@ struct World {
 
 msg::SensorFrame Frame(double angle) {
   msg::SensorFrame f;
+  f.header().door("front_left");
   f.joint_angle({angle});
   return f;
 }

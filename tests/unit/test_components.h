@@ -24,12 +24,17 @@ class Talker final : public runtime::Component {
   explicit Talker(runtime::ComponentContext c, std::string qos_class = "control")
       : Component(std::move(c)), out_(*this, "sensor_frame", std::move(qos_class)) {}
 
-  runtime::Parameter<std::int64_t> period_ms{*this, {.name = "period_ms", .unit = "ms",
-      .default_value = std::int64_t{10}, .min = 1.0, .max = 1000.0, .description = "period"}};
-  runtime::Parameter<bool> flag{*this, {.name = "flag", .default_value = false,
-      .description = "a boolean"}};
-  runtime::Parameter<std::string> label{*this, {.name = "label", .default_value = std::string("x"),
-      .description = "a string"}};
+  runtime::Parameter<std::int64_t> period_ms{*this,
+                                             {.name = "period_ms",
+                                              .unit = "ms",
+                                              .default_value = std::int64_t{10},
+                                              .min = 1.0,
+                                              .max = 1000.0,
+                                              .description = "period"}};
+  runtime::Parameter<bool> flag{
+      *this, {.name = "flag", .default_value = false, .description = "a boolean"}};
+  runtime::Parameter<std::string> label{
+      *this, {.name = "label", .default_value = std::string("x"), .description = "a string"}};
   int ticks = 0;
 
  private:
@@ -53,11 +58,10 @@ class Listener final : public runtime::Component {
  public:
   explicit Listener(runtime::ComponentContext c, std::string qos_class = "control")
       : Component(std::move(c)),
-        in_(*this, "sensor_frame", std::move(qos_class),
-            [this](const msg::SensorFrame& f) {
-              received.push_back(f);
-              ++received_count;
-            }) {
+        in_(*this, "sensor_frame", std::move(qos_class), [this](const msg::SensorFrame& f) {
+          received.push_back(f);
+          ++received_count;
+        }) {
     in_.set_on_deadline_missed([this] { ++deadline_callbacks; });
     in_.set_on_writer_lost([this] { ++writer_lost_callbacks; });
   }
@@ -104,13 +108,14 @@ struct LockstepWorld {
   runtime::LockstepLoop loop;
   runtime::LockstepTransport transport{loop};
   runtime::Executor executor;
+  std::string door = "front_left";  // the door of the components Add creates next
   explicit LockstepWorld(runtime::QosTable qos = runtime::QosTable::Defaults())
       : executor(loop, transport, std::move(qos), "test_ecu") {}
 
   template <class C, class... Args>
-  C& Add(const std::string& name, const runtime::ParameterMap& params = {},
-         std::uint64_t seed = 1, Args&&... args) {
-    auto c = std::make_unique<C>(executor.MakeContext(name, "front_left", {}, seed),
+  C& Add(const std::string& name, const runtime::ParameterMap& params = {}, std::uint64_t seed = 1,
+         Args&&... args) {
+    auto c = std::make_unique<C>(executor.MakeContext(name, door, {}, seed),
                                  std::forward<Args>(args)...);
     C& ref = *c;
     runtime::Status s = executor.Add(std::move(c), params);

@@ -32,7 +32,7 @@ class ClockInput final : private ReaderListener {
   ClockInput(SharedClockLoop& loop, Handler handler) : loop_(loop), handler_(std::move(handler)) {}
 
   Status Bind(Transport& inner, const char* topic, const std::string& owner) {
-    auto reader = inner.CreateReader({topic, &TopicTypeOf<T>(), ClockQos(), owner}, *this);
+    auto reader = inner.CreateReader({topic, &TopicTypeOf<T>(), ClockQos(), owner, {}}, *this);
     if (!reader) return Error{reader.message()};
     reader_ = std::move(*reader);
     return {};
@@ -54,7 +54,7 @@ class ClockInput final : private ReaderListener {
 template <class T>
 Expected<std::unique_ptr<WriterPort>> ClockOutput(Transport& inner, const char* topic,
                                                   const std::string& owner) {
-  return inner.CreateWriter({topic, &TopicTypeOf<T>(), ClockQos(), owner});
+  return inner.CreateWriter({topic, &TopicTypeOf<T>(), ClockQos(), owner, {}});
 }
 
 std::vector<EndpointMatch> FromMessage(const std::vector<msg::ClockEndpoint>& endpoints) {

@@ -7,6 +7,10 @@
 
 namespace activedoor::runtime {
 
+namespace {
+constexpr std::string_view kForeignDoorSamplesEvent = "foreign_door_samples";
+}  // namespace
+
 std::string ToString(LifecycleState s) {
   switch (s) {
     case LifecycleState::kUnconfigured:
@@ -102,7 +106,8 @@ Status Component::Configure(const ParameterMap& parameters) {
       UnbindPorts();
       return qos.status();
     }
-    TopicSpec spec{topic, &port->type(), *qos, context_.ecu + "/" + name()};
+    TopicSpec spec{topic, &port->type(), *qos, context_.ecu + "/" + name(),
+                   port->is_input() ? context_.door : std::string()};
     if (Status s = port->Bind(spec); !s) {
       UnbindPorts();
       return s;
@@ -188,6 +193,10 @@ void Component::ClearFault(std::uint32_t code) {
 }
 
 void Component::SetEventCount(std::string_view name, std::uint64_t count) {
+  if (StoreEventCount(name, count) && health_) health_->PublishLocked();
+}
+
+bool Component::StoreEventCount(std::string_view name, std::uint64_t count) {
   auto it = std::find_if(event_counts_.begin(), event_counts_.end(),
                          [&](const EventCount& e) { return e.name == name; });
   if (it == event_counts_.end()) {
@@ -195,9 +204,31 @@ void Component::SetEventCount(std::string_view name, std::uint64_t count) {
   } else if (it->count != count) {
     it->count = count;
   } else {
-    return;
+    return false;
   }
-  if (health_) health_->PublishLocked();
+  return true;
+}
+
+bool Component::AcceptsDoorLocked(std::string_view door, const std::string& topic) {
+  if (context_.door.empty() || door == context_.door) return true;
+  const bool first_on_topic =
+      std::find(topics_with_foreign_doors_.begin(), topics_with_foreign_doors_.end(), topic) ==
+      topics_with_foreign_doors_.end();
+  if (first_on_topic) {
+    topics_with_foreign_doors_.push_back(topic);
+    logger_.Warn(topic + ": ignored a sample for door '" + std::string(door) +
+                 "'; this component serves '" + context_.door +
+                 "' (further ones are counted as foreign_door_samples)");
+  }
+  // Health goes out at once for the first foreign sample of a topic; the count of the rest rides
+  // on the periodic report, so a foreign writer cannot flood the health topic.
+  ++foreign_door_samples_;
+  if (first_on_topic) {
+    SetEventCount(kForeignDoorSamplesEvent, foreign_door_samples_);
+  } else {
+    StoreEventCount(kForeignDoorSamplesEvent, foreign_door_samples_);
+  }
+  return false;
 }
 
 namespace detail {

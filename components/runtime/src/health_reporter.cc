@@ -31,7 +31,7 @@ Expected<std::unique_ptr<HealthReporter>> HealthReporter::Create(Component& comp
   const ComponentContext& c = component.context();
   auto qos = c.qos->Resolve(kTopic, "diagnostics");
   if (!qos) return Error{qos.message()};
-  TopicSpec spec{kTopic, &TopicTypeOf<msg::ComponentHealth>(), *qos, c.ecu + "/" + c.name};
+  TopicSpec spec{kTopic, &TopicTypeOf<msg::ComponentHealth>(), *qos, c.ecu + "/" + c.name, {}};
   auto writer = c.transport->CreateWriter(spec);
   if (!writer) return Error{writer.message()};
   auto impl = std::unique_ptr<Impl>(new Impl{component, std::move(*writer), {}, 0});

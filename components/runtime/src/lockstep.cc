@@ -128,11 +128,15 @@ void LockstepTransport::Deliver(int reader_id, const std::shared_ptr<void>& samp
   auto it = readers_.find(reader_id);
   if (it == readers_.end()) return;  // the reader went away before delivery
   ReaderState& reader = *it->second;
-  const bool first = !reader.seen_sample;
-  reader.seen_sample = true;
-  reader.last_sample = loop_.clock().Now();
-  // As in DDS, the deadline is watched once the first sample has been seen.
-  if (first && reader.spec.qos.deadline.count() > 0) ScheduleDeadlineCheck(reader);
+  // Another door's sample still reaches the listener (which counts it), but it neither starts
+  // nor feeds the deadline watch of this reader's door.
+  if (reader.spec.door.empty() || reader.spec.type->door(sample.get()) == reader.spec.door) {
+    const bool first = !reader.seen_sample;
+    reader.seen_sample = true;
+    reader.last_sample = loop_.clock().Now();
+    // As in DDS, the deadline is watched once the first sample has been seen.
+    if (first && reader.spec.qos.deadline.count() > 0) ScheduleDeadlineCheck(reader);
+  }
   reader.listener->OnSample(sample.get());
 }
 

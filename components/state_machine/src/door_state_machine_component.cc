@@ -166,8 +166,6 @@ void DoorStateMachineComponent::OnUserCommand(const msg::UserCommand& command) {
 }
 
 void DoorStateMachineComponent::OnHealth(const msg::ComponentHealth& health) {
-  const std::string door = health.header().door().to_string();
-  if (!door.empty() && !context().door.empty() && door != context().door) return;
   const std::string component = health.component_name().to_string();
   if (!IsFaultSource(component, fault_source_names_)) return;
   bool faulty = health.lifecycle() == msg::LIFECYCLE_ERROR;

@@ -130,14 +130,23 @@ class Reader final : public ReaderPort, private dds::DataReaderListener {
     std::lock_guard lock(callback_mutex_);
     dds::SampleInfo info;
     while (active_ && reader->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) listener_.OnSampleAt(sample_, Time(info.source_timestamp.to_ns()));
+      if (!info.valid_data) continue;
+      if (!spec_.door.empty() && own_door_ == dds::HANDLE_NIL &&
+          spec_.type->door(sample_) == spec_.door) {
+        own_door_ = info.instance_handle;
+      }
+      listener_.OnSampleAt(sample_, Time(info.source_timestamp.to_ns()));
     }
   }
 
+  // DDS watches the deadline per instance, that is per door: a silent foreign door is not a
+  // miss of this reader's door. The total counts only this door's misses.
   void on_requested_deadline_missed(
       dds::DataReader*, const eprosima::fastrtps::RequestedDeadlineMissedStatus& status) override {
     std::lock_guard lock(callback_mutex_);
-    if (active_) listener_.OnDeadlineMissed(status.total_count);
+    if (!active_) return;
+    if (!spec_.door.empty() && status.last_instance_handle != own_door_) return;
+    listener_.OnDeadlineMissed(++own_deadline_misses_);
   }
 
   void on_liveliness_changed(dds::DataReader*,
@@ -158,6 +167,8 @@ class Reader final : public ReaderPort, private dds::DataReaderListener {
   ReaderListener& listener_;
   void* sample_;  // reused for every take: no allocation per sample
   dds::DataReader* reader_ = nullptr;
+  dds::InstanceHandle_t own_door_ = dds::HANDLE_NIL;  // the instance of spec_.door, once seen
+  std::uint32_t own_deadline_misses_ = 0;
   std::mutex callback_mutex_;
   bool active_ = true;
   std::atomic<bool> warned_incompatible_{false};

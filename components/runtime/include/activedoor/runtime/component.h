@@ -158,7 +158,11 @@ class Component {
   void CountDeadlineMiss() { ++counters_.deadline_misses; }
   void CountLivelinessLost() { ++counters_.liveliness_lost; }
   void CountTimerOverrun() { ++counters_.timer_overruns; }
+  // True for a sample keyed to the door this component serves (or to any door, when it serves
+  // none). Counts the others as the event `foreign_door_samples` and logs the first per topic.
+  bool AcceptsDoorLocked(std::string_view door, const std::string& topic);
   void UnbindPorts();
+  bool StoreEventCount(std::string_view name, std::uint64_t count);  // true when it changed
 
   ComponentContext context_;
   Logger logger_;
@@ -175,6 +179,8 @@ class Component {
   ComponentHealthCounters counters_;
   std::vector<Fault> faults_;
   std::vector<EventCount> event_counts_;
+  std::uint64_t foreign_door_samples_ = 0;
+  std::vector<std::string> topics_with_foreign_doors_;
   std::mt19937_64 random_;
   std::unique_ptr<HealthReporter> health_;
 };

@@ -66,7 +66,11 @@ class Input final : public detail::PortBase, private ReaderListener {
     return true;
   }
   void TakeLocked(const void* sample) {
-    latest_ = *static_cast<const T*>(sample);
+    const T& s = *static_cast<const T*>(sample);
+    // One topic carries every door of the vehicle: a sample keyed to another door is not for
+    // this component, whoever wrote it.
+    if (!owner_.AcceptsDoorLocked(s.header().door().c_str(), declared_topic())) return;
+    latest_ = s;
     has_sample_ = true;
     received_at_ = owner_.Now();
     if (owner_.active_locked() && on_sample_) on_sample_(latest_);

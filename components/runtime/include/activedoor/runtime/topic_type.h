@@ -22,6 +22,8 @@ struct TopicType {
   // field ("joint_angle: 9 elements, bound 8"). C++ containers do not enforce IDL bounds, and
   // a peer drops a sample that breaks one, so writers check before sending.
   bool (*within_bounds)(const void* sample, std::string* violation);
+  // The door the sample is keyed to (`header.door`), so a binding can keep doors apart.
+  std::string_view (*door)(const void* sample);
 };
 
 // The description of T; specialised by the generated code for every topic type (a struct whose

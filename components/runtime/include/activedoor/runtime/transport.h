@@ -20,6 +20,9 @@ struct TopicSpec {
   const TopicType* type = nullptr;
   QosProfile qos;
   std::string owner;  // "<ecu>/<component>", shown by `activedoor topic info`
+  // A reader's door: samples keyed to another door neither reach the listener's deadline watch
+  // nor keep it from missing. Empty: every door (tools, writers).
+  std::string door;
 };
 
 // Receives what a reader sees. Called on the transport's threads (lock-step: the loop thread;

@@ -1,6 +1,7 @@
 # impedance_control: the control law of manual operation (thesis 5.2.4-5.2.5): model
 # feed-forward, virtual door impedance, the four schemes, user profiles, inverse actuator model.
 add_library(activedoor_impedance_control STATIC
+  src/collision_rendering.cc
   src/door_notch.cc
   src/impedance_controller.cc
   src/inverse_actuator_model.cc

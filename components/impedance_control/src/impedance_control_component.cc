@@ -1,5 +1,6 @@
 #include "activedoor/impedance_control/impedance_control_component.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,10 @@ constexpr double kNominalPeriod = 1e-3;  // [s] first cycle after a (re)start
 bool Has(const msg::SensorFrame& frame, msg::SensorSignal signal) {
   return (frame.valid_mask() & (1u << static_cast<unsigned>(signal))) != 0;
 }
+
+Eigen::Vector3d ToEigen(const msg::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+bool Finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 }  // namespace
 
@@ -45,6 +50,15 @@ runtime::Status ImpedanceControlComponent::OnConfigure() {
   p.impedance.lock.gain = lock_gain_;
   p.force_feedback.kp = force_kp_;
   p.force_feedback.kd = force_kd_;
+  p.collision.enabled = collision_rendering_;
+  p.collision.damping_clearance = collision_damping_clearance_;
+  p.collision.spring_clearance = collision_spring_clearance_;
+  p.collision.wall_clearance = collision_wall_clearance_;
+  p.collision.zone_damping = collision_zone_damping_;
+  p.collision.spring_stiffness = collision_spring_stiffness_;
+  p.collision.wall_stiffness = collision_wall_stiffness_;
+  p.collision.wall_damping = collision_wall_damping_;
+  p.collision.unknown_damping = collision_unknown_damping_;
   if (std::string why = CheckImpedanceControllerParams(p); !why.empty()) {
     return runtime::Error{name() + ": parameter " + why};
   }
@@ -63,6 +77,9 @@ runtime::Status ImpedanceControlComponent::OnActivate() {
   controller_->Reset();
   controller_->SetProfile(start_profile_);
   running_ = false;
+  angles_.fill({0, 0.0});
+  next_angle_ = 0;
+  last_normal_.setZero();
   return {};
 }
 
@@ -71,13 +88,68 @@ bool ImpedanceControlComponent::Active() const {
   return mode != nullptr && mode->active_law() == msg::LAW_IMPEDANCE_CONTROL;
 }
 
-double ImpedanceControlComponent::ObstaclePosition() const {
+const msg::CollisionState* ImpedanceControlComponent::FreshCollision(std::uint64_t stamp) const {
   const msg::CollisionState* c = collision_.latest();
-  if (c == nullptr || c->max_collision_free_position().empty()) {
-    return std::numeric_limits<double>::infinity();
+  if (c == nullptr || !c->obstacles_known() || c->zone() == msg::ZONE_UNKNOWN ||
+      c->max_collision_free_position().empty() || std::isnan(c->max_collision_free_position()[0])) {
+    return nullptr;
   }
+  // Age in the door's own time: how old the door state behind phi_obs is.
+  const std::uint64_t checked = c->door_estimate_stamp_ns();
+  if (stamp > checked && static_cast<double>(stamp - checked) * 1e-9 > collision_timeout_) {
+    return nullptr;
+  }
+  return c;
+}
+
+double ImpedanceControlComponent::ObstaclePosition(const msg::CollisionState* c, double phi) const {
+  if (c == nullptr) return phi;  // unknown: no further opening from where the door stands
   const double phi_obs = c->max_collision_free_position()[0];
   return std::isfinite(phi_obs) ? phi_obs : std::numeric_limits<double>::infinity();
+}
+
+double ImpedanceControlComponent::AngleAt(std::uint64_t stamp, double fallback) const {
+  for (const auto& [s, angle] : angles_) {
+    if (s == stamp && s != 0) return angle;
+  }
+  return fallback;
+}
+
+ObstacleProximity ImpedanceControlComponent::Proximity(const msg::CollisionState* c, double phi) {
+  ObstacleProximity o;
+  const auto zone = c == nullptr ? msg::ZONE_UNKNOWN : c->zone();
+  if (zone >= msg::ZONE_UNKNOWN) {  // also a value beyond the enum
+    o.zone = AvoidanceZone::kUnknown;
+    return o;
+  }
+  o.zone = static_cast<AvoidanceZone>(zone);
+  const double distance = c->minimum_distance();
+  if (zone == msg::ZONE_NONE && !(distance <= collision_damping_clearance_)) return o;
+  const Eigen::Vector3d door = ToEigen(c->nearest_point_door());
+  const Eigen::Vector3d obstacle = ToEigen(c->nearest_point_obstacle());
+  if (!std::isfinite(distance) || !Finite(door) || !Finite(obstacle)) {
+    o.zone = AvoidanceZone::kUnknown;  // an invalid state is no free space either
+    return o;
+  }
+  // The normal from the obstacle to the door; in contact the points coincide or swap, so the
+  // last one from outside stands.
+  const Eigen::Vector3d gap = door - obstacle;
+  if (distance > 0.0 && gap.norm() > 1e-6) last_normal_ = gap.normalized();
+  if (last_normal_.isZero()) {
+    o.zone = AvoidanceZone::kUnknown;
+    return o;
+  }
+  o.normal = last_normal_;
+  // Carry the door's nearest point from the angle the check placed it at to the angle now
+  // (the check runs every 10 ms, the law every 1 ms): the door turns by -phi about the axis.
+  const door_model::SwingDoorModelParams& m = controller_->model().params();
+  const Eigen::Vector3d axis = (m.hinge_upper - m.hinge_lower).normalized();
+  const double turned = phi - AngleAt(c->door_estimate_stamp_ns(), phi);
+  const Eigen::Vector3d now =
+      m.hinge_lower + Eigen::AngleAxisd(-turned, axis) * (door - m.hinge_lower);
+  o.distance = distance + o.normal.dot(now - door);
+  o.jacobian = RevolutePointJacobian(m.hinge_lower, axis, now);
+  return o;
 }
 
 std::optional<double> ImpedanceControlComponent::MeasuredActuatorTorque(double phi) const {
@@ -127,13 +199,17 @@ void ImpedanceControlComponent::OnEstimate(const msg::DoorEstimate& estimate) {
   }
   previous_stamp_ns_ = stamp;
   running_ = true;
+  angles_[next_angle_] = {stamp, estimate.position()[0]};
+  next_angle_ = (next_angle_ + 1) % angles_.size();
 
   ControllerInput in;
   in.state.position = estimate.position()[0];
   in.state.velocity = estimate.velocity()[0];
   in.state.acceleration = estimate.acceleration().empty() ? 0.0 : estimate.acceleration()[0];
   in.state.inclination = {.pitch = estimate.inclination()[0], .roll = estimate.inclination()[1]};
-  in.obstacle_position = ObstaclePosition();
+  const msg::CollisionState* collision = FreshCollision(stamp);
+  in.obstacle_position = ObstaclePosition(collision, in.state.position);
+  in.obstacle = Proximity(collision, in.state.position);
   in.external_torque = estimate.external_torque().empty() ? 0.0 : estimate.external_torque()[0];
   in.measured_actuator_torque = MeasuredActuatorTorque(in.state.position);
   in.dt = dt;

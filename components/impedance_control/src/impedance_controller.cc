@@ -84,6 +84,7 @@ std::string CheckImpedanceControllerParams(const ImpedanceControllerParams& p) {
                "and the admittance inertias must be > 0, dampings >= 0");
   }
   if (std::string e = CheckInverseActuatorModelParams(p.actuator); !e.empty()) return e;
+  if (std::string e = CheckCollisionRenderingParams(p.collision); !e.empty()) return e;
   if (!(p.torque_limit > 0)) return Bad("torque_limit", p.torque_limit, "must be > 0");
   return {};
 }
@@ -97,7 +98,8 @@ ImpedanceController::ImpedanceController(const door_model::SwingDoorModel& model
       feed_forward_(model, params.feed_forward),
       impedance_(params.impedance, model.inertia(), params.feed_forward.inertia_compensation,
                  params.torque_limit),
-      actuator_(params.actuator) {}
+      actuator_(params.actuator),
+      collision_(params.collision) {}
 
 void ImpedanceController::Reset() {
   impedance_.Reset();
@@ -164,7 +166,9 @@ ControllerOutput ImpedanceController::Step(const ControllerInput& in) {
   ControllerOutput out;
   out.feed_forward = feed_forward_.Torque(in.state);
   out.impedance = impedance_.Step(in.state, in.obstacle_position, profile_, in.dt);
-  out.desired_torque = out.impedance.Total() + out.feed_forward.Total();
+  out.collision =
+      collision_.Torque(in.obstacle, in.state.velocity, in.external_torque, params_.torque_limit);
+  out.desired_torque = out.impedance.Total() + out.feed_forward.Total() + out.collision;
 
   double command = out.desired_torque;
   // While the door stop acts, the position-based schemes leave the door to it as the torque
@@ -173,7 +177,7 @@ ControllerOutput ImpedanceController::Step(const ControllerInput& in) {
   // admittance restarts from the door's own state once the stop has let go.
   const bool position_based = params_.scheme == Scheme::kPositionBasedForceFeedback ||
                               params_.scheme == Scheme::kPositionBasedForceObserver;
-  if (position_based && out.impedance.stop != 0.0) {
+  if (position_based && (out.impedance.stop != 0.0 || out.collision != 0.0)) {
     have_reference_ = false;
   } else {
     switch (params_.scheme) {

@@ -3,6 +3,7 @@
 # component in lock-step, and the component behind the hal, the simulated ECUs and the EKF.
 add_executable(impedance_control_unit_tests
   behind_the_hal_test.cc
+  collision_rendering_test.cc
   closed_loop_test.cc
   impedance_control_component_test.cc
   impedance_terms_test.cc

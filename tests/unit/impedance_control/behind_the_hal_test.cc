@@ -37,6 +37,9 @@ class HandModeFeeder final : public runtime::Component {
     (void)mode_.Publish(m);
     msg::CollisionState c;
     c.max_collision_free_position({obstacle});
+    c.obstacles_known(true);  // no obstacle near, data fresh
+    c.minimum_distance(10.0);
+    c.door_estimate_stamp_ns(static_cast<unsigned long long>(Now().count()));
     (void)collision_.Publish(c);
   }
   runtime::Output<msg::DoorMode> mode_{*this, "door_mode", "state"};

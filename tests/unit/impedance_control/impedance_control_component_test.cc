@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
 #include "activedoor/impedance_control/register.h"
@@ -24,6 +26,11 @@ class Feeder final : public runtime::Component {
   msg::ControlLaw law = msg::LAW_IMPEDANCE_CONTROL;
   double obstacle = 1.2;
   std::optional<msg::UserCommand> command;  // sent once at the next tick
+  bool collision_known = true;              // false: the check has no obstacle data
+  bool publish_collision = true;
+  int collision_lag_ms = 0;  // the check placed the door where it was this long ago
+  // Fills zone, distance and nearest points for the door at the angle it was checked at.
+  std::function<void(msg::CollisionState&, double)> shape;
   int estimates = 0;
 
  private:
@@ -34,7 +41,12 @@ class Feeder final : public runtime::Component {
     (void)mode_.Publish(mode);
     msg::CollisionState collision;
     collision.max_collision_free_position({obstacle});
-    (void)collision_.Publish(collision);
+    collision.obstacles_known(collision_known);  // no obstacle near, data fresh
+    collision.minimum_distance(10.0);
+    collision.door_estimate_stamp_ns(static_cast<unsigned long long>(Now().count()) -
+                                     collision_lag_ms * 1000000ull);
+    if (shape) shape(collision, position - velocity * 1e-3 * collision_lag_ms);
+    if (publish_collision) (void)collision_.Publish(collision);
     if (command) {
       (void)commands_.Publish(*command);
       command.reset();
@@ -181,8 +193,12 @@ TEST(ImpedanceControlComponent, UserCommandSwitchesTheProfileByNameOrFullValues)
 }
 
 TEST(ImpedanceControlComponent, BadParametersAreConfigureErrorsNamingThem) {
-  for (auto [key, value] :
-       {std::pair{"scheme", "admittance"}, {"profile", "turbo"}, {"lock_speed_min", "0.9"}}) {
+  for (auto [key, value] : {std::pair{"scheme", "admittance"},
+                            {"profile", "turbo"},
+                            {"lock_speed_min", "0.9"},
+                            {"collision_spring_clearance", "0.01"},
+                            {"collision_wall_stiffness", "5"},
+                            {"collision_timeout", "nan"}}) {
     LockstepWorld w;
     auto c = std::make_unique<ImpedanceControlComponent>(
         w.executor.MakeContext("impedance", "front_left", {}, 1));
@@ -199,6 +215,92 @@ TEST(ImpedanceControlComponent, SchemeParameterSelectsTheScheme) {
   EXPECT_EQ(world.control.controller()->scheme(), Scheme::kPositionBasedForceObserver);
   World default_world;
   EXPECT_EQ(default_world.control.controller()->scheme(), Scheme::kForceFeedbackPd);
+}
+
+// Without fresh obstacle data the surroundings are unknown, never free: the stop holds phi_obs
+// at the door's angle and the rendering damps every motion.
+TEST(ImpedanceControlComponent, MissingStaleOrUnknownCollisionStateHoldsTheDoorAgainstOpening) {
+  const double v = 0.3;  // [rad/s] opening, far from any obstacle
+  World fresh;
+  fresh.feeder.velocity = v;
+  ASSERT_TRUE(fresh.w.executor.ActivateAll());
+  fresh.w.loop.RunFor(20ms);
+  EXPECT_EQ(fresh.control.last_output().collision, 0.0);
+  EXPECT_GT(fresh.recorder.commands.back().torque()[0], -10.0) << "fresh and free: no brake";
+
+  for (const char* what : {"missing", "stale", "unknown"}) {
+    World world;
+    world.feeder.velocity = v;
+    world.feeder.publish_collision = what != std::string("missing");
+    world.feeder.collision_lag_ms = what == std::string("stale") ? 150 : 0;  // > 0.1 s
+    world.feeder.collision_known = what != std::string("unknown");
+    ASSERT_TRUE(world.w.executor.ActivateAll());
+    world.w.loop.RunFor(200ms);  // the stale check's door estimate exists (150 ms before)
+    const ControllerOutput& out = world.control.last_output();
+    EXPECT_NEAR(out.collision, -CollisionRenderingParams{}.unknown_damping * v, 1e-9) << what;
+    EXPECT_EQ(world.control.controller()->impedance().stop().stop_position(),
+              world.feeder.position - v * 1e-3 - VariableDoorStopParams{}.margin)
+        << what << ": phi_obs is the door's angle";
+    EXPECT_LE(world.recorder.commands.back().torque()[0], -45.0) << what;
+  }
+}
+
+// A check of the door at `phi`: its nearest point, the model's centre of gravity carried to
+// phi, faces an obstacle `gap` [m] ahead of the point's opening motion.
+void FaceObstacle(msg::CollisionState& c, double phi, double gap, msg::AvoidanceZone zone) {
+  const door_model::SwingDoorModelParams m;
+  const Eigen::Vector3d axis = (m.hinge_upper - m.hinge_lower).normalized();
+  const Eigen::Vector3d door =
+      m.hinge_lower + Eigen::AngleAxisd(-phi, axis) * (m.cog - m.hinge_lower);
+  const Eigen::Vector3d j = RevolutePointJacobian(m.hinge_lower, axis, door);
+  const Eigen::Vector3d obstacle = door + gap * j.normalized();
+  msg::Vector3 d, o;
+  d.x(door.x()), d.y(door.y()), d.z(door.z());
+  o.x(obstacle.x()), o.y(obstacle.y()), o.z(obstacle.z());
+  c.nearest_point_door(d);
+  c.nearest_point_obstacle(o);
+  c.minimum_distance(gap);
+  c.zone(zone);
+}
+
+double CogLever() {
+  const door_model::SwingDoorModelParams m;
+  const Eigen::Vector3d axis = (m.hinge_upper - m.hinge_lower).normalized();
+  const Eigen::Vector3d r = m.cog - m.hinge_lower;
+  return (r - axis.dot(r) * axis).norm();
+}
+
+TEST(ImpedanceControlComponent, RendersTheSpringThroughTheHingeJacobianOfTheNearestPoint) {
+  const CollisionRenderingParams p;
+  const double v = 0.1;       // [rad/s] approaching
+  const double depth = 0.02;  // [m] into the spring zone
+  for (int lag : {0, 5}) {
+    World world;
+    world.feeder.velocity = v;
+    world.feeder.collision_lag_ms = lag;
+    world.feeder.shape = [&](msg::CollisionState& c, double phi) {
+      FaceObstacle(c, phi, p.spring_clearance - depth, msg::ZONE_REPULSIVE_SPRING);
+    };
+    ASSERT_TRUE(world.w.executor.ActivateAll());
+    world.w.loop.RunFor(20ms);
+    // The gap the check saw, less what the point moved since: lever v lag.
+    const double l = CogLever();
+    const double into = depth + l * v * 1e-3 * lag;
+    const double expected = -(p.spring_stiffness * into + p.zone_damping * l * v) * l;
+    EXPECT_NEAR(world.control.last_output().collision, expected, 1e-6 * std::abs(expected))
+        << "lag " << lag << " ms";
+  }
+}
+
+TEST(ImpedanceControlComponent, CollisionRenderingParameterSwitchesTheRenderingOff) {
+  World world(runtime::ParameterMap{{"collision_rendering", "false"}});
+  world.feeder.velocity = 0.1;
+  world.feeder.shape = [](msg::CollisionState& c, double phi) {
+    FaceObstacle(c, phi, 0.01, msg::ZONE_STIFF_WALL);
+  };
+  ASSERT_TRUE(world.w.executor.ActivateAll());
+  world.w.loop.RunFor(20ms);
+  EXPECT_EQ(world.control.last_output().collision, 0.0);
 }
 
 }  // namespace

@@ -8,7 +8,19 @@
 //   in   door_mode        (state)   active_law selects this controller
 //   in   user_command     (command) profile: a name of NamedUserProfiles(), or full values
 //                                   (relative_mass > 0); all-zero/empty keeps the current one
-//   in   collision_state  (control) max_collision_free_position[0] = phi_obs for the door stop
+//   in   collision_state  (control) max_collision_free_position[0] = phi_obs for the door stop;
+//                                   zone, minimum_distance and the nearest points for the
+//                                   haptic collision rendering (collision_rendering.h): the
+//                                   repulsive force at the door's nearest point through the
+//                                   Jacobian of the hinge (the model's hinge axis), its gap
+//                                   carried forward from the angle the check placed the door
+//                                   at (door_estimate_stamp_ns) to the angle now.
+//                                   Unknown surroundings (obstacles_known false, ZONE_UNKNOWN),
+//                                   a state missing, invalid (non-finite) or older than
+//                                   collision_timeout of estimate time: as perception.collision
+//                                   says for missing data, phi_obs = the door's angle (the stop
+//                                   holds it against opening) and the rendering's damping of
+//                                   every motion; nothing reads as free.
 //   in   sensor_frame     (control) actuator_force[0] [N] (bit SENSOR_ACTUATOR_FORCE) times
 //                                   dx/dphi = the measured actuator torque tau_a that the force
 //                                   feedback schemes close on (force_feedback_pd,
@@ -23,8 +35,11 @@
 // its own current control, and ActuatorCommand has no field for it, so it is not published.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "activedoor/impedance_control/impedance_controller.h"
 #include "activedoor/msg/actuator.h"
@@ -53,7 +68,11 @@ class ImpedanceControlComponent final : public runtime::Component {
   void OnUserCommand(const msg::UserCommand& command);
   bool Active() const;
   std::optional<double> MeasuredActuatorTorque(double phi) const;
-  double ObstaclePosition() const;
+  // The collision_state usable for the estimate at `stamp` [ns] (nullptr: treat as unknown).
+  const msg::CollisionState* FreshCollision(std::uint64_t stamp) const;
+  double ObstaclePosition(const msg::CollisionState* collision, double phi) const;
+  ObstacleProximity Proximity(const msg::CollisionState* collision, double phi);
+  double AngleAt(std::uint64_t stamp, double fallback) const;
   void PublishBrake(const msg::DoorEstimate& estimate);
 
   // The parameter table keeps its compact layout (one schema entry per block).
@@ -138,6 +157,45 @@ class ImpedanceControlComponent final : public runtime::Component {
   runtime::Parameter<double> force_sensor_timeout_{*this, {.name = "force_sensor_timeout",
       .unit = "s", .default_value = 0.005, .min = 0.0005, .max = 1.0,
       .description = "an older actuator force reading is not fed back"}};
+  runtime::Parameter<bool> collision_rendering_{*this, {.name = "collision_rendering",
+      .default_value = true,
+      .description = "haptic rendering of the avoidance zones: one-sided damping, repulsive "
+                     "spring, stiff wall (thesis 4.1.5.2, repulsive force through the Jacobian)"}};
+  runtime::Parameter<double> collision_damping_clearance_{*this, {
+      .name = "collision_damping_clearance", .unit = "m",
+      .default_value = CollisionRenderingParams{}.damping_clearance, .min = 0.002, .max = 1.0,
+      .description = "gap below which motion towards the obstacle is damped (> spring)"}};
+  runtime::Parameter<double> collision_spring_clearance_{*this, {
+      .name = "collision_spring_clearance", .unit = "m",
+      .default_value = CollisionRenderingParams{}.spring_clearance, .min = 0.002, .max = 1.0,
+      .description = "gap below which the repulsive spring acts (> wall)"}};
+  runtime::Parameter<double> collision_wall_clearance_{*this, {
+      .name = "collision_wall_clearance", .unit = "m",
+      .default_value = CollisionRenderingParams{}.wall_clearance, .min = 0.001, .max = 0.5,
+      .description = "gap at which the stiff wall begins (perception.collision's "
+                     "free_clearance: phi_obs)"}};
+  runtime::Parameter<double> collision_zone_damping_{*this, {.name = "collision_zone_damping",
+      .unit = "N s/m", .default_value = CollisionRenderingParams{}.zone_damping, .min = 0.0,
+      .max = 1e4, .description = "one-sided damping of the approach at the nearest point"}};
+  runtime::Parameter<double> collision_spring_stiffness_{*this, {
+      .name = "collision_spring_stiffness", .unit = "N/m",
+      .default_value = CollisionRenderingParams{}.spring_stiffness, .min = 0.0, .max = 1e5,
+      .description = "repulsive spring per metre of depth into the spring zone"}};
+  runtime::Parameter<double> collision_wall_stiffness_{*this, {
+      .name = "collision_wall_stiffness", .unit = "N/m",
+      .default_value = CollisionRenderingParams{}.wall_stiffness, .min = 100.0, .max = 1e6,
+      .description = "stiff wall per metre into the wall (limited by torque_limit)"}};
+  runtime::Parameter<double> collision_wall_damping_{*this, {.name = "collision_wall_damping",
+      .unit = "N s/m", .default_value = CollisionRenderingParams{}.wall_damping, .min = 0.0,
+      .max = 1e5, .description = "damping of the approach inside the wall"}};
+  runtime::Parameter<double> collision_unknown_damping_{*this, {
+      .name = "collision_unknown_damping", .unit = "N m s/rad",
+      .default_value = CollisionRenderingParams{}.unknown_damping, .min = 0.0, .max = 1e4,
+      .description = "damping of every motion while the surroundings are unknown"}};
+  runtime::Parameter<double> collision_timeout_{*this, {.name = "collision_timeout",
+      .unit = "s", .default_value = 0.1, .min = 0.002, .max = 1.0,
+      .description = "a collision_state whose door estimate is older than this is stale "
+                     "(perception.collision checks every 10 ms)"}};
   runtime::Parameter<double> max_gap_{*this, {.name = "max_gap", .unit = "s",
       .default_value = 0.02, .min = 0.002, .max = 1.0,
       .description = "a longer gap between estimates restarts the law's states"}};
@@ -158,6 +216,10 @@ class ImpedanceControlComponent final : public runtime::Component {
   bool running_ = false;  // the law ran in the previous estimate's cycle
   std::uint64_t previous_stamp_ns_ = 0;
   msg::ActuatorCommand out_;
+  // The last door angles by estimate stamp: the angle the collision check placed the door at.
+  std::array<std::pair<std::uint64_t, double>, 256> angles_{};
+  std::size_t next_angle_ = 0;
+  Eigen::Vector3d last_normal_ = Eigen::Vector3d::Zero();  // kept through contact
 };
 
 }  // namespace activedoor::impedance_control

@@ -17,6 +17,8 @@
 //                              gravity linearisation, no acceleration feed-forward. The
 //                              admittance renders the mass, so tau_mass and the inertia
 //                              feed-forward are left out of tau_imp here.
+// The haptic collision rendering (collision_rendering.h) adds to tau_r; like the door stop it
+// bypasses the admittance of the position-based schemes while it acts.
 // In both position-based schemes the variable door stop takes over while it acts: tau_c =
 // tau_r as in the torque schemes, and the admittance restarts from the door's state once the
 // stop has let go. Collision avoidance must not depend on how well the motion controller
@@ -33,6 +35,7 @@
 #include <string>
 
 #include "activedoor/door_model/swing_door_model.h"
+#include "activedoor/impedance_control/collision_rendering.h"
 #include "activedoor/impedance_control/inverse_actuator_model.h"
 #include "activedoor/impedance_control/model_feed_forward.h"
 #include "activedoor/impedance_control/virtual_door_impedance.h"
@@ -72,6 +75,7 @@ struct ImpedanceControllerParams {
   ForceFeedbackParams force_feedback;
   AdmittanceParams admittance;
   InverseActuatorModelParams actuator;
+  CollisionRenderingParams collision;
   double torque_limit = 50.0;  // [N m]
 };
 
@@ -81,14 +85,18 @@ std::string CheckImpedanceControllerParams(const ImpedanceControllerParams& p);
 struct ControllerInput {
   DoorState state;
   double obstacle_position = std::numeric_limits<double>::infinity();  // [rad] phi_obs
-  double external_torque = 0.0;                    // [N m] observer estimate tau_ext
+  double external_torque = 0.0;  // [N m] observer estimate tau_ext
+  // The nearest obstacle for the haptic collision rendering (default: none); tau_ext stands
+  // for the user's hand in its safety bound.
+  ObstacleProximity obstacle;
   std::optional<double> measured_actuator_torque;  // [N m] tau_a from the force sensor
   double dt = 1e-3;                                // [s] since the previous cycle
 };
 
 struct ControllerOutput {
   double torque = 0.0;          // [N m] tau_c after the limit
-  double desired_torque = 0.0;  // [N m] tau_r
+  double desired_torque = 0.0;  // [N m] tau_r (includes `collision`)
+  double collision = 0.0;       // [N m] haptic collision rendering (collision_rendering.h)
   bool saturated = false;
   bool full_brake = false;  // the door stop asked for the drive's full brake against opening
   FeedForwardTorques feed_forward;
@@ -114,6 +122,8 @@ class ImpedanceController {
   const ImpedanceControllerParams& params() const { return params_; }
   const VirtualDoorImpedance& impedance() const { return impedance_; }
   const InverseActuatorModel& actuator_model() const { return actuator_; }
+  const CollisionRendering& collision_rendering() const { return collision_; }
+  const door_model::SwingDoorModel& model() const { return model_; }
 
  private:
   double ForceFeedback(double desired, const ControllerInput& in);
@@ -125,6 +135,7 @@ class ImpedanceController {
   ModelFeedForward feed_forward_;
   VirtualDoorImpedance impedance_;
   InverseActuatorModel actuator_;
+  CollisionRendering collision_;
   // force feedback
   bool have_error_ = false;
   double previous_error_ = 0.0;

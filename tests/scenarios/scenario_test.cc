@@ -349,6 +349,46 @@ INSTANTIATE_TEST_SUITE_P(
                       ACTIVEDOOR_SCENARIO_DIR "/clamping_stop_and_reverse.yaml"),
     [](const auto& scene) { return Stem(scene.param); });
 
+// The lock-step deployment with impedance_control's collision_rendering switched off (data
+// only, as the one above).
+std::string DeploymentWithoutCollisionRendering() {
+  YAML::Node d = YAML::LoadFile(kSimLockstepDeployment);
+  const std::filesystem::path source = std::filesystem::path(kSimLockstepDeployment).parent_path();
+  d["qos_profiles"] = (source / d["qos_profiles"].as<std::string>()).string();
+  bool found = false;
+  for (YAML::Node c : d["components"]) {
+    if (c["type"].as<std::string>() != "door.impedance_control") continue;
+    c["parameters"]["collision_rendering"] = false;
+    found = true;
+  }
+  EXPECT_TRUE(found) << kSimLockstepDeployment << ": no door.impedance_control";
+  const std::filesystem::path dir = std::filesystem::path(ACTIVEDOOR_SCENARIO_RUNS) / "scenes";
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "without_collision_rendering.yaml").string();
+  std::ofstream(file) << d;
+  return file;
+}
+
+// A user pushing steadily towards a pillar (33 N m, below the drive's 50 N m): the haptic
+// rendering of the avoidance zones holds the door off it for as long as he pushes; with the
+// variable door stop alone, which releases a door held at it after release_time, his push
+// carries the door into the pillar.
+TEST(CollisionRendering, HoldsAPushedDoorOffThePillarThatTheDoorStopAloneLetsItHit) {
+  const std::string scene = ACTIVEDOOR_SCENARIO_DIR "/manual_push_held_off_pillar.yaml";
+  auto with = RunWith(scene);
+  auto without = RunWith(scene, DeploymentWithoutCollisionRendering());
+  ASSERT_TRUE(with) << with.message();
+  ASSERT_TRUE(without) << without.message();
+  const sim::ExpectationResult* held = ResultOf(*with, "no contact");
+  const sim::ExpectationResult* hit = ResultOf(*without, "no contact");
+  ASSERT_NE(held, nullptr);
+  ASSERT_NE(hit, nullptr);
+  EXPECT_TRUE(held->passed) << held->measured;
+  EXPECT_FALSE(hit->passed) << hit->measured;
+  EXPECT_TRUE(with->trace.impacts.empty());
+  EXPECT_FALSE(without->trace.impacts.empty());
+}
+
 // A door guided into a post rests against it: the post holds it where it first touched, the
 // hand cannot settle at its target, lets go after its time-out, and the report says so.
 TEST(Contact, ADoorGuidedIntoAPostRestsThereAndTheHandsTimeOutIsReported) {

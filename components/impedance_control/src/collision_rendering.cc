@@ -90,13 +90,20 @@ CollisionRenderingTorques CollisionRendering::Torques(const ObstacleProximity& o
       spring_force += p.wall_stiffness * std::max(0.0, p.wall_clearance - d);
       damping_force += p.wall_damping * approach;
     }
-    // The safety bound of the conservative share (header): in full while approaching, at
-    // rest only what holds the user's push, moving away nothing.
-    if (t.approach_speed <= 0.0 && g2 > 0.0) {
-      const bool at_rest = qdot.norm() < p.standstill_speed;
-      const double push = at_rest ? std::max(0.0, -hand.dot(g) / g2) : 0.0;  // [N] along -n
-      if (spring_force > push) {
-        spring_force = push;
+    // The safety bound of the conservative share (header), on what the drive can give.
+    if (g2 > 0.0) {
+      const double full = std::min(spring_force, torque_limit / g.cwiseAbs().maxCoeff());
+      double allowed = t.approach_speed > 0.0 ? full : 0.0;
+      if (qdot.norm() < p.standstill_speed) {
+        const double approach_rate = t.approach_speed / std::sqrt(g2);  // [rad/s]
+        const double ramp = std::clamp(approach_rate / p.standstill_speed, 0.0, 1.0) * full;
+        // In contact the obstacle holds the door itself, and the observer's estimate holds
+        // its reaction besides the hand: no push to hold there.
+        const double push = d > 0.0 ? std::max(0.0, -hand.dot(g) / g2) : 0.0;  // [N] along -n
+        allowed = std::max(ramp, std::min(full, push));
+      }
+      if (spring_force > allowed) {
+        spring_force = allowed;
         t.bounded = true;
       }
     }

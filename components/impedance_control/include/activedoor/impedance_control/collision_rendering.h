@@ -15,15 +15,19 @@
 //
 // No motion the user did not command. The damping terms act only while the point approaches
 // and are proportional to that speed: they take energy and cannot move a door at rest. The
-// conservative terms (spring and wall stiffness) store energy, so they are bounded:
-//   - approaching (v_n > 0): in full — they decelerate the door;
-//   - at rest (|qdot| < v_still): at most the user's push towards the obstacle, i.e. f_spr +
-//     f_wal <= max(0, -(tau_hand . g) / |g|^2) with g = J^T n: the wall holds a pushing hand
-//     and nothing more, so a released door is not pushed away;
+// conservative terms (spring and wall stiffness) store energy, so they are bounded (after
+// the torque limit, f_k the most of them the drive can give):
+//   - approaching faster than v_still: in full — they decelerate the door;
+//   - slower than v_still: the larger of f_k (v_n / |g|) / v_still, a ramp over the approach
+//     rate that keeps velocity noise from kicking a door at rest, and the user's push
+//     towards the obstacle, min(f_k, max(0, -(tau_hand . g) / |g|^2)) with g = J^T n: the
+//     wall holds a pushing hand and nothing more, so a released door is not pushed away
+//     (in contact, d <= 0, the obstacle holds the door and the estimate would include its
+//     reaction: the ramp only);
 //   - moving away faster than v_still: nothing (the door leaves on its own momentum).
 // The rendering can thus reverse a door only within the cycle in which it stops, by at most
-// tau_lim dt / I (plus v_still with a wrong hand estimate); the profile's damping then brings
-// it to rest within I v / d (the tolerance the tests derive).
+// tau_lim dt / I, or up to v_still while the hand estimate lags a release; the profile's
+// damping then brings it to rest within I v / d (the tolerance the tests derive).
 //
 // No obstacle data (ZONE_UNKNOWN, or a collision_state that is stale, missing or invalid): the
 // nearest point is not known, so a joint damping -b_u qdot resists every motion (it moves

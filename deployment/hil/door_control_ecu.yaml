@@ -35,6 +35,14 @@ components:
       # gate ramps to 50 N m in 25 ms (12.5 ms on average): 42.5 ms, against 15 ms at 1 kHz;
       # and a world step inside the UML guest is now and then 10-20 ms late.
       stop_brake_dead_time: 0.06
+      # The haptic collision rendering closes its spring and wall over the same ~40 ms: a
+      # wall of K = k_w l^2 on the 14.4 kg m^2 door rings unless sqrt(K / J) t_d stays well
+      # below 1 (2000 N/m at 1 m: 0.47), and a damping b t_d / J must stay below ~0.5.
+      collision_wall_stiffness: 2000
+      collision_wall_damping: 100
+      collision_zone_damping: 100
+      # A check comes a few 10 ms steps late now and then in the guest, as the obstacles do.
+      collision_timeout: 0.2
   - name: obstacle_detection
     type: perception.obstacle_detection
     parameters:

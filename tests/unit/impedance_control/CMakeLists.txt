@@ -4,6 +4,7 @@
 add_executable(impedance_control_unit_tests
   behind_the_hal_test.cc
   collision_rendering_test.cc
+  closed_loop_collision_test.cc
   closed_loop_test.cc
   impedance_control_component_test.cc
   impedance_terms_test.cc

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -70,6 +71,8 @@ struct Loop {
   double delivered = 0.0;          // [N m] what the drive puts on the door (its force sensor)
   ControllerOutput last;
   double time = 0.0;
+  // The nearest obstacle for the collision rendering at the door's angle (none if empty).
+  std::function<ObstacleProximity(double angle)> proximity;
 
   explicit Loop(ImpedanceControllerParams cp = {}, UserProfile profile = {}, double angle = 0.5) {
     auto d = std::make_unique<HingeTorqueDrive>();
@@ -95,6 +98,7 @@ struct Loop {
     ControllerInput in;
     in.state = {angle(), velocity(), previous_acceleration, inclination};
     in.obstacle_position = obstacle;
+    if (proximity) in.obstacle = proximity(angle());
     in.external_torque = previous_user;       // an ideal observer, one cycle late
     in.measured_actuator_torque = delivered;  // the force sensor at the drive's output
     in.dt = kDt;

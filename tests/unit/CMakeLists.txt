@@ -28,6 +28,7 @@ add_subdirectory(obstacle_detection)
 add_subdirectory(sim_runner)
 add_subdirectory(config)
 add_subdirectory(collision)
+add_subdirectory(stereo_obstacles)
 
 # Everything the sanitizer preset builds and runs.
 add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_tests can_fuzz_tests

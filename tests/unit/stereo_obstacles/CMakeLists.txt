@@ -2,6 +2,7 @@
 # detection's accuracy against the renderer's truth on the App. D.2 scenes (no timing).
 add_executable(stereo_obstacles_unit_tests
   stereo_accuracy_test.cc
+  stereo_parts_test.cc
   stereo_truth.cc
 )
 target_compile_definitions(stereo_obstacles_unit_tests PRIVATE

@@ -5,6 +5,7 @@ include(can.cmake)
 include(plant.cmake)
 include(collision.cmake)
 include(collision_loop.cmake)
+include(stereo.cmake)
 
 add_executable(latency_runtime_vs_raw latency_runtime_vs_raw.cc runtime_latency.cc)
 target_link_libraries(latency_runtime_vs_raw PRIVATE activedoor_bench_latency

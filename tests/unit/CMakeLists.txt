@@ -37,4 +37,4 @@ add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_
                   door_model_unit_tests state_estimation_unit_tests state_machine_unit_tests
                   motion_control_unit_tests impedance_control_unit_tests
                   obstacle_detection_unit_tests sim_runner_unit_tests
-                  config_unit_tests collision_unit_tests)
+                  config_unit_tests collision_unit_tests stereo_obstacles_unit_tests)

@@ -12,6 +12,7 @@ cv::Ptr<cv::StereoMatcher> MakeMatcher(const StereoParams& p) {
     auto bm = cv::StereoBM::create(disparities, p.block_size);
     bm->setUniquenessRatio(p.uniqueness_ratio);
     bm->setSpeckleWindowSize(p.speckle_window_size);
+    // StereoBM compares the range with its 1/16-px output directly; StereoSGBM scales it.
     bm->setSpeckleRange(p.speckle_range * 16);
     bm->setDisp12MaxDiff(p.disp12_max_diff);
     bm->setTextureThreshold(p.texture_threshold);

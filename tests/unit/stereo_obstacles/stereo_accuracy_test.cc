@@ -42,8 +42,8 @@ struct Detection {
 };
 
 Detection Detect(const SceneCase& c, const StereoParams& params = {},
-                 double detect_angle_offset = 0.0) {
-  RenderedScene scene = Render(c);
+                 double detect_angle_offset = 0.0, double blur = 0.0, double exposure = 1.0) {
+  RenderedScene scene = Render(c, 2.0, blur, exposure);
   auto det = StereoObstacleDetector::Create(scene.calibration, params, scene.own);
   if (!det) throw std::runtime_error(det.message());
   cv::Mat disparity = det->Disparity(scene.frame.left, scene.frame.right);
@@ -143,6 +143,20 @@ TEST(Matchers, BlockMatchingAlsoStaysWithinFivePercentOnTheWall) {
   std::printf("| BM d2_1 | bad %.2f %% | density %.1f %% |\n", 100.0 * s.bad_rate,
               100.0 * s.density);
   EXPECT_LE(s.bad_rate, kBadPixelLimit);
+}
+
+// A soft lens (0.8 px blur) and a dark exposure (half the light: the texture's contrast and
+// thus its distance above the noise halve) still leave the pillar scene within the limit and
+// the pillar covered.
+TEST(SensorOptions, BlurAndDarkExposureStayWithinFivePercentAndKeepThePillar) {
+  const Detection d = Detect({"d2_2_pillar.yaml", "mirror_stereo.yaml", 0.0}, {}, 0.0, 0.8, 0.5);
+  const DisparityScore s = ScoreDisparity(d.disparity, d.scene.frame.disparity);
+  std::printf("| d2_2 blur 0.8 exposure 0.5 | bad %.2f %% | density %.1f %% |\n",
+              100.0 * s.bad_rate, 100.0 * s.density);
+  EXPECT_LE(s.bad_rate, kBadPixelLimit);
+  const auto scores = ScoreObstacles(d.scene, d.detector, d.cloud, d.boxes);
+  ASSERT_EQ(scores.size(), 1U);
+  EXPECT_GE(scores[0].covered, kRecallShare);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ T OrThrow(runtime::Expected<T> e) {
 
 }  // namespace
 
-RenderedScene Render(const SceneCase& c, double noise_sigma, double blur_sigma) {
+RenderedScene Render(const SceneCase& c, double noise_sigma, double blur_sigma, double exposure) {
   RenderedScene r;
   // The empty scene: the wall scene's door and car without its wall.
   r.scenario = OrThrow(sim::LoadScenario(
@@ -39,6 +39,7 @@ RenderedScene Render(const SceneCase& c, double noise_sigma, double blur_sigma) 
   sim::camera::RenderOptions options;
   options.noise_sigma = noise_sigma;
   options.blur_sigma = blur_sigma;
+  options.exposure = exposure;
   options.seed = r.scenario.seed;
   const auto renderer = OrThrow(sim::camera::StereoRenderer::Create(r.calibration, options));
   r.frame = renderer.Render(scene, r.calibration.CameraToCar(c.door_angle));

@@ -33,7 +33,8 @@ struct RenderedScene {
 };
 
 // Sensor options of the tests: 2 grey levels of noise, seed of the scenario.
-RenderedScene Render(const SceneCase& c, double noise_sigma = 2.0, double blur_sigma = 0.0);
+RenderedScene Render(const SceneCase& c, double noise_sigma = 2.0, double blur_sigma = 0.0,
+                     double exposure = 1.0);
 
 struct DisparityScore {
   double bad_rate = 0.0;  // |d - d_true| > 1 px, over pixels with truth and a disparity

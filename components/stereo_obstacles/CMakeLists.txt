@@ -16,3 +16,9 @@ target_link_libraries(activedoor_stereo_obstacles PUBLIC Eigen3::Eigen opencv_co
                       PRIVATE opencv_imgproc)
 target_compile_features(activedoor_stereo_obstacles PUBLIC cxx_std_20)
 activedoor_warnings(activedoor_stereo_obstacles)
+
+# The detection's output as the obstacle_set interface, for the component binding.
+add_library(activedoor_stereo_obstacles_msg STATIC src/obstacle_set_mapping.cc)
+target_link_libraries(activedoor_stereo_obstacles_msg PUBLIC activedoor_stereo_obstacles
+                      activedoor_msgs)
+activedoor_warnings(activedoor_stereo_obstacles_msg)

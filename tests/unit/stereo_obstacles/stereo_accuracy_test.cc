@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <opencv2/imgproc.hpp>
 
 #include "stereo_truth.h"
 
@@ -143,6 +144,27 @@ TEST(Matchers, BlockMatchingAlsoStaysWithinFivePercentOnTheWall) {
   std::printf("| BM d2_1 | bad %.2f %% | density %.1f %% |\n", 100.0 * s.bad_rate,
               100.0 * s.density);
   EXPECT_LE(s.bad_rate, kBadPixelLimit);
+}
+
+// The whole path in one call gives what the stages give, stamped with the image's time; a
+// pair of the wrong size is refused naming the image.
+TEST(WholePath, DetectEqualsTheStagesAndRefusesAWrongImage) {
+  const SceneCase c{"d2_2_pillar.yaml", "mirror_stereo.yaml", 0.0};
+  const Detection stages = Detect(c);
+  auto det = StereoObstacleDetector::Create(stages.scene.calibration, {}, stages.scene.own);
+  ASSERT_TRUE(det);
+  auto set =
+      det->Detect(stages.scene.frame.left, stages.scene.frame.right, 0.0, stages.scene.ground, 42);
+  ASSERT_TRUE(set) << set.message();
+  EXPECT_EQ(set->stamp_ns, 42);
+  ASSERT_EQ(set->obstacles.size(), stages.boxes.size());
+  ASSERT_FALSE(stages.boxes.empty());
+  EXPECT_EQ(set->obstacles[0].center, stages.boxes[0].center);
+  cv::Mat small;
+  cv::resize(stages.scene.frame.right, small, cv::Size(320, 240));
+  const auto bad = det->Detect(stages.scene.frame.left, small, 0.0, stages.scene.ground, 43);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.message().find("right image: 320x240"), std::string::npos) << bad.message();
 }
 
 // A soft lens (0.8 px blur) and a dark exposure (half the light: the texture's contrast and

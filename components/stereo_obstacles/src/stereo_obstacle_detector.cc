@@ -85,14 +85,17 @@ cv::Mat StereoObstacleDetector::Disparity(const cv::Mat& left, const cv::Mat& ri
     // Semi-global matching fills textureless areas (sky, distant ground whose detail is below
     // a pixel) from their surroundings; what it puts there is a guess. Keep only pixels whose
     // window has horizontal contrast above the noise (mean |Sobel x| in grey levels).
+    // In 8/16-bit integers: |Sobel x| saturates at 255, far above any useful threshold, and
+    // the window's unnormalised sum fits 16 bits (255 x 49 for the 7 x 7 window).
     cv::Mat gx;
     cv::Sobel(left, gx, CV_16S, 1, 0, 3);
-    gx = cv::abs(gx);
-    cv::Mat texture;
-    gx.convertTo(texture, CV_32F);
-    const int window = std::max(params_.block_size, 5);
-    cv::boxFilter(texture, texture, CV_32F, cv::Size(window, window));
-    disparity.setTo(-16, texture < params_.min_texture);
+    cv::Mat magnitude;
+    cv::convertScaleAbs(gx, magnitude);
+    const int window = std::max(params_.block_size, 5) | 1;
+    const int size = std::min(window, 7);
+    cv::Mat sum;
+    cv::boxFilter(magnitude, sum, CV_16U, cv::Size(size, size), cv::Point(-1, -1), false);
+    disparity.setTo(-16, sum < params_.min_texture * size * size);
   }
   return disparity;
 }

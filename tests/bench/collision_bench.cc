@@ -2,11 +2,13 @@
 // hull of 64 vertices, the ten body boxes of door_geometry_bmw6.yaml, and a lamppost (stacked
 // cylinders) plus an irregular bush (spheres) in the door's swing. Scenes are placed at random
 // (seed 1) and each is queried at random door angles and speeds, as the obstacle set changes
-// slowly and the door every cycle. Per query: min / median / p99 / p99.9 / max; then the same
-// queries by naive loops over every door-obstacle pair, and the ratios: distances by FCL's
-// narrow phase alone (fcl::distance per pair, the baseline) and by the library's own pair
-// function (CollisionScene::Between, which has closed forms FCL lacks); phi_obs by the
-// library's advancement per obstacle (FreeRotationTo). Prints figures, asserts nothing.
+// slowly and the door every cycle. Per query: min / median / p99 / p99.9 / max, for 100..1000
+// primitives and 1..2 threads; then the same questions by naive loops over every
+// door-obstacle pair in the same run, and the ratios naive / pruned: the nearest obstacle by
+// FCL's narrow phase alone (fcl::distance per pair, the baseline the targets name) and by the
+// library's own pair function (CollisionScene::Between, with closed forms FCL lacks); phi_obs by
+// the library's advancement per obstacle (FreeRotationTo); the full check (nearest, danger
+// level, phi_obs) by both naive loops together. Prints figures, asserts nothing.
 #include <fcl/narrowphase/distance.h>
 #include <time.h>
 
@@ -109,9 +111,9 @@ std::vector<Query> Poses(std::mt19937& rng, int n) {
   return q;
 }
 
-// The naive answer to the same questions: every pair through FCL's narrow phase.
+// The naive answers to the same questions: every pair, no bounds.
 struct Naive {
-  static double Distances(const SwingDoorCollision& c, const SwingDoorState& s) {
+  static double Nearest(const SwingDoorCollision& c, const SwingDoorState& s) {
     const Eigen::Isometry3d pose = c.DoorPose(s.angle);
     double best = 1e9;
     const int n = static_cast<int>(c.scene().obstacles().size());
@@ -220,6 +222,25 @@ Samples Run(const std::vector<SwingDoorCollision*>& checkers, int count, int sce
   return us;
 }
 
+// The reports of checkers that hold parts of one obstacle set, as one (thesis Alg. 1: the worst
+// collision state of the parts). Obstacle indices are the parts' own; ids are global.
+SwingDoorCollisionReport Merge(const SwingDoorCollisionReport& a,
+                               const SwingDoorCollisionReport& b) {
+  SwingDoorCollisionReport out = a;
+  const auto nearer = [](const Proximity& x, const Proximity& y) {
+    return x.distance < y.distance || (x.distance == y.distance && x.id < y.id);
+  };
+  if (nearer(b.nearest, a.nearest)) out.nearest = b.nearest;
+  if (b.level > a.level || (b.level == a.level && b.level != DangerLevel::kNone &&
+                            nearer(b.worst.proximity, a.worst.proximity)))
+    out.worst = b.worst, out.level = b.level;
+  if (a.direction * (b.phi_obs - a.phi_obs) < 0.0) {
+    out.phi_obs = b.phi_obs;
+    out.time_to_collision = b.time_to_collision;
+  }
+  return out;
+}
+
 // A worker thread that runs one Check() on its own checker whenever asked; it spins, as a
 // control cycle cannot afford a futex wake-up.
 class Worker {
@@ -255,14 +276,22 @@ class Worker {
   std::thread thread_;
 };
 
+void Ratio(const char* what, const Figures& naive, const Figures& fast) {
+  std::printf("  %-52s median %6.1fx   p99.9 %6.1fx   max %6.1fx\n", what,
+              naive.median_us / fast.median_us, naive.p999_us / fast.p999_us,
+              naive.max_us / fast.max_us);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int poses = 10000;
   std::string dir = ACTIVEDOOR_SIM_PARAMS_DIR;
+  std::vector<int> counts{100, 200, 500, 1000};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--poses") == 0) poses = std::max(1000, std::atoi(argv[i + 1]));
     if (std::strcmp(argv[i], "--params") == 0) dir = argv[i + 1];
+    if (std::strcmp(argv[i], "--primitives") == 0) counts = {std::max(1, std::atoi(argv[i + 1]))};
   }
   auto door = activedoor::sim::LoadSwingDoorParams(dir + "/swing_door_bmw3_like.yaml");
   auto geometry = LoadDoorCollisionGeometry(dir + "/door_geometry_bmw6.yaml");
@@ -282,8 +311,8 @@ int main(int argc, char** argv) {
   const int scenes = 100, per_scene = poses / scenes;
   std::printf(
       "collision checks per cycle: door hull %zu vertices, %zu body boxes, %d scenes x %d "
-      "door poses; cpu = this thread's CPU time, wall = steady clock (includes waiting "
-      "for a core on a shared machine)\n",
+      "door poses (naive loops: a tenth); cpu = this thread's CPU time [us], wall = steady "
+      "clock [us] (includes waiting for a core on a shared machine)\n",
       geometry->hull.vertices.size(), geometry->body.size(), scenes, per_scene);
   volatile double sink = 0.0;
   const auto& p = a.params();
@@ -297,61 +326,60 @@ int main(int argc, char** argv) {
     const Figures cpu = Summarize(s.cpu_us), wall = Summarize(s.wall_us);
     if (!wall_only) Print(name, "cpu", n, cpu);
     Print(name, "wall", n, wall);
-    return wall_only ? wall : cpu;
+    return std::make_pair(cpu, wall);
   };
-  for (int count : {100, 200, 500, 1000}) {
+  auto phi_sweep = [&](const SwingDoorState& s) {
+    const int d = s.velocity < 0 ? -1 : 1;
+    return RevoluteSweep{p.hinge_lower, axis, d, d > 0 ? p.open_angle - s.angle : s.angle};
+  };
+  for (int count : counts) {
     std::printf("-- %d primitives\n", count);
-    const Figures near = measure(
-        "distances within 0.3 m (tree)", count, per_scene, false, {&a},
-        [&](const SwingDoorState& s) {
-          sink = sink + static_cast<double>(a.scene().Near(0, a.DoorPose(s.angle), 0.3).size());
-        });
-    const Figures phi = measure(
-        "phi_obs (tree + advancement)", count, per_scene, false, {&a},
-        [&](const SwingDoorState& s) {
-          const int d = s.velocity < 0 ? -1 : 1;
-          const RevoluteSweep sw{p.hinge_lower, axis, d, d > 0 ? p.open_angle - s.angle : s.angle};
-          sink = sink + a.scene().FreeRotation(0, a.DoorPose(s.angle), sw);
-        });
-    const Figures full =
-        measure("full Check() per cycle", count, per_scene, false, {&a},
-                [&](const SwingDoorState& s) { sink = sink + a.Check(s).phi_obs; });
-    const Figures full_wall =
-        Summarize(Run({&a}, count, scenes, per_scene, [&](const SwingDoorState& s) {
-                    sink = sink + a.Check(s).phi_obs;
-                  }).wall_us);
+    const auto nearest = measure("nearest obstacle (bounds + narrow)", count, per_scene, false,
+                                 {&a}, [&](const SwingDoorState& s) {
+                                   sink = sink + a.scene().Nearest(0, a.DoorPose(s.angle)).distance;
+                                 });
+    const auto phi =
+        measure("phi_obs (bounds + advancement)", count, per_scene, false, {&a},
+                [&](const SwingDoorState& s) {
+                  sink = sink + a.scene().FreeRotation(0, a.DoorPose(s.angle), phi_sweep(s));
+                });
+    const auto full = measure("full Check(), 1 thread", count, per_scene, false, {&a},
+                              [&](const SwingDoorState& s) { sink = sink + a.Check(s).phi_obs; });
+    std::pair<Figures, Figures> two;
     {
       Worker worker(b);
-      const Figures two = measure("full Check(), 2 threads (half each)", count, per_scene, true,
-                                  {&a, &b}, [&](const SwingDoorState& s) {
-                                    worker.Start(s);
-                                    const auto mine = a.Check(s);
-                                    const auto& other = worker.Wait();
-                                    sink = sink + std::min(mine.phi_obs, other.phi_obs);
-                                  });
-      std::printf("%-43s wall median %.2fx, p99.9 %.2fx the one-thread wall figures\n", "",
-                  full_wall.median_us / two.median_us, full_wall.p999_us / two.p999_us);
+      two = measure("full Check(), 2 threads (half each)", count, per_scene, false, {&a, &b},
+                    [&](const SwingDoorState& s) {
+                      worker.Start(s);
+                      const auto mine = a.Check(s);
+                      sink = sink + Merge(mine, worker.Wait()).phi_obs;
+                    });
     }
-    // The naive loop is slow: a tenth of the poses.
+    // The naive loops are slow: a tenth of the poses.
     const int naive_per = std::max(10, per_scene / 10);
     FclNaive fcl_naive(geometry->hull);
-    const Figures nf = measure(
+    const auto nf = measure(
         "naive: FCL distance to every obstacle", count, naive_per, false, {&a},
         [&](const SwingDoorState& s) { sink = sink + fcl_naive.Distances(a.DoorPose(s.angle)); },
         &fcl_naive);
-    const Figures nd =
-        measure("naive: Between() to every obstacle", count, naive_per, false, {&a},
-                [&](const SwingDoorState& s) { sink = sink + Naive::Distances(a, s); });
-    const Figures np =
-        measure("naive: phi_obs against every obstacle", count, naive_per, false, {&a},
-                [&](const SwingDoorState& s) { sink = sink + Naive::PhiObs(a, s); });
-    std::printf(
-        "%-43s cpu median: distances %.1fx (vs Between() %.1fx), phi_obs %.1fx; p99.9: %.1fx "
-        "(%.1fx), %.1fx faster\n",
-        "tree vs naive", nf.median_us / near.median_us, nd.median_us / near.median_us,
-        np.median_us / phi.median_us, nf.p999_us / near.p999_us, nd.p999_us / near.p999_us,
-        np.p999_us / phi.p999_us);
-    (void)full;
+    const auto nd = measure("naive: Between() to every obstacle", count, naive_per, false, {&a},
+                            [&](const SwingDoorState& s) { sink = sink + Naive::Nearest(a, s); });
+    const auto np = measure("naive: phi_obs against every obstacle", count, naive_per, false, {&a},
+                            [&](const SwingDoorState& s) { sink = sink + Naive::PhiObs(a, s); });
+    const auto nc = measure(
+        "naive: full (FCL dist. + phi_obs loop)", count, naive_per, false, {&a},
+        [&](const SwingDoorState& s) {
+          sink = sink + fcl_naive.Distances(a.DoorPose(s.angle)) + Naive::PhiObs(a, s);
+        },
+        &fcl_naive);
+    std::printf("  ratios naive / pruned (cpu):\n");
+    Ratio("nearest vs FCL distance to every obstacle", nf.first, nearest.first);
+    Ratio("nearest vs Between() to every obstacle", nd.first, nearest.first);
+    Ratio("phi_obs vs advancement against every obstacle", np.first, phi.first);
+    Ratio("full Check() vs naive full, 1 thread", nc.first, full.first);
+    std::printf("  2 threads vs 1 (wall): median %.2fx, p99.9 %.2fx faster\n",
+                full.second.median_us / two.second.median_us,
+                full.second.p999_us / two.second.p999_us);
   }
   return 0;
 }

@@ -1,6 +1,5 @@
 #include "activedoor/collision/collision_scene.h"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -16,6 +15,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // [m] FCL's GJK answers within its distance tolerance (1e-6 m); separating planes are moved
 // this much towards the door so an inexact nearest point cannot certify a step too far.
 constexpr double kPlaneSlack = 1e-5;
+// [m] How far below the true distance a pair function may answer: GJK's tolerance (1e-6 m)
+// with room for rounding (the sphere's closed form is exact to rounding). Lower bounds are
+// lowered by this, so a bound never exceeds what Between() returns.
+constexpr double kExactSlack = 1e-5;
 
 std::shared_ptr<fcl::CollisionGeometryd> ObstacleGeometry(const Obstacle& o, double inflation) {
   switch (o.shape) {
@@ -68,14 +71,9 @@ struct CollisionScene::Impl {
   double inflation = 0.0;
   std::vector<Obstacle> obstacles;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  // Per obstacle, kept with the set: the centre and radius of its bounding sphere.
+  std::vector<Eigen::Vector3d> centre;
   std::vector<double> bounding_radius;
-  fcl::DynamicAABBTreeCollisionManagerd manager;
-
-  fcl::CollisionObjectd LinkObject(int link, const Eigen::Isometry3d& pose) const {
-    fcl::CollisionObjectd object(link_geometry[static_cast<std::size_t>(link)], ToFcl(pose));
-    object.computeAABB();
-    return object;
-  }
 
   // A link that is a right prism (two parallel caps, every other face parallel to their normal
   // `axis`, as ExtrudedHull and the body boxes are): the hull is its cross-section times the
@@ -152,14 +150,14 @@ struct CollisionScene::Impl {
   // face whose plane the centre is outside of (in the face, or on one of its edges); inside
   // the hull it lies on the nearest face plane. Exact, and ~20x cheaper than GJK on 64 vertices.
   Proximity SpherePair(int link, const Eigen::Isometry3d& pose, int index) const {
-    return SpherePairAt(
-        link, pose, pose.inverse() * obstacles[static_cast<std::size_t>(index)].position, index);
+    const auto i = static_cast<std::size_t>(index);
+    return SpherePairAt(link, pose, pose.inverse() * centre[i], index, bounding_radius[i]);
   }
   // The same with the sphere's centre `c` already in the link frame.
+  // `radius` [m]: the sphere's (or a bounding sphere's).
   Proximity SpherePairAt(int link, const Eigen::Isometry3d& pose, const Eigen::Vector3d& c,
-                         int index) const {
+                         int index, double radius) const {
     const Obstacle& o = obstacles[static_cast<std::size_t>(index)];
-    const double radius = o.size.x() + inflation;
     const std::vector<Face>& faces = link_faces[static_cast<std::size_t>(link)];
     Proximity out;
     out.obstacle = index;
@@ -224,14 +222,16 @@ struct CollisionScene::Impl {
   Proximity PairAt(int link, const Eigen::Isometry3d& pose, int index) const {
     if (obstacles[static_cast<std::size_t>(index)].shape == ObstacleShape::kSphere)
       return SpherePair(link, pose, index);
-    return Pair(link, pose, LinkObject(link, pose), index);
+    return Pair(link, pose, index);
   }
 
-  Proximity Pair(int link, const Eigen::Isometry3d& pose, const fcl::CollisionObjectd& door,
-                 int index) const {
-    if (obstacles[static_cast<std::size_t>(index)].shape == ObstacleShape::kSphere)
-      return SpherePair(link, pose, index);
-    const fcl::CollisionObjectd& obstacle = *objects[static_cast<std::size_t>(index)];
+  // FCL's narrow phase on the geometries and transforms: an FCL CollisionObject would recompute
+  // the link's local box from its vertices on construction (and write to the shared geometry).
+  Proximity Pair(int link, const Eigen::Isometry3d& pose, int index) const {
+    const fcl::CollisionGeometryd* door = link_geometry[static_cast<std::size_t>(link)].get();
+    const fcl::Transform3d door_pose = ToFcl(pose);
+    const fcl::CollisionObjectd& o = *objects[static_cast<std::size_t>(index)];
+    const fcl::CollisionGeometryd* obstacle = o.collisionGeometry().get();
     Proximity out;
     out.obstacle = index;
     out.id = obstacles[static_cast<std::size_t>(index)].id;
@@ -241,7 +241,7 @@ struct CollisionScene::Impl {
     // the same); its own GJK answers them exactly.
     request.gjk_solver_type = fcl::GST_INDEP;
     fcl::DistanceResultd result;
-    fcl::distance(&door, &obstacle, request, result);
+    fcl::distance(door, door_pose, obstacle, o.getTransform(), request, result);
     if (result.min_distance > 0.0) {
       out.distance = result.min_distance;
       out.point_door = result.nearest_points[0];
@@ -251,7 +251,7 @@ struct CollisionScene::Impl {
     // Touching or penetrating: the depth and the contact from the collision query (EPA).
     fcl::CollisionRequestd crequest(1, true);
     fcl::CollisionResultd cresult;
-    fcl::collide(&door, &obstacle, crequest, cresult);
+    fcl::collide(door, door_pose, obstacle, o.getTransform(), crequest, cresult);
     if (cresult.numContacts() == 0) {
       out.distance = 0.0;
       out.point_door = out.point_obstacle = result.nearest_points[0];
@@ -263,18 +263,39 @@ struct CollisionScene::Impl {
     // either side of the contact position.
     out.point_door = c.pos + 0.5 * c.penetration_depth * c.normal;
     out.point_obstacle = c.pos - 0.5 * c.penetration_depth * c.normal;
+    // FCL's collision query (libccd's MPR) measures the depth along the line of centres, which
+    // can be far more than the least depth: a 2 cm slice of a post inside an 18 cm door comes
+    // out 0.43 m deep instead of 0.16 m. The obstacle lies in its bounding sphere, so it is no
+    // deeper than that sphere, R - sd(c) with sd the centre's signed distance to the hull (exact
+    // in closed form). The lesser depth is kept; it is then also never deeper than the bound of
+    // LowerBounds, so the broad phase may skip obstacles among penetrating ones too.
+    const Proximity sphere =
+        SpherePairAt(link, pose, pose.inverse() * centre[static_cast<std::size_t>(index)], index,
+                     bounding_radius[static_cast<std::size_t>(index)]);
+    if (sphere.distance > out.distance) {
+      out.distance = sphere.distance;
+      out.point_door = sphere.point_door;
+      out.point_obstacle = sphere.point_obstacle;
+    }
     return out;
   }
 
-  // A lower bound on the link-obstacle distance from the link's own box (tight for a thin door,
-  // unlike the car-frame box of a turned door the tree sees) and the obstacle's bounding sphere:
-  // it spares the narrow phase for most obstacles the tree lets through.
-  double LowerBound(int link, const Eigen::Isometry3d& inverse_pose, int index) const {
-    const Eigen::Vector3d c = inverse_pose * obstacles[static_cast<std::size_t>(index)].position;
+  // The per-obstacle lower bounds of CollisionScene::LowerBounds.
+  void Bounds(int link, const Eigen::Isometry3d& pose, std::vector<double>& out) const {
     const Eigen::AlignedBox3d& box = link_box[static_cast<std::size_t>(link)];
-    const Eigen::Vector3d out =
-        (box.min() - c).cwiseMax(c - box.max()).cwiseMax(Eigen::Vector3d::Zero());
-    return out.norm() - bounding_radius[static_cast<std::size_t>(index)];
+    const Eigen::Vector3d half = 0.5 * box.sizes();
+    // Obstacle centre -> link frame, relative to the box's centre: c = R^T (p - t) - m.
+    const Eigen::Matrix3d rt = pose.linear().transpose();
+    const Eigen::Vector3d shift = rt * pose.translation() + box.center();
+    const std::size_t n = centre.size();
+    out.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d q = (rt * centre[i] - shift).cwiseAbs() - half;
+      // The box's signed distance: outside, the distance to it; inside, minus the depth.
+      const double sd = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+      const double bound = sd - bounding_radius[i];
+      out[i] = bound - kExactSlack;
+    }
   }
 
   // Where the link's hull lies about a sweep axis: its longest lever and its extent along the
@@ -282,19 +303,30 @@ struct CollisionScene::Impl {
   struct Reach {
     double lever = 0.0;                        // [m]
     double axial_lo = kInf, axial_hi = -kInf;  // [m] from sweep.point along sweep.axis
-    std::vector<Eigen::Vector3d> vertices;     // the hull at the start pose, car frame
+    // Per hull vertex at the start pose (car frame), the parts of Rodrigues' formula for its
+    // turn by -s delta about the axis: x(delta) = fixed + cos(delta) radial + sin(delta) tangent.
+    struct Turning {
+      Eigen::Vector3d fixed, radial, tangent;
+    };
+    std::vector<Turning> vertices;
   };
-  Reach ReachOf(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) const {
-    Reach reach;
+  // `reach` is filled in place so its buffer is reused from query to query.
+  void ReachOf(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep,
+               Reach& reach) const {
+    reach.lever = 0.0;
+    reach.axial_lo = kInf;
+    reach.axial_hi = -kInf;
+    reach.vertices.clear();
     for (const Eigen::Vector3d& v : links[static_cast<std::size_t>(link)].vertices) {
-      reach.vertices.push_back(pose * v);
-      const Eigen::Vector3d r = reach.vertices.back() - sweep.point;
+      const Eigen::Vector3d r = pose * v - sweep.point;
       const double a = sweep.axis.dot(r);
-      reach.lever = std::max(reach.lever, (r - a * sweep.axis).norm());
+      const Eigen::Vector3d radial = r - a * sweep.axis;
+      reach.vertices.push_back(
+          {sweep.point + a * sweep.axis, radial, -sweep.direction * sweep.axis.cross(r)});
+      reach.lever = std::max(reach.lever, radial.norm());
       reach.axial_lo = std::min(reach.axial_lo, a);
       reach.axial_hi = std::max(reach.axial_hi, a);
     }
-    return reach;
   }
 
   // [m] The largest lever about the axis of a link point that could come within `clearance` of
@@ -314,66 +346,90 @@ struct CollisionScene::Impl {
     return std::min(reach.lever, rho + R);
   }
 
-  int IndexOf(const fcl::CollisionObjectd* o) const {
-    return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
-  }
-
-  // Walks the obstacle tree around one link at `pose`, nearest box first. For each candidate
-  // the tree offers, visit(index, bound, door, dist) gets the obstacle, a lower bound on its
-  // distance from the link's hull and the link's FCL object; it sets `dist` (the tree skips
-  // every node whose box lies `dist` or more from the door's box) and returns true to stop.
-  template <class Visit>
-  void Walk(int link, const Eigen::Isometry3d& pose, Visit&& visit) {
-    struct Data {
-      Impl* scene;
-      int link;
-      Eigen::Isometry3d inverse;
-      const fcl::CollisionObjectd* door;
-      Visit* visit;
-    };
-    fcl::CollisionObjectd door = LinkObject(link, pose);
-    Data data{this, link, pose.inverse(), &door, &visit};
-    auto callback = [](fcl::CollisionObjectd* o, fcl::CollisionObjectd*, void* cdata,
-                       double& dist) {
-      auto* d = static_cast<Data*>(cdata);
-      const int index = d->scene->IndexOf(o);
-      return (*d->visit)(index, d->scene->LowerBound(d->link, d->inverse, index), *d->door, dist);
-    };
-    manager.distance(&door, &data, callback);
-  }
-
   // The first delta > 0 at which a hull vertex, turned by -s delta about the sweep axis, reaches
   // the plane n.x = k; +inf if none does. Per vertex n.x(delta) = c + a cos(delta) + b sin(delta)
   // (Rodrigues' formula), which meets k at delta = theta0 - acos((k - c) / rho) modulo 2 pi.
   // Only crossings before `limit` [rad] matter: a vertex whose sinusoid stays below k over
   // [0, limit] (checked at the ends and at its peak, without trigonometry) is skipped.
-  static double FirstCrossing(const std::vector<Eigen::Vector3d>& vertices,
-                              const RevoluteSweep& sweep, const Eigen::Vector3d& n, double k,
-                              double limit) {
-    const Eigen::Vector3d& u = sweep.axis;
+  static double FirstCrossing(const std::vector<Reach::Turning>& vertices, const Eigen::Vector3d& n,
+                              double k, double limit) {
     const bool short_range = limit < M_PI;
     const double cos_l = std::cos(limit), sin_l = std::sin(limit);
     double first = kInf;
-    for (const Eigen::Vector3d& x : vertices) {
-      const Eigen::Vector3d r = x - sweep.point;
-      const Eigen::Vector3d r_par = u.dot(r) * u;
-      const double a = n.dot(r - r_par);
-      const double b = -sweep.direction * n.dot(u.cross(r));
-      const double c = n.dot(sweep.point + r_par);
+    for (const Reach::Turning& x : vertices) {
+      const double a = n.dot(x.radial);
+      const double b = n.dot(x.tangent);
+      const double c = n.dot(x.fixed);
       const double need = k - c;
-      if (c + a >= k) return 0.0;                               // already on it
-      if (need > 0.0 && need * need > a * a + b * b) continue;  // never reaches the plane
+      if (c + a >= k) return 0.0;  // already on it
+      const double rho2 = a * a + b * b;
+      if (need > 0.0 && need * need > rho2) continue;  // never reaches the plane
       if (short_range) {
         const bool peak_inside = b >= 0.0 && a * sin_l - b * cos_l >= 0.0;
         if (!peak_inside && a * cos_l + b * sin_l < need) continue;  // not before `limit`
       }
-      const double rho = std::hypot(a, b);
-      const double theta0 = std::atan2(b, a);
-      double delta = std::fmod(theta0 - std::acos(std::max(-1.0, need / rho)), 2 * M_PI);
+      // delta = theta0 - acos(need / rho) with theta0 = atan2(b, a), as one atan2 of its cosine
+      // and sine times rho^2.
+      const double q = std::sqrt(std::max(0.0, rho2 - need * need));
+      double delta = std::atan2(b * need - a * q, a * need + b * q);
       if (delta < 0) delta += 2 * M_PI;
       first = std::min(first, delta);
     }
     return first;
+  }
+
+  // [rad] A lower bound on the turn along `sweep` that brings obstacle `index` within
+  // `clearance` of a prism link: the link lies between the planes lo <= axis . x <= hi (its
+  // frame), so the obstacle's bounding sphere, grown by the clearance, must first reach that
+  // slab. Seen from the link, the sphere's centre turns by +s delta about the sweep axis, so its
+  // height over the slab is C + A cos(delta) + s B sin(delta) (Rodrigues' formula), and the
+  // bound is the first delta where it enters [lo - R, hi + R]: 0 when it starts inside, +inf when
+  // it never does. 0 for a link that is no prism. `frame` holds the sweep in the link frame.
+  struct SweepInLink {
+    Eigen::Matrix3d rt;     // car -> link rotation
+    Eigen::Vector3d t;      // link origin, car frame
+    Eigen::Vector3d axis;   // sweep axis, link frame
+    Eigen::Vector3d point;  // a point of the sweep axis, link frame
+  };
+  static SweepInLink InLink(const Eigen::Isometry3d& pose, const RevoluteSweep& sweep) {
+    const Eigen::Matrix3d rt = pose.linear().transpose();
+    return {rt, pose.translation(), rt * sweep.axis, rt * (sweep.point - pose.translation())};
+  }
+  double SlabEntry(int link, const SweepInLink& frame, const RevoluteSweep& sweep, int index,
+                   double clearance, double limit) const {
+    const std::optional<Prism>& prism = link_prism[static_cast<std::size_t>(link)];
+    if (!prism) return 0.0;
+    const Eigen::Vector3d r =
+        frame.rt * (centre[static_cast<std::size_t>(index)] - frame.t) - frame.point;
+    const Eigen::Vector3d& u = frame.axis;
+    const Eigen::Vector3d r_par = u.dot(r) * u;
+    const double c = prism->axis.dot(frame.point + r_par);
+    const double a = prism->axis.dot(r - r_par);
+    const double b = sweep.direction * prism->axis.dot(u.cross(r));
+    const double grown = bounding_radius[static_cast<std::size_t>(index)] + clearance + kPlaneSlack;
+    const double lo = prism->lo - grown, hi = prism->hi + grown;
+    const double h = c + a;  // at delta = 0
+    if (h >= lo && h <= hi) return 0.0;
+    // Rising to lo from below, or (mirrored) falling to hi from above.
+    const double sign = h < lo ? 1.0 : -1.0;
+    return FirstRise(sign * a, sign * b, sign * ((h < lo ? lo : hi) - c), limit);
+  }
+  // The first delta >= 0 at which a cos(delta) + b sin(delta), below `need` at 0, reaches it;
+  // +inf if it never does. It equals rho cos(delta - theta0), rising through `need` at
+  // delta = theta0 - acos(need / rho) modulo 2 pi.
+  // Only a rise before `limit` [rad] matters: one that the ends and the peak of the sinusoid
+  // over [0, limit] rule out (without trigonometry) gives +inf.
+  static double FirstRise(double a, double b, double need, double limit) {
+    if (need > 0.0 && need * need > a * a + b * b) return kInf;
+    if (limit < M_PI) {
+      const double cos_l = std::cos(limit), sin_l = std::sin(limit);
+      const bool peak_inside = b >= 0.0 && a * sin_l - b * cos_l >= 0.0;
+      if (!peak_inside && a * cos_l + b * sin_l < need) return kInf;
+    }
+    const double rho = std::hypot(a, b);
+    double delta = std::fmod(std::atan2(b, a) - std::acos(std::max(-1.0, need / rho)), 2 * M_PI);
+    if (delta < 0) delta += 2 * M_PI;
+    return delta;
   }
 
   // `lever` [m]: ObstacleLever of the obstacle (0: out of reach, +inf for any angle).
@@ -381,15 +437,19 @@ struct CollisionScene::Impl {
   // start pose: turns about one axis commute, so the hull turned by delta + t meets the plane
   // exactly when the start hull turned by t meets the turned-back plane, and the hull's
   // vertices are turned once per query instead of once per step.
+  // `bounding`: advance against the obstacle's bounding sphere (closed form) instead of the
+  // obstacle; the door reaches the sphere no later than the obstacle inside it, so this bounds
+  // the obstacle's stop from below at a fraction of the narrow phase's cost.
   double Advance(int link, const Eigen::Isometry3d& pose, const RevoluteSweep& sweep, int index,
-                 double clearance, double limit, double lever, const Reach& reach) const {
+                 double clearance, double limit, double lever, const Reach& reach,
+                 bool bounding = false) const {
     if (lever <= 0.0) return kInf;
     double delta = 0.0;
     for (int step = 0; step < kMaxAdvancementSteps; ++step) {
       const Eigen::AngleAxisd turn_back(sweep.direction * delta, sweep.axis);
       const Eigen::Isometry3d at = Eigen::Translation3d(sweep.point) * turn_back.inverse() *
                                    Eigen::Translation3d(-sweep.point) * pose;
-      const Proximity p = PairAt(link, at, index);
+      const Proximity p = bounding ? SpherePair(link, at, index) : PairAt(link, at, index);
       if (p.distance <= clearance) return delta;
       // No hull point that could reach it travels farther than lever * angle: an obstacle
       // farther than the rest of the range allows is out of reach, without the exact
@@ -399,7 +459,7 @@ struct CollisionScene::Impl {
       const double k = n.dot(p.point_obstacle) - clearance - kPlaneSlack;
       const Eigen::Vector3d n0 = turn_back * n;
       const double k0 = k - n.dot(sweep.point) + n0.dot(sweep.point);
-      const double turn = FirstCrossing(reach.vertices, sweep, n0, k0, limit - delta);
+      const double turn = FirstCrossing(reach.vertices, n0, k0, limit - delta);
       if (delta + turn >= limit) return kInf;
       delta += turn;
       if (turn < kMinAdvancement) return delta;
@@ -457,73 +517,69 @@ void CollisionScene::SetObstacles(const std::vector<Obstacle>& obstacles) {
       const Eigen::Isometry3d pose =
           Eigen::Translation3d(obstacles[i].position) * obstacles[i].orientation.normalized();
       s.objects[i]->setTransform(ToFcl(pose));
-      s.objects[i]->computeAABB();
+      s.centre[i] = obstacles[i].position;
     }
     s.obstacles = obstacles;
-    s.manager.update();
     return;
   }
-  s.manager.clear();
   s.objects.clear();
+  s.centre.clear();
   s.bounding_radius.clear();
   s.obstacles = obstacles;
-  std::vector<fcl::CollisionObjectd*> raw;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    const Obstacle& o = obstacles[i];
+  for (const Obstacle& o : obstacles) {
     const Eigen::Isometry3d pose = Eigen::Translation3d(o.position) * o.orientation.normalized();
-    auto object =
-        std::make_unique<fcl::CollisionObjectd>(ObstacleGeometry(o, s.inflation), ToFcl(pose));
-    object->computeAABB();
-    object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+    s.objects.push_back(
+        std::make_unique<fcl::CollisionObjectd>(ObstacleGeometry(o, s.inflation), ToFcl(pose)));
+    s.centre.push_back(o.position);
     s.bounding_radius.push_back(BoundingRadius(o, s.inflation));
-    raw.push_back(object.get());
-    s.objects.push_back(std::move(object));
   }
-  s.manager.registerObjects(raw);
-  s.manager.setup();
 }
 
 Proximity CollisionScene::Between(int link, const Eigen::Isometry3d& pose, int obstacle) const {
   return impl_->PairAt(link, pose, obstacle);
 }
 
+void CollisionScene::LowerBounds(int link, const Eigen::Isometry3d& pose,
+                                 std::vector<double>& bounds) const {
+  impl_->Bounds(link, pose, bounds);
+}
+
 std::vector<Proximity> CollisionScene::Near(int link, const Eigen::Isometry3d& pose,
                                             double radius) const {
   std::vector<Proximity> found;
-  const Eigen::Isometry3d inverse = pose.inverse();
-  // Keeping `dist` just above the radius makes the walk visit exactly the candidates within it.
-  impl_->Walk(
-      link, pose, [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
-        dist = radius + 1e-9;
-        if (bound > radius) return false;
-        const Obstacle& o = impl_->obstacles[static_cast<std::size_t>(index)];
-        const Proximity p = o.shape == ObstacleShape::kSphere
-                                ? impl_->SpherePairAt(link, pose, inverse * o.position, index)
-                                : impl_->Pair(link, pose, door, index);
-        if (p.distance <= radius) found.push_back(p);
-        return false;
-      });
+  thread_local std::vector<double> bounds;
+  impl_->Bounds(link, pose, bounds);
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (bounds[i] > radius) continue;
+    const Proximity p = impl_->PairAt(link, pose, static_cast<int>(i));
+    if (p.distance <= radius) found.push_back(p);
+  }
   return found;
 }
 
 Proximity CollisionScene::Nearest(int link, const Eigen::Isometry3d& pose) const {
   Proximity best;
   best.distance = kInf;
-  impl_->Walk(link, pose,
-              [&](int index, double bound, const fcl::CollisionObjectd& door, double& dist) {
-                if (bound >= best.distance) return false;
-                const Proximity p = impl_->Pair(link, pose, door, index);
-                if (p.distance < best.distance) best = p;
-                dist = std::max(best.distance, 0.0);
-                return best.distance < 0.0;  // penetrating: nothing is nearer
-              });
+  thread_local std::vector<double> bounds;
+  impl_->Bounds(link, pose, bounds);
+  if (bounds.empty()) return best;
+  // The least bound first: usually the nearest, so its distance skips most of the others.
+  const auto first =
+      static_cast<std::size_t>(std::min_element(bounds.begin(), bounds.end()) - bounds.begin());
+  best = impl_->PairAt(link, pose, static_cast<int>(first));
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (i == first || !CouldBeNearer(bounds[i], static_cast<int>(i), best)) continue;
+    const Proximity p = impl_->PairAt(link, pose, static_cast<int>(i));
+    if (Nearer(p, best)) best = p;
+  }
   return best;
 }
 
 double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
                                       const RevoluteSweep& sweep, int obstacle,
                                       double clearance) const {
-  const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
+  thread_local Impl::Reach reach;
+  impl_->ReachOf(link, pose, sweep, reach);
   return impl_->Advance(link, pose, sweep, obstacle, clearance, sweep.max_angle,
                         impl_->ObstacleLever(reach, sweep, obstacle, clearance), reach);
 }
@@ -538,23 +594,30 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
   // order of that bound finds a near stop early, and every candidate whose bound exceeds the
   // best angle so far is skipped without the narrow phase (the answer, the least stop over the
   // candidates, does not depend on the order).
-  const Impl::Reach reach = impl_->ReachOf(link, pose, sweep);
+  thread_local Impl::Reach reach;
+  impl_->ReachOf(link, pose, sweep, reach);
   struct Candidate {
     double angle_bound;  // [rad]
     double bound;        // [m] lower bound on the distance
     double lever;        // [m] ObstacleLever
     int index;
+    bool slab = false;      // angle_bound includes SlabEntry
+    bool bounding = false;  // angle_bound is the stop at the bounding sphere
   };
-  std::vector<Candidate> candidates;
+  thread_local std::vector<Candidate> candidates;
+  candidates.clear();
+  thread_local std::vector<double> bounds;
+  impl_->Bounds(link, pose, bounds);
   const double reachable = clearance + reach.lever * sweep.max_angle + 1e-9;
-  impl_->Walk(link, pose, [&](int index, double bound, const fcl::CollisionObjectd&, double& dist) {
-    dist = reachable;
-    if (bound > dist) return false;
+  const Impl::SweepInLink frame = Impl::InLink(pose, sweep);
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    const double bound = bounds[i];
+    if (bound > reachable) continue;
+    const int index = static_cast<int>(i);
     const double own = impl_->ObstacleLever(reach, sweep, index, clearance);
-    if (own <= 0.0 || bound > clearance + own * sweep.max_angle + 1e-9) return false;
+    if (own <= 0.0 || bound > clearance + own * sweep.max_angle + 1e-9) continue;
     candidates.push_back({std::max(0.0, bound - clearance) / own, bound, own, index});
-    return false;
-  });
+  }
   // A heap rather than a sort: the advancement usually stops after the first few candidates,
   // once the next bound exceeds the best stop (and then so do all after it).
   const auto later = [](const Candidate& a, const Candidate& b) {
@@ -562,14 +625,53 @@ double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
   };
   std::make_heap(candidates.begin(), candidates.end(), later);
   double best = sweep.max_angle;
-  for (auto end = candidates.end(); end != candidates.begin() && best > 0.0; --end) {
+  auto end = candidates.end();
+  while (end != candidates.begin() && best > 0.0) {
     std::pop_heap(candidates.begin(), end, later);
-    const Candidate& c = *(end - 1);
+    Candidate& c = *(end - 1);
     if (c.angle_bound > best) break;
+    // The slab's bound costs trigonometry, so it is taken only for candidates that come up, and
+    // one it raises goes back into the heap: the advancement then follows the tighter bounds
+    // (a post of many slices advances its widest slice first, and that skips the rest).
+    if (!c.slab) {
+      c.slab = true;
+      const double slab = impl_->SlabEntry(link, frame, sweep, c.index, clearance, best);
+      if (slab > c.angle_bound) {
+        c.angle_bound = slab;
+        std::push_heap(candidates.begin(), end, later);
+        continue;
+      }
+    }
+    if (!c.bounding &&
+        impl_->obstacles[static_cast<std::size_t>(c.index)].shape != ObstacleShape::kSphere) {
+      // A box or cylinder costs GJK per step; its bounding sphere's stop, in closed form, is a
+      // tighter bound than the distance's (a post of thin slices: each slice's own sphere).
+      c.bounding = true;
+      const double sphere =
+          impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever, reach, true);
+      if (sphere > c.angle_bound) {
+        if (sphere >= best) {  // its stop lies beyond the best so far
+          --end;
+          continue;
+        }
+        c.angle_bound = sphere;
+        std::push_heap(candidates.begin(), end, later);
+        continue;
+      }
+    }
+    --end;
     best =
         std::min(best, impl_->Advance(link, pose, sweep, c.index, clearance, best, c.lever, reach));
   }
   return best;
+}
+
+bool Nearer(const Proximity& a, const Proximity& b) {
+  return a.distance < b.distance || (a.distance == b.distance && a.obstacle < b.obstacle);
+}
+
+bool CouldBeNearer(double bound, int obstacle, const Proximity& than) {
+  return bound < than.distance || (bound == than.distance && obstacle < than.obstacle);
 }
 
 }  // namespace activedoor::collision

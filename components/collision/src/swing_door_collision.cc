@@ -101,6 +101,16 @@ void SwingDoorCollision::SetObstacles(const std::vector<Obstacle>& obstacles) {
     if (box[i] >= 0) near_body_.push_back({static_cast<int>(i), box[i]});
 }
 
+ObstacleDanger SwingDoorCollision::Danger(const Proximity& p, double velocity,
+                                          double margin) const {
+  const Eigen::Vector3d omega = -velocity * axis_;
+  ObstacleDanger d{p, 0.0, 0.0, DangerLevel::kNone};
+  d.closing_speed = omega.cross(p.point_door - params_.hinge_lower).dot(TowardsObstacle(p));
+  d.margin = d.closing_speed > 0.0 ? margin : 0.0;
+  d.level = Classify(params_.danger, p.distance, d.margin);
+  return d;
+}
+
 SwingDoorCollisionReport SwingDoorCollision::Check(const SwingDoorState& state) const {
   SwingDoorCollisionReport report;
   const Eigen::Isometry3d pose = DoorPose(state.angle);
@@ -109,20 +119,40 @@ SwingDoorCollisionReport SwingDoorCollision::Check(const SwingDoorState& state) 
   // Eq. (3.9) turned into distance: no door point travels farther than the longest lever times
   // the stopping angle. It applies to obstacles the door approaches.
   const double margin = max_lever_ * StoppingAngle(params_.danger, state.velocity);
-  const Eigen::Vector3d omega = -state.velocity * axis_;
 
-  for (const Proximity& p : scene_.Near(0, pose, params_.danger.damping_clearance + margin)) {
-    ObstacleDanger d{p, 0.0, 0.0, DangerLevel::kNone};
-    d.closing_speed = omega.cross(p.point_door - params_.hinge_lower).dot(TowardsObstacle(p));
-    d.margin = d.closing_speed > 0.0 ? margin : 0.0;
-    d.level = Classify(params_.danger, p.distance, d.margin);
-    report.level = std::max(report.level, d.level);
-    report.near.push_back(d);
+  // Classify() falls with the distance and rises with the margin, so an obstacle whose lower
+  // bound, with the full margin, classifies below the worst so far (or equal but farther) can
+  // neither raise the level nor be nearer: it needs no narrow phase. The least bound goes first
+  // as it usually sets both answers.
+  thread_local std::vector<double> bounds;
+  scene_.LowerBounds(0, pose, bounds);
+  report.nearest.distance = kInf;
+  const auto worse = [](const ObstacleDanger& a, const ObstacleDanger& b) {
+    return a.level > b.level || (a.level == b.level && Nearer(a.proximity, b.proximity));
+  };
+  const auto measure = [&](std::size_t i) {
+    const Proximity p = scene_.Between(0, pose, static_cast<int>(i));
+    if (Nearer(p, report.nearest)) report.nearest = p;
+    const ObstacleDanger d = Danger(p, state.velocity, margin);
+    if (d.level != DangerLevel::kNone && worse(d, report.worst)) report.worst = d;
+  };
+  if (!bounds.empty()) {
+    const auto first =
+        static_cast<std::size_t>(std::min_element(bounds.begin(), bounds.end()) - bounds.begin());
+    report.worst.proximity.distance = kInf;
+    measure(first);
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+      if (i == first) continue;
+      const int index = static_cast<int>(i);
+      const DangerLevel could = Classify(params_.danger, bounds[i], margin);
+      const bool could_be_worse = could > report.worst.level ||
+                                  (could == report.worst.level && could != DangerLevel::kNone &&
+                                   CouldBeNearer(bounds[i], index, report.worst.proximity));
+      if (could_be_worse || CouldBeNearer(bounds[i], index, report.nearest)) measure(i);
+    }
   }
-  std::sort(report.near.begin(), report.near.end(), [](const auto& a, const auto& b) {
-    return a.proximity.distance < b.proximity.distance;
-  });
-  report.nearest = report.near.empty() ? scene_.Nearest(0, pose) : report.near.front().proximity;
+  report.level = report.worst.level;
+  if (report.level == DangerLevel::kNone) report.worst = {};
 
   const double range = std::max(0.0, report.direction > 0 ? params_.open_angle - state.angle
                                                           : state.angle - params_.closed_angle);
@@ -132,12 +162,13 @@ SwingDoorCollisionReport SwingDoorCollision::Check(const SwingDoorState& state) 
   if (state.velocity * report.direction > 0.0 && free < range)
     report.time_to_collision = free / std::abs(state.velocity);
 
-  if (report.direction < 0) report.clamping = CheckClamping(state, pose);
+  if (report.direction < 0) report.clamping = CheckClamping(state, pose, bounds);
   return report;
 }
 
 std::optional<ClampingAlert> SwingDoorCollision::CheckClamping(
-    const SwingDoorState& state, const Eigen::Isometry3d& pose) const {
+    const SwingDoorState& state, const Eigen::Isometry3d& pose,
+    const std::vector<double>& bounds) const {
   const ClampingParams& c = params_.clamping;
   const double margin = max_lever_ * StoppingAngle(params_.danger, state.velocity);
   const Eigen::Vector3d omega = -state.velocity * axis_;
@@ -153,6 +184,7 @@ std::optional<ClampingAlert> SwingDoorCollision::CheckClamping(
   };
   std::vector<Candidate> candidates;
   for (const BodyNeighbour& n : near_body_) {
+    if (bounds[static_cast<std::size_t>(n.obstacle)] > c.warning_gap + margin) continue;
     const Proximity p = scene_.Between(0, pose, n.obstacle);
     if (p.distance <= c.warning_gap + margin) candidates.push_back({&n, p});
   }

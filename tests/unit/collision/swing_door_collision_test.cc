@@ -77,9 +77,10 @@ TEST(SwingDoorCollision, DangerLevelFollowsTheStoppingMarginOnlyWhenApproaching)
   EXPECT_EQ(door.Check({0.0, 0.0, 0}).level, DangerLevel::kNone);
   const auto approaching = door.Check({0.0, 1.0, 0});
   EXPECT_EQ(approaching.level, DangerLevel::kDamping);
-  ASSERT_EQ(approaching.near.size(), 1u);
-  EXPECT_NEAR(approaching.near[0].margin, margin, 1e-12);
-  EXPECT_GT(approaching.near[0].closing_speed, 0.0);
+  EXPECT_EQ(approaching.worst.proximity.id, 9u);
+  EXPECT_EQ(approaching.worst.level, DangerLevel::kDamping);
+  EXPECT_NEAR(approaching.worst.margin, margin, 1e-12);
+  EXPECT_GT(approaching.worst.closing_speed, 0.0);
   EXPECT_EQ(door.Check({0.0, -1.0, 0}).level, DangerLevel::kNone);
 }
 

@@ -1,10 +1,15 @@
 // The geometric core: door links (convex hulls) against the obstacle set, on FCL 0.7. The
-// obstacles live in FCL's dynamic AABB tree (rebuilt or refitted when the set changes, which is
-// slowly); the door moves every cycle and is the query object, so a cycle costs the tree walk
-// plus the narrow phase for the few obstacles near the door. FCL stays behind this header.
+// obstacle set changes slowly and the door moves every cycle, so the set keeps per obstacle what
+// a query needs without the narrow phase (its bounding sphere); a query transforms those
+// centres into the link's frame once and bounds every obstacle's distance from below by the
+// link's own box (tight for a thin door, unlike the car-frame box of a turned door a tree of
+// car-frame boxes would see). One linear pass over a thousand centres costs less than walking
+// such a tree, and the bounds decide which pairs need the narrow phase: only those that could
+// change the answer. FCL stays behind this header.
 //
-// Queries are const and keep no state between calls, so several threads may query one scene.
-// For a door with several links, call them per link with that link's pose.
+// Queries are const and keep no state between calls (scratch buffers are per thread), so
+// several threads may query one scene. For a door with several links, call them per link with
+// that link's pose.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,9 +26,11 @@ namespace activedoor::collision {
 
 // One door link against one obstacle.
 struct Proximity {
-  int obstacle = -1;      // index into the obstacle set
-  std::uint32_t id = 0;   // the obstacle's id
-  double distance = 0.0;  // [m] >= 0 apart, < 0: minus the penetration depth
+  int obstacle = -1;     // index into the obstacle set
+  std::uint32_t id = 0;  // the obstacle's id
+  // [m] >= 0 apart, < 0: minus the penetration depth (of a box or cylinder the lesser of FCL's,
+  // along the line of centres, and its bounding sphere's: never less than the least depth).
+  double distance = 0.0;
   Eigen::Vector3d point_door = Eigen::Vector3d::Zero();      // [m] car frame
   Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();  // [m] car frame
 };
@@ -50,7 +57,7 @@ class CollisionScene {
   CollisionScene& operator=(const CollisionScene&) = delete;
 
   // Replaces the obstacle set. When only poses changed (same ids, shapes and sizes in the same
-  // order) the tree is refitted, else rebuilt.
+  // order) the FCL objects are moved, else rebuilt.
   void SetObstacles(const std::vector<Obstacle>& obstacles);
   const std::vector<Obstacle>& obstacles() const;
   int link_count() const;
@@ -63,6 +70,11 @@ class CollisionScene {
   Proximity Nearest(int link, const Eigen::Isometry3d& pose) const;
   // One pair, without the broad phase (also the baseline of the benchmark).
   Proximity Between(int link, const Eigen::Isometry3d& pose, int obstacle) const;
+  // Per obstacle (into `bounds`, resized to the set) a lower bound [m] on the distance Between()
+  // returns for the link at `pose`: the link's box against the obstacle's bounding sphere,
+  // lowered by the pair functions' tolerance. It holds for penetration too (Between() never
+  // answers deeper than the bounding sphere reaches into the hull).
+  void LowerBounds(int link, const Eigen::Isometry3d& pose, std::vector<double>& bounds) const;
 
   // [rad] How far the link can turn along `sweep` from `pose` before it comes within
   // `clearance` [m] of an obstacle: sweep.max_angle when nothing is in the way, 0 when it is
@@ -84,5 +96,11 @@ class CollisionScene {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The order of "nearest": the smaller distance, then the smaller obstacle index (so that any
+// visiting order gives the answer of a loop over the set in index order).
+bool Nearer(const Proximity& a, const Proximity& b);
+// Whether an obstacle whose distance is at least `bound` could be Nearer() than `than`.
+bool CouldBeNearer(double bound, int obstacle, const Proximity& than);
 
 }  // namespace activedoor::collision

@@ -66,11 +66,16 @@ struct ClampingAlert {
   float confidence = 0.0F;
 };
 
+// What one cycle's check decides (as the thesis' Alg. 1, the worst collision state, not a list
+// of every obstacle in the zones: the bounds of CollisionScene spare the narrow phase for every
+// obstacle that cannot change these answers, which is most of a dense set).
 struct SwingDoorCollisionReport {
-  std::vector<ObstacleDanger> near;        // obstacles within the outermost zone, nearest first
   Proximity nearest;                       // nearest obstacle overall (obstacle -1: none)
-  DangerLevel level = DangerLevel::kNone;  // the worst of `near`
-  int direction = 1;                       // the direction phi_obs was searched in
+  DangerLevel level = DangerLevel::kNone;  // the worst level of any obstacle
+  // The obstacle that sets `level`: the nearest of those at that level (lowest index among
+  // equals); proximity.obstacle -1 when no obstacle is in a zone.
+  ObstacleDanger worst;
+  int direction = 1;     // the direction phi_obs was searched in
   double phi_obs = 0.0;  // [rad] largest collision-free angle in `direction` (within the range)
   double time_to_collision = -1.0;  // [s] to phi_obs at the current speed, < 0: not approaching
   std::optional<ClampingAlert> clamping;  // the most urgent, when closing
@@ -100,7 +105,9 @@ class SwingDoorCollision {
     int box = -1;
   };
   std::optional<ClampingAlert> CheckClamping(const SwingDoorState& state,
-                                             const Eigen::Isometry3d& pose) const;
+                                             const Eigen::Isometry3d& pose,
+                                             const std::vector<double>& bounds) const;
+  ObstacleDanger Danger(const Proximity& p, double velocity, double margin) const;
 
   SwingDoorCollisionParams params_;
   DoorCollisionGeometry geometry_;

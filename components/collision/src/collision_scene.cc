@@ -587,9 +587,9 @@ double CollisionScene::FreeRotationTo(int link, const Eigen::Isometry3d& pose,
 double CollisionScene::FreeRotation(int link, const Eigen::Isometry3d& pose,
                                     const RevoluteSweep& sweep, double clearance) const {
   if (sweep.max_angle <= 0.0 || impl_->objects.empty()) return std::max(sweep.max_angle, 0.0);
-  // No hull point moves faster than the longest lever about the axis, so an obstacle whose box
-  // lies more than clearance + lever * max_angle from the door's box cannot stop the door
-  // within the range: the tree walk prunes it. Each candidate then gets its own, smaller lever
+  // No hull point moves faster than the longest lever about the axis, so an obstacle whose
+  // bound lies more than clearance + lever * max_angle from the link cannot stop the door
+  // within the range: the linear pass drops it. Each candidate then gets its own, smaller lever
   // (ObstacleLever) and from it a lower bound on the angle that reaches it; advancing in the
   // order of that bound finds a near stop early, and every candidate whose bound exceeds the
   // best angle so far is skipped without the narrow phase (the answer, the least stop over the

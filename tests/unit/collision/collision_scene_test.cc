@@ -87,6 +87,18 @@ TEST(CollisionScene, PenetrationDepthOfOverlappingBoxes) {
   EXPECT_NEAR(p.distance, -0.1, 1e-3);
 }
 
+TEST(CollisionScene, APostSliceInsideTheDoorIsNoDeeperThanItsBoundingSphere) {
+  // A plate 0.18 m thick (y in [0, 0.18]) with a post slice of radius 0.07 and height 0.02
+  // centred in it at x = 0.8: the least push-out is along y, 0.09 + 0.07 = 0.16 m (along x it
+  // would be 0.27 m, the depth libccd's MPR reports along the line of centres). The slice lies
+  // in its bounding sphere of radius |(0.07, 0.01)|, whose depth is 0.09 + 0.0707 m: the answer.
+  CollisionScene scene({Plate(1.0, 1.0, 0.18)});
+  scene.SetObstacles({Cylinder(5, {0.8, 0.09, 0.5}, 0.07, 0.02)});
+  const Proximity p = scene.Between(0, Eigen::Isometry3d::Identity(), 0);
+  EXPECT_NEAR(p.distance, -(0.09 + std::hypot(0.07, 0.01)), 1e-9);
+  EXPECT_LE(p.distance, -0.16);  // never shallower than the least depth
+}
+
 TEST(CollisionScene, DoorHullToCylinderDistance) {
   // The shipped BMW 6 door: its rear edge is the outline point (1.36, 0.10) (x, z), both skins
   // y in [-0.03, 0.15]. A vertical pillar of radius 0.05 at (1.60, 0.06, 0.10) faces that edge

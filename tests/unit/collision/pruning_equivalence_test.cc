@@ -156,9 +156,10 @@ TEST(PrunedCheck, NearestDistanceEqualsFclsOwnLoopWhereTheDoorIsClear) {
       }
       EXPECT_NEAR(r.nearest.distance, best, kGjkTol);
       // The same obstacle, unless another lies within the tolerance of it.
-      if (r.nearest.obstacle != nearest)
+      if (r.nearest.obstacle != nearest) {
         EXPECT_NEAR(door.scene().Between(0, door.DoorPose(s.angle), nearest).distance,
                     r.nearest.distance, 2 * kGjkTol);
+      }
     }
   }
   EXPECT_GT(clear, 60);

@@ -26,6 +26,16 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # FCL 0.7 (Debian 12: libfcl-dev) ships a CMake config with the imported target `fcl`; its
 # pkg-config file forces -std=c++11, so the config is the way in.
 find_package(fcl 0.7 REQUIRED CONFIG)
+# OMPL 1.5 (Debian 12: libompl-dev): its CMake config sets variables only, and Debian's
+# pkg-config file is broken, so the config's directories become one imported target here. Only
+# libompl itself is linked: OMPL_LIBRARIES also names the Boost development .so files, which
+# libompl-dev does not install (libompl.so carries its Boost dependencies itself). Only the OMPL
+# include directory is added (as a system one), not the /usr/include the config lists too.
+find_package(ompl 1.5 REQUIRED CONFIG)
+find_library(ACTIVEDOOR_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
+add_library(activedoor_ompl INTERFACE IMPORTED)
+target_include_directories(activedoor_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
+target_link_libraries(activedoor_ompl INTERFACE ${ACTIVEDOOR_OMPL_LIBRARY})
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

@@ -28,6 +28,7 @@ add_subdirectory(obstacle_detection)
 add_subdirectory(sim_runner)
 add_subdirectory(config)
 add_subdirectory(collision)
+add_subdirectory(planning)
 
 # Everything the sanitizer preset builds and runs.
 add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_tests can_fuzz_tests
@@ -36,4 +37,4 @@ add_custom_target(unit_tests DEPENDS runtime_unit_tests sim_unit_tests can_unit_
                   door_model_unit_tests state_estimation_unit_tests state_machine_unit_tests
                   motion_control_unit_tests impedance_control_unit_tests
                   obstacle_detection_unit_tests sim_runner_unit_tests
-                  config_unit_tests collision_unit_tests)
+                  config_unit_tests collision_unit_tests planning_unit_tests)

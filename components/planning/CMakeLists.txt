@@ -3,6 +3,7 @@
 # trajectory. No middleware.
 add_library(activedoor_planning STATIC
   src/door_links.cc
+  src/door_motion_validator.cc
   src/door_validity_checker.cc
   src/joint_trajectory.cc
   src/obstacle_scene.cc

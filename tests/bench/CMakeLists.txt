@@ -52,3 +52,4 @@ set_tests_properties(impedance_control_bench PROPERTIES LABELS bench TIMEOUT 120
 
 # hal: CAN -> hal -> DDS -> controller -> DDS -> hal -> CAN latency on vcan (labels bench, hil).
 include(can_loop.cmake)
+include(planning.cmake)

@@ -24,15 +24,17 @@ DoorValidityChecker::DoorValidityChecker(const ompl::base::SpaceInformationPtr& 
 }
 
 bool DoorValidityChecker::IsValid(const Eigen::Vector2d& q) const {
+  checks_.fetch_add(1, std::memory_order_relaxed);
   if (!links_->limits().Violation(q).empty()) return false;
-  const DoorLinks::Boxes boxes = links_->At(q, margin_);
+  const DoorLinks::Boxes boxes = links_->At(q);
   for (int i = 0; i < links_->link_count(); ++i) {
-    if (scene_->FirstCollision(boxes[static_cast<std::size_t>(i)]) >= 0) return false;
+    if (scene_->FirstWithin(boxes[static_cast<std::size_t>(i)], margin_) >= 0) return false;
   }
   return true;
 }
 
 double DoorValidityChecker::Clearance(const Eigen::Vector2d& q) const {
+  checks_.fetch_add(1, std::memory_order_relaxed);
   const DoorLinks::Boxes boxes = links_->At(q);
   double d = std::numeric_limits<double>::infinity();
   for (int i = 0; i < links_->link_count(); ++i) {
@@ -44,9 +46,9 @@ double DoorValidityChecker::Clearance(const Eigen::Vector2d& q) const {
 std::string DoorValidityChecker::Why(const Eigen::Vector2d& q) const {
   std::string limit = links_->limits().Violation(q);
   if (!limit.empty()) return "outside the joint limits: " + limit;
-  const DoorLinks::Boxes boxes = links_->At(q, margin_);
+  const DoorLinks::Boxes boxes = links_->At(q);
   for (int i = 0; i < links_->link_count(); ++i) {
-    const int hit = scene_->FirstCollision(boxes[static_cast<std::size_t>(i)]);
+    const int hit = scene_->FirstWithin(boxes[static_cast<std::size_t>(i)], margin_);
     if (hit >= 0) {
       std::ostringstream out;
       out << "the " << links_->link_name(i) << " comes within the safety margin of " << margin_
@@ -60,7 +62,6 @@ std::string DoorValidityChecker::Why(const Eigen::Vector2d& q) const {
 }
 
 bool DoorValidityChecker::isValid(const ompl::base::State* state) const {
-  checks_.fetch_add(1, std::memory_order_relaxed);
   return IsValid(ToJoints(state));
 }
 

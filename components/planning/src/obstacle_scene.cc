@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace activedoor::planning {
 namespace {
@@ -31,6 +32,16 @@ double AabbGap2(const Eigen::Vector3d& amin, const Eigen::Vector3d& amax,
                 const Eigen::Vector3d& bmin, const Eigen::Vector3d& bmax) {
   const Eigen::Vector3d gap = (bmin - amax).cwiseMax(amin - bmax).cwiseMax(Eigen::Vector3d::Zero());
   return gap.squaredNorm();
+}
+
+// Signed distance from a sphere to an oriented box: the centre in the box frame, clamped into
+// the box, gives the nearest box point; inside, the distance to the nearest face is negative.
+double SphereBoxDistance(const LinkBox& box, const Eigen::Vector3d& center, double radius) {
+  const Eigen::Vector3d local = box.pose.linear().transpose() * (center - box.pose.translation());
+  const Eigen::Vector3d outside = (local.cwiseAbs() - box.half_extents).cwiseMax(0.0);
+  const double out = outside.norm();
+  if (out > 0.0) return out - radius;
+  return (local.cwiseAbs() - box.half_extents).maxCoeff() - radius;
 }
 
 }  // namespace
@@ -64,6 +75,7 @@ runtime::Expected<ObstacleScene> ObstacleScene::Create(
       case collision::ObstacleShape::kSphere:
         if (!(o.size.x() > 0.0)) return runtime::Error{where + ": a sphere needs a radius > 0"};
         e.geometry = std::make_shared<fcl::Sphered>(o.size.x());
+        e.sphere_radius = o.size.x();
         half = Eigen::Vector3d::Constant(o.size.x());
         break;
       case collision::ObstacleShape::kCylinder:
@@ -82,20 +94,36 @@ runtime::Expected<ObstacleScene> ObstacleScene::Create(
   return scene;
 }
 
-int ObstacleScene::FirstCollision(const LinkBox& box) const {
-  const Eigen::Vector3d half = AabbHalf(box.pose.linear(), box.half_extents);
+int ObstacleScene::FirstWithin(const LinkBox& box, double margin) const {
+  const Eigen::Vector3d half =
+      AabbHalf(box.pose.linear(), box.half_extents) + Eigen::Vector3d::Constant(margin);
   const Eigen::Vector3d bmin = box.pose.translation() - half;
   const Eigen::Vector3d bmax = box.pose.translation() + half;
-  const fcl::Boxd link(2.0 * box.half_extents);
+  std::optional<fcl::Boxd> link;  // FCL's box only for the obstacles that need its narrow phase
   const fcl::Transform3d link_pose = ToFcl(box.pose);
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const Entry& e = entries_[i];
     if (AabbGap2(bmin, bmax, e.aabb_min, e.aabb_max) > 0.0) continue;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    if (fcl::collide(&link, link_pose, e.geometry.get(), ToFcl(e.pose), request, result) > 0) {
-      return static_cast<int>(i);
+    if (e.sphere_radius > 0.0) {
+      if (SphereBoxDistance(box, e.pose.translation(), e.sphere_radius) < margin) {
+        return static_cast<int>(i);
+      }
+      continue;
     }
+    if (!link) link.emplace(2.0 * box.half_extents);
+    bool near = false;
+    if (margin <= 0.0) {
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      near = fcl::collide(&*link, link_pose, e.geometry.get(), ToFcl(e.pose), request, result) > 0;
+    } else {
+      fcl::DistanceRequestd request;
+      request.enable_signed_distance = true;
+      fcl::DistanceResultd result;
+      near = fcl::distance(&*link, link_pose, e.geometry.get(), ToFcl(e.pose), request, result) <
+             margin;
+    }
+    if (near) return static_cast<int>(i);
   }
   return -1;
 }
@@ -104,18 +132,23 @@ double ObstacleScene::Distance(const LinkBox& box) const {
   const Eigen::Vector3d half = AabbHalf(box.pose.linear(), box.half_extents);
   const Eigen::Vector3d bmin = box.pose.translation() - half;
   const Eigen::Vector3d bmax = box.pose.translation() + half;
-  const fcl::Boxd link(2.0 * box.half_extents);
+  std::optional<fcl::Boxd> link;  // FCL's box only for the obstacles that need its narrow phase
   const fcl::Transform3d link_pose = ToFcl(box.pose);
   double best = kInf;
   for (const Entry& e : entries_) {
     // The boxes' gap is a lower bound of the shapes' distance: skip what cannot be nearer.
     const double gap2 = AabbGap2(bmin, bmax, e.aabb_min, e.aabb_max);
     if (gap2 >= best * best && best > 0.0) continue;
+    if (e.sphere_radius > 0.0) {
+      best = std::min(best, SphereBoxDistance(box, e.pose.translation(), e.sphere_radius));
+      continue;
+    }
+    if (!link) link.emplace(2.0 * box.half_extents);
     fcl::DistanceRequestd request;
     request.enable_signed_distance = true;
     fcl::DistanceResultd result;
     const double d =
-        fcl::distance(&link, link_pose, e.geometry.get(), ToFcl(e.pose), request, result);
+        fcl::distance(&*link, link_pose, e.geometry.get(), ToFcl(e.pose), request, result);
     best = std::min(best, d);
   }
   return best;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "activedoor/planning/door_motion_validator.h"
 #include "activedoor/planning/door_validity_checker.h"
 
 namespace activedoor::planning {
@@ -91,10 +92,15 @@ void PathPlanner::Rebuild(std::shared_ptr<const ObstacleScene> scene) {
   scene_ = std::move(scene);
   checker_ = std::make_shared<DoorValidityChecker>(si_, links_, scene_, params_.safety_margin);
   si_->setStateValidityChecker(checker_);
+  si_->setMotionValidator(
+      std::make_shared<DoorMotionValidator>(si_, checker_, links_, params_.safety_margin));
   si_->setup();
   simplifier_ = std::make_unique<Simplifier>(si_);
-  portfolio_->SetValidityChecker([this](const ob::SpaceInformationPtr& si) {
-    return std::make_shared<DoorValidityChecker>(si, links_, scene_, params_.safety_margin);
+  portfolio_->SetValidity([this](const ob::SpaceInformationPtr& si) {
+    auto checker = std::make_shared<DoorValidityChecker>(si, links_, scene_, params_.safety_margin);
+    si->setStateValidityChecker(checker);
+    si->setMotionValidator(
+        std::make_shared<DoorMotionValidator>(si, checker, links_, params_.safety_margin));
   });
 }
 

@@ -86,9 +86,9 @@ PlannerPortfolio::PlannerPortfolio(ob::StateSpacePtr space, std::vector<PlannerS
   }
 }
 
-void PlannerPortfolio::SetValidityChecker(const CheckerFactory& factory) {
+void PlannerPortfolio::SetValidity(const ValidityFactory& factory) {
   for (Slot& slot : slots_) {
-    slot.si->setStateValidityChecker(factory(slot.si));
+    factory(slot.si);
     slot.si->setup();
     // A new planner rather than clear(): the old one's roadmap edges were checked against the
     // old obstacles.

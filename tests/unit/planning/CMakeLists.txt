@@ -10,6 +10,7 @@ activedoor_warnings(activedoor_planning_test_scene)
 
 add_executable(planning_unit_tests
   door_links_test.cc
+  door_motion_validator_test.cc
   joint_trajectory_test.cc
   path_planner_test.cc
   planner_portfolio_test.cc

@@ -1,6 +1,7 @@
 // OMPL's state validity check for a two-DOF door: a state is valid when it keeps the joint
-// limits and every link box, grown by the safety margin, touches no obstacle. Const and
-// thread-safe (it holds the immutable links and scene and an atomic counter only), so the
+// limits and every link box is at least the safety margin away from every obstacle (exactly
+// the clearance >= margin that DoorMotionValidator's walk uses, so the two never disagree). Const
+// and thread-safe (it holds the immutable links and scene and an atomic counter only), so the
 // portfolio's planners share one checker's data while each runs in its own thread.
 //
 // The safety margin doubles as the motion check's certificate: DoorValidityChecker::Resolution
@@ -36,7 +37,7 @@ class DoorValidityChecker final : public ompl::base::StateValidityChecker {
   double Clearance(const Eigen::Vector2d& q) const;
   std::string Why(const Eigen::Vector2d& q) const;
 
-  // Validity checks done so far (each isValid call).
+  // Validity and clearance evaluations so far (the motion walk's included).
   std::uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
 
   // [joint-space distance] The motion check's longest step: no link point moves farther than

@@ -2,9 +2,9 @@
 // of threads may query one scene at once (the planners of the portfolio do): every query builds
 // its FCL request and result on its own stack and FCL's shape routines keep no state.
 //
-// Each query first compares axis-aligned bounding boxes (a linear scan, a few ns per obstacle),
-// and only obstacles whose box overlaps the link's reach FCL's narrow phase. With 400 obstacles
-// this keeps a state check at a few narrow-phase calls.
+// Each query first compares axis-aligned bounding boxes (a linear scan, a few ns per obstacle).
+// Spheres against a link box have a closed form (the sphere's centre clamped into the box, ~20
+// ns, where FCL's dispatch and solver cost ~1 us); boxes and cylinders go to FCL's narrow phase.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,8 +31,8 @@ class ObstacleScene {
   std::size_t size() const { return entries_.size(); }
   const std::vector<collision::Obstacle>& obstacles() const { return obstacles_; }
 
-  // Index of the first obstacle the box touches, or -1.
-  int FirstCollision(const LinkBox& box) const;
+  // Index of the first obstacle nearer to the box than `margin` [m] (touching for 0), or -1.
+  int FirstWithin(const LinkBox& box, double margin) const;
   // [m] Distance from the box to the nearest obstacle; +inf without obstacles, <= 0 in contact.
   double Distance(const LinkBox& box) const;
 
@@ -42,6 +42,7 @@ class ObstacleScene {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero();
     Eigen::Vector3d aabb_max = Eigen::Vector3d::Zero();
+    double sphere_radius = 0.0;  // > 0: a sphere, checked in closed form
   };
 
   std::vector<collision::Obstacle> obstacles_;

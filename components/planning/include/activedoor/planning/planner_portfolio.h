@@ -11,7 +11,7 @@
 // load of the host as long as the ranking is clear.
 //
 // Roadmaps: a planner spec'd with keep_roadmap (LazyPRM) keeps its roadmap from query to query
-// and only drops its query vertices; SetValidityChecker means the obstacles changed and clears
+// and only drops its query vertices; SetValidity means the obstacles changed and clears
 // every planner, roadmaps included. Every other planner starts each query afresh.
 #pragma once
 
@@ -65,9 +65,8 @@ struct PortfolioResult {
   std::vector<PlannerOutcome> outcomes;  // one per spec, in spec order
 };
 
-// Makes the validity checker of one planner's SpaceInformation.
-using CheckerFactory =
-    std::function<ompl::base::StateValidityCheckerPtr(const ompl::base::SpaceInformationPtr&)>;
+// Sets the state validity checker and motion validator of one planner's SpaceInformation.
+using ValidityFactory = std::function<void(const ompl::base::SpaceInformationPtr&)>;
 
 class PlannerPortfolio {
  public:
@@ -76,7 +75,7 @@ class PlannerPortfolio {
                    PortfolioParams params, double resolution);
 
   // The obstacles changed: a new checker for every planner, roadmaps cleared.
-  void SetValidityChecker(const CheckerFactory& factory);
+  void SetValidity(const ValidityFactory& factory);
 
   // Races the planners for at most `budget` [s] (OMPL's clock). Fails when no planner found an
   // exact solution in time, naming the budget.

@@ -21,12 +21,17 @@ double DoorMotionValidator::Walk(const Eigen::Vector2d& a, const Eigen::Vector2d
   if (length == 0.0) return 1.0;
   const double lipschitz = links_->lipschitz();
   const double min_step = margin_ / lipschitz;
+  // The clearance bound says nothing of the joint limits: a walk that leaves them stops there,
+  // else a planner would take an interpolated state beyond a limit as the last valid one.
+  const auto within_limits = [&](const Eigen::Vector2d& q) {
+    return links_->limits().Violation(q).empty();
+  };
   double s = 0.0;          // joint-space distance walked from a
   double certified = 0.0;  // up to here every state is certified
   while (true) {
     const Eigen::Vector2d q = a + (b - a) * (s / length);
     const double c = checker_->Clearance(q);
-    if (!(c >= margin_)) {
+    if (!(c >= margin_) || !within_limits(q)) {
       ++invalid_;
       return certified / length;
     }
@@ -34,6 +39,10 @@ double DoorMotionValidator::Walk(const Eigen::Vector2d& a, const Eigen::Vector2d
     const double step = std::max((c - margin_) / lipschitz, min_step);
     if (s + step >= length) break;
     s += step;
+  }
+  if (!within_limits(b)) {  // the limits are convex: only the end can still be beyond them
+    ++invalid_;
+    return certified / length;
   }
   ++valid_;
   return 1.0;

@@ -5,7 +5,8 @@ target_include_directories(activedoor_planning_test_scene PUBLIC ${CMAKE_CURRENT
 target_link_libraries(activedoor_planning_test_scene PUBLIC activedoor_planning
                       PRIVATE activedoor_sim_scenarios)
 target_compile_definitions(activedoor_planning_test_scene PRIVATE
-  ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params")
+  ACTIVEDOOR_SIM_PARAMS_DIR="${PROJECT_SOURCE_DIR}/sim/params"
+  ACTIVEDOOR_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios")
 activedoor_warnings(activedoor_planning_test_scene)
 
 add_executable(planning_unit_tests

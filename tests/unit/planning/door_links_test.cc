@@ -14,16 +14,10 @@
 namespace activedoor::planning {
 namespace {
 
-const testing::DoorScene& Scene4() {
-  static const testing::DoorScene scene =
-      testing::LoadDoorScene(ACTIVEDOOR_SCENARIOS_DIR "/tld_s4_four_spheres.yaml");
-  return scene;
-}
-
 // tld_vrp.yaml: Eo at (0.244, -0.853, 0.1375) in the car, l_A = 0.45, plane x = car -x.
 // door_geometry_bmw6.yaml: outline x in [-0.06, 1.36], z in [-0.34, 0.92], skins y -0.03 / 0.15.
 TEST(DoorLinks, ClosedTwoLinkDoorBoxSpansTheHullFromTheHinge) {
-  const DoorLinks::Boxes boxes = Scene4().links->At({0.0, 0.0});
+  const DoorLinks::Boxes boxes = testing::Scenario4().links->At({0.0, 0.0});
   const LinkBox& door = boxes[1];
   EXPECT_NEAR((door.pose.linear() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
   const Eigen::Vector3d hinge(0.694, -0.853, 0.1375);
@@ -37,15 +31,16 @@ TEST(DoorLinks, ClosedTwoLinkDoorBoxSpansTheHullFromTheHinge) {
 }
 
 TEST(DoorLinks, ParallelOpenDoorKeepsItsOrientationAndMovesOutByTheLink) {
-  const DoorLinks::Boxes closed = Scene4().links->At({0.0, 0.0});
-  const DoorLinks::Boxes open = Scene4().links->At({std::numbers::pi / 2, -std::numbers::pi / 2});
+  const DoorLinks::Boxes closed = testing::Scenario4().links->At({0.0, 0.0});
+  const DoorLinks::Boxes open =
+      testing::Scenario4().links->At({std::numbers::pi / 2, -std::numbers::pi / 2});
   EXPECT_NEAR((open[1].pose.linear() - closed[1].pose.linear()).norm(), 0.0, 1e-12);
   const Eigen::Vector3d shift = open[1].pose.translation() - closed[1].pose.translation();
   EXPECT_NEAR((shift - Eigen::Vector3d(-0.45, -0.45, 0.0)).norm(), 0.0, 1e-12);
 }
 
 TEST(DoorLinks, NoBoxCornerMovesFartherThanTheLipschitzBound) {
-  const DoorLinks& links = *Scene4().links;
+  const DoorLinks& links = *testing::Scenario4().links;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u1(0.0, std::numbers::pi / 2);
   std::uniform_real_distribution<double> step(-0.01, 0.01);
@@ -92,7 +87,8 @@ TEST(DoorValidityChecker, ClearanceOfASphereOutboardOfTheClosedDoorIsItsGap) {
     auto scene = ObstacleScene::Create({sphere});
     ASSERT_TRUE(scene.ok()) << scene.message();
     const DoorValidityChecker checker(
-        si, Scene4().links, std::make_shared<const ObstacleScene>(std::move(scene.value())), 0.01);
+        si, testing::Scenario4().links,
+        std::make_shared<const ObstacleScene>(std::move(scene.value())), 0.01);
     EXPECT_NEAR(checker.Clearance({0.0, 0.0}), gap, 1e-5);  // FCL GJK tolerance
     EXPECT_EQ(checker.IsValid({0.0, 0.0}), gap > 0.01) << "gap " << gap;
   }

@@ -89,4 +89,10 @@ std::vector<collision::Obstacle> PillarsOfSpheres(const std::vector<collision::O
   return out;
 }
 
+const DoorScene& Scenario4() {
+  static const DoorScene scene =
+      LoadDoorScene(ACTIVEDOOR_SCENARIOS_DIR "/tld_s4_four_spheres.yaml");
+  return scene;
+}
+
 }  // namespace activedoor::planning::testing

@@ -23,6 +23,9 @@ struct DoorScene {
 // Aborts the test program with the loader's message when a file is bad.
 DoorScene LoadDoorScene(const std::string& scenario_file);
 
+// Thesis Scenario 4 (tld_s4_four_spheres.yaml), loaded once.
+const DoorScene& Scenario4();
+
 // The scene with every sphere replaced by `per_sphere` spheres of the same radius stacked
 // along z over +-0.5 m around it (thesis 3.2.3.5: the spheres stand for vertical pillars; the
 // C-space barely changes, the obstacle count does).

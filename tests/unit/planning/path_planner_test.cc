@@ -13,22 +13,17 @@
 namespace activedoor::planning {
 namespace {
 
-const testing::DoorScene& Scene4() {
-  static const testing::DoorScene scene =
-      testing::LoadDoorScene(ACTIVEDOOR_SCENARIOS_DIR "/tld_s4_four_spheres.yaml");
-  return scene;
-}
-
 std::unique_ptr<PathPlanner> MakePlanner() {
-  auto planner = PathPlanner::Create(Scene4().links, DefaultPlanningParams(Scene4().type));
+  auto planner = PathPlanner::Create(testing::Scenario4().links,
+                                     DefaultPlanningParams(testing::Scenario4().type));
   EXPECT_TRUE(planner.ok()) << planner.message();
-  EXPECT_TRUE(planner.value()->SetObstacles(Scene4().obstacles).ok());
+  EXPECT_TRUE(planner.value()->SetObstacles(testing::Scenario4().obstacles).ok());
   return std::move(planner.value());
 }
 
 PlanRequest Request(const Eigen::Vector2d& goal) {
   PlanRequest r;
-  r.start = Scene4().start;
+  r.start = testing::Scenario4().start;
   r.goal = goal;
   r.plan_budget = 30.0;  // generous: the tests assert outcomes, never time
   r.simplify_budget = 0.05;
@@ -40,11 +35,11 @@ constexpr double kDenseStep = 2e-4;
 
 TEST(PathPlanner, Scenario4PathIsFoundAndEveryInterpolatedStateKeepsClearance) {
   auto planner = MakePlanner();
-  auto plan = planner->Plan(Request(Scene4().goal));
+  auto plan = planner->Plan(Request(testing::Scenario4().goal));
   ASSERT_TRUE(plan.ok()) << plan.message();
   ASSERT_GE(plan->path.size(), 2U);
-  EXPECT_NEAR((plan->path.front() - Scene4().start).norm(), 0.0, 1e-9);
-  EXPECT_NEAR((plan->path.back() - Scene4().goal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((plan->path.front() - testing::Scenario4().start).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((plan->path.back() - testing::Scenario4().goal).norm(), 0.0, 1e-9);
   EXPECT_LE(plan->length, plan->raw_length + 1e-9);
   const double step = kDenseStep;
   double least = std::numeric_limits<double>::infinity();
@@ -56,7 +51,7 @@ TEST(PathPlanner, Scenario4PathIsFoundAndEveryInterpolatedStateKeepsClearance) {
       const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
       for (int i = 0; i <= n; ++i) {
         const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(i) / n);
-        ASSERT_EQ(Scene4().links->limits().Violation(q), "") << "segment " << k;
+        ASSERT_EQ(testing::Scenario4().links->limits().Violation(q), "") << "segment " << k;
         const double c = planner->checker().Clearance(q);
         ASSERT_GT(c, 0.0) << "q = " << q.transpose();
         least = std::min(least, c);
@@ -65,7 +60,7 @@ TEST(PathPlanner, Scenario4PathIsFoundAndEveryInterpolatedStateKeepsClearance) {
     }
   }
   // The certificate of the motion check: half the safety margin between checked states.
-  EXPECT_GE(least, 0.5 * DefaultPlanningParams(Scene4().type).safety_margin - 1e-6);
+  EXPECT_GE(least, 0.5 * DefaultPlanningParams(testing::Scenario4().type).safety_margin - 1e-6);
   RecordProperty("least_clearance_mm", std::to_string(least * 1e3));
   RecordProperty("states_checked", std::to_string(states));
 }
@@ -77,10 +72,11 @@ TEST(PathPlanner, Scenario4FreeSpaceIsANarrowCorridorAlongTheParallelWall) {
   auto planner = MakePlanner();
   double narrowest = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= 100; ++i) {
-    narrowest = std::min(narrowest, planner->checker().Clearance(Scene4().goal * (i / 100.0)));
+    narrowest =
+        std::min(narrowest, planner->checker().Clearance(testing::Scenario4().goal * (i / 100.0)));
   }
   EXPECT_LT(narrowest, 0.02);
-  EXPECT_GT(narrowest, DefaultPlanningParams(Scene4().type).safety_margin);
+  EXPECT_GT(narrowest, DefaultPlanningParams(testing::Scenario4().type).safety_margin);
   EXPECT_FALSE(planner->checker().IsValid({0.8, -0.7}));
   EXPECT_FALSE(planner->checker().IsValid({0.4, -0.2}));
 }
@@ -108,10 +104,10 @@ TEST(PathPlanner, GoalOutsideTheJointLimitsIsAnErrorNamingTheLimit) {
 
 TEST(PathPlanner, TrajectoryFollowsThePathWithinTheRateLimits) {
   auto planner = MakePlanner();
-  auto plan = planner->Plan(Request(Scene4().goal));
+  auto plan = planner->Plan(Request(testing::Scenario4().goal));
   ASSERT_TRUE(plan.ok()) << plan.message();
   const JointTrajectory& t = plan->trajectory;
-  const JointRateLimits rates = DefaultPlanningParams(Scene4().type).rates;
+  const JointRateLimits rates = DefaultPlanningParams(testing::Scenario4().type).rates;
   ASSERT_GT(t.duration(), 0.0);
   for (double time = 0.0; time <= t.duration(); time += 1e-3) {
     const JointSample s = t.At(time);
@@ -121,7 +117,7 @@ TEST(PathPlanner, TrajectoryFollowsThePathWithinTheRateLimits) {
     }
     ASSERT_GT(planner->checker().Clearance(s.q), 0.0) << "t = " << time;
   }
-  EXPECT_NEAR((t.At(t.duration()).q - Scene4().goal).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((t.At(t.duration()).q - testing::Scenario4().goal).norm(), 0.0, 1e-12);
 }
 
 }  // namespace

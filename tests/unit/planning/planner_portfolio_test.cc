@@ -16,12 +16,6 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-const testing::DoorScene& Scene4() {
-  static const testing::DoorScene scene =
-      testing::LoadDoorScene(ACTIVEDOOR_SCENARIOS_DIR "/tld_s4_four_spheres.yaml");
-  return scene;
-}
-
 // RRT* optimising path length towards a cost of 0 never finishes on its own: it returns only
 // when its termination condition fires.
 PlannerSpec NeverDone() {
@@ -42,18 +36,18 @@ PlannerSpec Lazy() {
 
 std::unique_ptr<PathPlanner> MakePlanner(std::vector<PlannerSpec> specs,
                                          PortfolioParams portfolio) {
-  PlanningParams params = DefaultPlanningParams(Scene4().type);
+  PlanningParams params = DefaultPlanningParams(testing::Scenario4().type);
   params.portfolio = portfolio;
-  auto planner = PathPlanner::Create(Scene4().links, params, std::move(specs));
+  auto planner = PathPlanner::Create(testing::Scenario4().links, params, std::move(specs));
   EXPECT_TRUE(planner.ok()) << planner.message();
-  EXPECT_TRUE(planner.value()->SetObstacles(Scene4().obstacles).ok());
+  EXPECT_TRUE(planner.value()->SetObstacles(testing::Scenario4().obstacles).ok());
   return std::move(planner.value());
 }
 
 PlanRequest Request() {
   PlanRequest r;
-  r.start = Scene4().start;
-  r.goal = Scene4().goal;
+  r.start = testing::Scenario4().start;
+  r.goal = testing::Scenario4().goal;
   r.plan_budget = 1e6;  // [s] only the winner's flag can end this race in a test's lifetime
   r.simplify_budget = 0.0;
   return r;
@@ -107,13 +101,13 @@ TEST(PlannerPortfolio, LazyPrmKeepsItsRoadmapWhileTheObstaclesStayAndDropsItWhen
   const std::size_t roadmap = first->portfolio.outcomes[0].roadmap_vertices;
   ASSERT_GT(roadmap, 2U);
 
-  ASSERT_TRUE(planner->SetObstacles(Scene4().obstacles).ok());  // the same set again
+  ASSERT_TRUE(planner->SetObstacles(testing::Scenario4().obstacles).ok());  // the same set again
   request.goal = {0.55, -0.55};
   auto second = planner->Plan(request);
   ASSERT_TRUE(second.ok()) << second.message();
   EXPECT_GE(second->portfolio.outcomes[0].vertices_before, roadmap - 2);  // less the old query
 
-  std::vector<collision::Obstacle> moved = Scene4().obstacles;
+  std::vector<collision::Obstacle> moved = testing::Scenario4().obstacles;
   moved[0].position.x() += 0.01;
   ASSERT_TRUE(planner->SetObstacles(moved).ok());
   EXPECT_EQ(planner->portfolio().PlannerVertices(0), 0U);

@@ -11,6 +11,15 @@
 namespace activedoor::testing {
 namespace {
 
+// The default QoS with the control profile's deadline set to `deadline`.
+runtime::QosTable QosWithControlDeadline(runtime::Duration deadline) {
+  runtime::QosTable qos = runtime::QosTable::Defaults();
+  runtime::QosProfile control = *qos.Find("control");
+  control.deadline = deadline;
+  qos.Set(control);
+  return qos;
+}
+
 TEST(Lockstep, TimerTicksOncePerPeriodOfSimulatedTime) {
   LockstepWorld w;
   auto& talker = w.Add<Talker>("talker", {{"period_ms", "10"}});
@@ -59,11 +68,7 @@ TEST(Lockstep, TransientLocalReaderJoiningLateGetsTheLastSample) {
 }
 
 TEST(Lockstep, DeadlineMissIsReportedToComponentAndCountedInHealth) {
-  runtime::QosTable qos = runtime::QosTable::Defaults();
-  runtime::QosProfile control = *qos.Find("control");
-  control.deadline = 30ms;
-  qos.Set(control);
-  LockstepWorld w(qos);
+  LockstepWorld w(QosWithControlDeadline(30ms));
   auto& talker = w.Add<Talker>("talker", {{"period_ms", "10"}});
   auto& listener = w.Add<Listener>("listener");
   ASSERT_TRUE(w.executor.ActivateAll());
@@ -148,11 +153,7 @@ class HealthProbe final : public runtime::Component {
 };
 
 TEST(Lockstep, HealthIsPublishedEverySecondWithLifecycleAndDeadlineMisses) {
-  runtime::QosTable qos = runtime::QosTable::Defaults();
-  runtime::QosProfile control = *qos.Find("control");
-  control.deadline = 40ms;
-  qos.Set(control);
-  LockstepWorld w(qos);
+  LockstepWorld w(QosWithControlDeadline(40ms));
   auto& talker = w.Add<Talker>("talker");
   w.Add<Listener>("listener");
   auto& probe = w.Add<HealthProbe>("probe");
@@ -224,11 +225,7 @@ TEST(Lockstep, ASampleForAnotherDoorIsIgnoredAndCountedOnTheHealthTopicAtOnce) {
 }
 
 TEST(Lockstep, AnotherDoorsSamplesDoNotHideTheSilenceOfThisDoorsWriter) {
-  runtime::QosTable qos = runtime::QosTable::Defaults();
-  runtime::QosProfile control = *qos.Find("control");
-  control.deadline = 30ms;
-  qos.Set(control);
-  LockstepWorld w(qos);
+  LockstepWorld w(QosWithControlDeadline(30ms));
   auto& own = w.Add<Talker>("own", {{"period_ms", "10"}});
   auto& listener = w.Add<Listener>("listener");
   w.door = "front_right";

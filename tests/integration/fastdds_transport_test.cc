@@ -1,5 +1,5 @@
 // The Fast DDS binding through the Transport interface only, and `activedoor topic` against it.
-// Every test uses a domain of its own (61-69, 171-174), so ctest runs them in parallel.
+// Every test uses a domain of its own (61-69, 171-175), so ctest runs them in parallel.
 //
 // The binary doubles as the writer process of the SIGKILL test:
 //   fastdds_transport_test --role=writer <domain> <topic>           (control QoS, 200 ms lease)
@@ -207,6 +207,71 @@ TEST(FastDdsTransport, ReaderInSameProcessIsCalledInsideWriteOnTheWritersThread)
   listener.Locked([](auto& l) {
     ASSERT_GT(l.samples, 0);
     for (auto id : l.sample_threads) EXPECT_EQ(id, std::this_thread::get_id());
+  });
+}
+
+// A component that reads a topic and writes it from the callback (the state machine reads and
+// writes component_health) gets its own sample inside its Write, on the same thread, while
+// the reader is still handing over the first one. That nested call once waited for the
+// reader's own callback lock: the thread, and with it the component, hung for good.
+class WritingBackListener final : public runtime::ReaderListener {
+ public:
+  explicit WritingBackListener(const runtime::TopicType& type) : type_(type), second_(type, 2) {}
+  void SetWriter(runtime::WriterPort& writer) { writer_ = &writer; }
+
+  void OnSample(const void* sample) override {
+    std::lock_guard lock(mutex_);
+    received_.push_back(type_.equal(sample, second_.get()) ? 2 : 1);
+    if (received_.size() == 1) {
+      Sample first_copy(type_, 1);
+      type_.copy(sample, const_cast<void*>(first_copy.get()));
+      mutex_.unlock();  // the nested delivery comes back into this listener
+      const bool written = writer_->Write(second_.get()).ok();
+      mutex_.lock();
+      write_ok_ = written;
+      first_unchanged_ = type_.equal(sample, first_copy.get());
+    }
+    changed_.notify_all();
+  }
+  void OnDeadlineMissed(std::uint32_t) override {}
+  void OnLivelinessChanged(int, bool) override {}
+
+  bool WaitForBoth(std::chrono::milliseconds limit) {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, limit, [&] { return received_.size() >= 2; });
+  }
+  template <class F>
+  auto Locked(F f) {
+    std::lock_guard lock(mutex_);
+    return f(received_, write_ok_, first_unchanged_);
+  }
+
+ private:
+  const runtime::TopicType& type_;
+  Sample second_;
+  runtime::WriterPort* writer_ = nullptr;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<int> received_;  // 1 or 2: which of the two samples came
+  bool write_ok_ = false;
+  bool first_unchanged_ = false;
+};
+
+TEST(FastDdsTransport, AListenerThatWritesItsOwnTopicGetsItsSampleAfterReturning) {
+  auto transport = MakeTransport(175, "both");
+  const auto qos = Profile(Reliability::kReliable, Durability::kVolatile, 4, 0ms, 0ms);
+  WritingBackListener listener(CommandType());
+  auto reader = transport->CreateReader(Spec("write_back", qos, "test/sub"), listener);
+  auto writer = transport->CreateWriter(Spec("write_back", qos, "test/pub"));
+  ASSERT_TRUE(reader && writer);
+  listener.SetWriter(**writer);
+  Sample first(CommandType(), 1);
+  ASSERT_TRUE((*writer)->Write(first.get()).ok());  // delivered inside this Write
+  ASSERT_TRUE(listener.WaitForBoth(10s));
+  listener.Locked([](const std::vector<int>& received, bool write_ok, bool first_unchanged) {
+    EXPECT_EQ(received, (std::vector<int>{1, 2}));
+    EXPECT_TRUE(write_ok);
+    EXPECT_TRUE(first_unchanged) << "the nested take overwrote the sample being handed over";
   });
 }
 

@@ -126,8 +126,13 @@ class Reader final : public ReaderPort, private dds::DataReaderListener {
         sample_(spec.type->create()) {}
 
   // Callbacks use the DataReader they are given: they may run before create_datareader returns.
+  // A listener that writes this reader's own topic (the state machine reads and writes
+  // component_health) brings this call back on the same thread, inside its Write: the nested
+  // call leaves its sample in the reader, and the loop below takes it once the listener returns.
   void on_data_available(dds::DataReader* reader) override {
     std::lock_guard lock(callback_mutex_);
+    if (taking_) return;
+    taking_ = true;
     dds::SampleInfo info;
     while (active_ && reader->take_next_sample(sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
@@ -137,6 +142,7 @@ class Reader final : public ReaderPort, private dds::DataReaderListener {
       }
       listener_.OnSampleAt(sample_, Time(info.source_timestamp.to_ns()));
     }
+    taking_ = false;
   }
 
   // DDS watches the deadline per instance, that is per door: a silent foreign door is not a
@@ -169,8 +175,10 @@ class Reader final : public ReaderPort, private dds::DataReaderListener {
   dds::DataReader* reader_ = nullptr;
   dds::InstanceHandle_t own_door_ = dds::HANDLE_NIL;  // the instance of spec_.door, once seen
   std::uint32_t own_deadline_misses_ = 0;
-  std::mutex callback_mutex_;
+  // Recursive: every callback may come back on its own thread through a listener's Write.
+  std::recursive_mutex callback_mutex_;
   bool active_ = true;
+  bool taking_ = false;  // on_data_available is in its loop (on the thread holding the mutex)
   std::atomic<bool> warned_incompatible_{false};
 };
 

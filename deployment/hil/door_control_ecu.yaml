@@ -5,6 +5,8 @@ door: front_left
 binding: fastdds
 domain: 42
 qos_profiles: qos_profiles.yaml
+# The rig's processes stand for separate ECUs, which meet over the network: UDP only.
+same_host_transport: udp
 components:
   - name: estimator
     type: door.state_estimation

@@ -9,6 +9,8 @@ door: front_left
 binding: fastdds
 domain: 42
 qos_profiles: qos_profiles.yaml
+# The rig's processes stand for separate ECUs, which meet over the network: UDP only.
+same_host_transport: udp
 components:
   - name: hal
     type: hal.door_hal

@@ -20,6 +20,12 @@ cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done; wait 2>/de
 trap cleanup EXIT
 fail() {
   echo "FAIL: $*"
+  # Where a process that stopped answering stands: the threads of the live ECUs.
+  if command -v gdb >/dev/null; then
+    for p in "${pids[@]}"; do
+      kill -0 "$p" 2>/dev/null && gdb -p "$p" -batch -ex "thread apply all bt" >"$out/stacks-$p.log" 2>&1
+    done
+  fi
   for log in "$out"/*.log; do echo "== $log"; tail -20 "$log"; done
   exit 1
 }
@@ -29,7 +35,8 @@ ecu: live_door_world
 door: front_left
 binding: fastdds
 domain: $domain
-qos_profiles: $src/deployment/qos_profiles.yaml
+qos_profiles: $src/deployment/hil/qos_profiles.yaml
+same_host_transport: udp
 components:
   - name: world
     type: sim.scenario
@@ -55,8 +62,11 @@ start_control() {
   pids+=("$control")
 }
 
-# One sample of <topic> as text, or nothing after the wait.
-sample() { "$activedoor" topic echo "$1" --count "${2:-1}" --wait 5 --domain "$domain" 2>/dev/null; }
+# <count> samples of <topic> as text, or what came within 20 s: echo waits for its count without
+# an end, and a topic whose writer is gone (a killed ECU's, still in discovery) sends nothing.
+sample() {
+  timeout 20 "$activedoor" topic echo "$1" --count "${2:-1}" --wait 5 --domain "$domain" 2>/dev/null
+}
 # The hal's newest component_health sample among the next twelve (every component reports).
 hal_health() { sample component_health 12 | awk '/^---/{if (hal) last=block; block=""; hal=0; next}
   {block=block $0 "\n"} /component_name: "hal"/{hal=1} END{if (hal) last=block; printf "%s", last}'; }
@@ -78,7 +88,13 @@ wait_for() {
 pids+=("$!")
 start_control first
 wait_for "the first start" 180 "^state: MODE_READY" sample door_mode
-wait_for "hal accepts commands" 60 "^state: ACTUATOR_STATE_(STANDBY|ACTIVE)" sample actuator_status
+# The hal passes the control ECU's commands: a working drive state and a gate that let the
+# newest command through (a command path without commands shows GATE_BLOCKED_STALE_INPUT).
+passing() {
+  sample actuator_status | awk '/^state: ACTUATOR_STATE_(STANDBY|ACTIVE)$/{s=1}
+    /^gate_decision: GATE_PASSED$/{g=1} END{if (s && g) print "passing"}'
+}
+wait_for "hal passes commands" 60 "passing" passing
 
 kill -9 "$control"
 wait_for "hal notices the kill" 60 "code: 13" hal_health
@@ -89,5 +105,5 @@ start_control second
 wait_for "the restart" 180 "^state: MODE_READY" sample door_mode
 source_back() { hal_health | awk '/component_name/{seen=1} /code: 13$/{lost=1} END{if (seen && !lost) print "source back"}'; }
 wait_for "hal clears the lost command source" 60 "source back" source_back
-wait_for "hal passes commands again" 120 "^state: ACTUATOR_STATE_(STANDBY|ACTIVE)" sample actuator_status
+wait_for "hal passes commands again" 120 "passing" passing
 echo "PASS: the kill was noticed and the restart recovered"

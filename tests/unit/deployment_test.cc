@@ -80,7 +80,7 @@ TEST_F(DeploymentTest, UnknownKeyIsNamedWithTheKnownOnes) {
   EXPECT_EQ(Error("ecu: a\ncolour: red\ncomponents:\n  - {name: x, type: demo.estimator}\n"),
             path_ +
                 ":2: colour: red: unknown key (known: binding, clock, components, domain, "
-                "door, duration_s, ecu, qos_profiles, seed, topics)");
+                "door, duration_s, ecu, qos_profiles, same_host_transport, seed, topics)");
   EXPECT_EQ(Error("ecu: a\ncomponents:\n  - {name: x, type: demo.estimator, colour: red}\n"),
             path_ +
                 ":3: components.x.colour: red: unknown key (known: door, name, parameters, "
@@ -135,6 +135,18 @@ TEST_F(DeploymentTest, ClockIsRealtimeUnlessSimulatedIsAsked) {
   EXPECT_EQ(simulated->clock, ClockMode::kSimulated);
   EXPECT_EQ(Error("ecu: a\nclock: wall\n" + components),
             path_ + ":2: clock: wall: expected realtime or simulated");
+}
+
+TEST_F(DeploymentTest, SameHostTransportIsSharedMemoryUnlessUdpIsAsked) {
+  const std::string components = "components:\n  - {name: x, type: demo.estimator}\n";
+  auto shared = LoadDeployment(Write("ecu: a\n" + components), registry_);
+  ASSERT_TRUE(shared) << shared.message();
+  EXPECT_TRUE(shared->shared_memory);
+  auto udp = LoadDeployment(Write("ecu: a\nsame_host_transport: udp\n" + components), registry_);
+  ASSERT_TRUE(udp) << udp.message();
+  EXPECT_FALSE(udp->shared_memory);
+  EXPECT_EQ(Error("ecu: a\nsame_host_transport: shm\n" + components),
+            path_ + ":2: same_host_transport: shm: expected shared_memory or udp");
 }
 
 TEST_F(DeploymentTest, BadValuesAreNamed) {

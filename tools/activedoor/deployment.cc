@@ -87,7 +87,7 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
   if (!doc) return Error{doc.message()};
   const config::Node& root = doc->root();
   root.ExpectMap({"ecu", "door", "binding", "clock", "domain", "duration_s", "seed", "qos_profiles",
-                  "topics", "components"});
+                  "same_host_transport", "topics", "components"});
   Deployment d;
   d.path = path;
   if (root["ecu"].Require()) d.ecu = Name(root["ecu"]).value_or("");
@@ -99,6 +99,9 @@ runtime::Expected<Deployment> LoadDeployment(const std::string& path,
     d.clock = *c == 0 ? ClockMode::kRealtime : ClockMode::kSimulated;
   }
   if (auto domain = root["domain"].Integer(0, kMaxDomain)) d.domain = static_cast<int>(*domain);
+  if (auto t = root["same_host_transport"].OneOf({"shared_memory", "udp"})) {
+    d.shared_memory = *t == 0;
+  }
   if (auto s = root["duration_s"].Number(kDuration)) d.duration_s = *s;
   if (auto seed = root["seed"].Integer(0, std::numeric_limits<std::int64_t>::max())) {
     d.seed = static_cast<std::uint64_t>(*seed);

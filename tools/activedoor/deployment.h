@@ -38,6 +38,10 @@ struct Deployment {
   Binding binding = Binding::kFastDds;
   ClockMode clock = ClockMode::kRealtime;
   int domain = 42;
+  // same_host_transport: how this ECU's participant reaches processes of its own host on the
+  // wall clock: Fast DDS's shared memory beside UDP (the default), or UDP alone, as ECUs that
+  // stand for separate units meet over the network (FastDdsOptions::shared_memory).
+  bool shared_memory = true;
   std::optional<double> duration_s;  // lock-step: simulated time to run; real time: wall time
   std::uint64_t seed = 1;
   runtime::QosTable qos = runtime::QosTable::Defaults();

@@ -93,7 +93,8 @@ int RunRealtime(const Deployment& d, const runtime::ComponentRegistry& registry,
   const sigset_t stop_signals = BlockStopSignals();
 
   DeploymentBuses buses(d);
-  auto transport = runtime::CreateFastDdsTransport({d.domain, d.ecu});
+  auto transport = runtime::CreateFastDdsTransport(
+      {.domain_id = d.domain, .participant_name = d.ecu, .shared_memory = d.shared_memory});
   if (!transport) {
     err << "activedoor launch: " << transport.message() << "\n";
     return 1;

@@ -166,7 +166,9 @@ runtime::Expected<ScenarioRun> RunRealtime(const HilRunOptions& options,
   auto deployment = WorldDeployment(options, start_delay, registry);
   if (!deployment) return runtime::Error{deployment.message()};
   DeploymentBuses buses(*deployment);
-  auto transport = runtime::CreateFastDdsTransport({deployment->domain, deployment->ecu});
+  auto transport = runtime::CreateFastDdsTransport({.domain_id = deployment->domain,
+                                                    .participant_name = deployment->ecu,
+                                                    .shared_memory = deployment->shared_memory});
   if (!transport) return runtime::Error{transport.message()};
   runtime::RealtimeLoop loop;
   runtime::Executor executor(loop, **transport, deployment->qos, deployment->ecu);

@@ -48,7 +48,8 @@
 //     so an ECU restarted again and again does not fill /dev/shm. Ports are shared by every
 //     participant and are left to Fast DDS, which health-checks a port on open and rebuilds one
 //     a dead process left unusable.
-//   * FastDdsOptions::shared_memory = false goes back to UDPv4 only, for a host where shared
+//   * FastDdsOptions::shared_memory = false (a deployment's `same_host_transport: udp`) goes
+//     back to UDPv4 only, for processes that stand for separate ECUs and for a host where shared
 //     memory misbehaves (the SIGKILL test is the check to run there).
 #pragma once
 

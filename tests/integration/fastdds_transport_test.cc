@@ -216,20 +216,19 @@ TEST(FastDdsTransport, ReaderInSameProcessIsCalledInsideWriteOnTheWritersThread)
 // reader's own callback lock: the thread, and with it the component, hung for good.
 class WritingBackListener final : public runtime::ReaderListener {
  public:
-  explicit WritingBackListener(const runtime::TopicType& type) : type_(type), second_(type, 2) {}
+  explicit WritingBackListener(const runtime::TopicType& type)
+      : type_(type), first_(type, 1), second_(type, 2) {}
   void SetWriter(runtime::WriterPort& writer) { writer_ = &writer; }
 
   void OnSample(const void* sample) override {
     std::lock_guard lock(mutex_);
     received_.push_back(type_.equal(sample, second_.get()) ? 2 : 1);
     if (received_.size() == 1) {
-      Sample first_copy(type_, 1);
-      type_.copy(sample, const_cast<void*>(first_copy.get()));
       mutex_.unlock();  // the nested delivery comes back into this listener
       const bool written = writer_->Write(second_.get()).ok();
       mutex_.lock();
       write_ok_ = written;
-      first_unchanged_ = type_.equal(sample, first_copy.get());
+      first_unchanged_ = type_.equal(sample, first_.get());
     }
     changed_.notify_all();
   }
@@ -248,6 +247,7 @@ class WritingBackListener final : public runtime::ReaderListener {
 
  private:
   const runtime::TopicType& type_;
+  Sample first_;  // what the test writes first
   Sample second_;
   runtime::WriterPort* writer_ = nullptr;
   std::mutex mutex_;
